@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.25)
+project(mdsph VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(MDSPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MDSPH_NATIVE "Optimise for the build machine (-march=native)" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(OpenMP REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
+find_package(doctest REQUIRED)
+
+add_compile_options(-Wall -Wextra)
+if(MDSPH_NATIVE AND CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_compile_options(-march=native)
+endif()
+if(MDSPH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Lua-side helpers (units, presets) are compiled into the binary so a run needs no install step.
+file(READ ${CMAKE_SOURCE_DIR}/lua/prelude.lua MDSPH_PRELUDE_LUA)
+configure_file(${CMAKE_SOURCE_DIR}/lua/prelude.cpp.in ${CMAKE_BINARY_DIR}/generated/prelude.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lua/prelude.lua)
+
+file(GLOB MDSPH_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/engine/*.cpp)
+list(REMOVE_ITEM MDSPH_ENGINE_SOURCES ${CMAKE_SOURCE_DIR}/engine/main.cpp)
+file(GLOB MDSPH_LUA_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lua/*.cpp)
+
+add_library(mdsph_core STATIC ${MDSPH_ENGINE_SOURCES} ${MDSPH_LUA_SOURCES}
+            ${CMAKE_BINARY_DIR}/generated/prelude.cpp)
+target_include_directories(mdsph_core PUBLIC ${CMAKE_SOURCE_DIR})
+target_compile_definitions(mdsph_core PUBLIC MDSPH_VERSION="${PROJECT_VERSION}")
+target_link_libraries(mdsph_core PUBLIC Eigen3::Eigen ${VTK_LIBRARIES} Boost::program_options
+                      OpenMP::OpenMP_CXX PkgConfig::LUA)
+
+add_executable(mdsph engine/main.cpp)
+target_link_libraries(mdsph PRIVATE mdsph_core)
+set_target_properties(mdsph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,89 @@
+#include "engine/integrator.hpp"
+
+#include <cmath>
+
+#include "engine/errors.hpp"
+#include "engine/scene.hpp"
+#include "engine/units.hpp"
+
+namespace mdsph {
+
+ParamSchema Integrator::schema() {
+  return {p_list("fixed", {}, "groups whose particles keep position and velocity")};
+}
+
+Integrator::Integrator(const ParamTable& p) : Engine(p) {}
+
+void Integrator::declare(FieldAccess& access) const {
+  access.reads("position");
+  access.reads("velocity");
+  access.reads("force");
+  access.reads("mass");
+  access.reads("group");
+  access.writes("position");
+  access.writes("velocity");
+}
+
+void Integrator::setup(Scene& scene) {
+  fixed_mask_ = 0;
+  for (const auto& g : params().get_list("fixed")) {
+    const std::uint32_t bit = scene.find_group(g);
+    if (bit == 0) throw ConfigError("Integrator: fixing group 'all' would freeze everything");
+    fixed_mask_ |= bit;
+  }
+  const auto& m = scene.particles.m();
+  for (std::size_t i = 0; i < m.size(); ++i)
+    if (!(m[i] > 0))
+      throw ConfigError("Integrator: particle id " + std::to_string(scene.particles.id()[i]) +
+                        " has mass " + std::to_string(m[i]) + " amu; masses must be positive");
+}
+
+void Integrator::kick(Scene& scene) {
+  auto& ps = scene.particles;
+  auto& v = ps.v();
+  const auto& f = ps.f();
+  const auto& m = ps.m();
+  const auto& g = ps.group();
+  const double half = 0.5 * scene.dt * units::kFtm2v;
+  const std::size_t n = v.size();
+  const std::uint32_t mask = fixed_mask_;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (!(g[i] & mask)) v[i] += (half / m[i]) * f[i];
+}
+
+void Integrator::pre_step(Scene& scene) {
+  kick(scene);
+  auto& ps = scene.particles;
+  auto& x = ps.x();
+  const auto& v = ps.v();
+  const auto& g = ps.group();
+  const double dt = scene.dt;
+  const std::size_t n = x.size();
+  const std::uint32_t mask = fixed_mask_;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (!(g[i] & mask)) x[i] += dt * v[i];
+  kicked_ = true;
+}
+
+void Integrator::step(Scene& scene) {
+  if (!kicked_) return;  // the initial pass (step 0) only computes forces
+  kick(scene);
+  kicked_ = false;
+  const auto& v = scene.particles.v();
+  const std::size_t n = v.size();
+  double sum = 0.0;
+#pragma omp parallel for reduction(+ : sum) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) sum += v[i].squaredNorm();
+  if (std::isfinite(sum)) return;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!v[i].allFinite() || !scene.particles.x()[i].allFinite())
+      throw NumericalError(name(), scene.step, scene.particles.id()[i],
+                           "velocity is not finite (force " +
+                               std::to_string(scene.particles.f()[i].norm()) +
+                               " eV/Å); the time step may be too large or particles overlap");
+  throw NumericalError(name(), scene.step, -1, "kinetic energy overflowed");
+}
+
+}  // namespace mdsph

@@ -1,0 +1,32 @@
+// Integrator: velocity Verlet (kick-drift-kick, docs/PHYSICS.md §9.1).
+//   pre_step:  v += dt/2 a;  x += dt v     (start of the step, with the previous forces)
+//   step:      v += dt/2 a                 (after the force engines of this step)
+// Particles in the `fixed` groups keep position and velocity.
+#pragma once
+
+#include <cstdint>
+
+#include "engine/engine.hpp"
+
+namespace mdsph {
+
+class Integrator : public Engine {
+ public:
+  static constexpr const char* kDoc =
+      "Velocity Verlet for all particles; the groups in `fixed` keep position and velocity. "
+      "Stops the run (exit 3) when a velocity or position becomes non-finite.";
+  static ParamSchema schema();
+  explicit Integrator(const ParamTable& p);
+
+  void declare(FieldAccess& access) const override;
+  void setup(Scene& scene) override;
+  void pre_step(Scene& scene) override;
+  void step(Scene& scene) override;
+
+ private:
+  void kick(Scene& scene);
+  std::uint32_t fixed_mask_ = 0;
+  bool kicked_ = false;  // the first half kick of this step has been applied
+};
+
+}  // namespace mdsph

@@ -1,0 +1,111 @@
+#include "engine/lj_force.hpp"
+
+#include <omp.h>
+
+#include "engine/pair_loop.hpp"
+#include "engine/scene.hpp"
+
+namespace mdsph {
+
+ParamSchema LJForce::schema() {
+  return {
+      p_real("epsilon", 0.392, 1e-12, {}, "eV", "well depth (Halicioglu & Pound Al)"),
+      p_real("sigma", 2.620, 1e-6, {}, "Å", "zero-crossing distance"),
+      p_real("cutoff", 6.55, 1e-6, {}, "Å", "truncation radius rc (default 2.5 sigma)"),
+      p_bool("shift", true, "shift the energy by phi(rc) so it is zero at rc (forces unchanged)"),
+      p_real("atomic_volume", 16.7304, 1e-6, {}, "Å³",
+             "atomic volume Omega for the per-atom stress (default a0^3/4 of the 0 K crystal)"),
+  };
+}
+
+LJForce::LJForce(const ParamTable& p)
+    : Engine(p),
+      pair_(p.get_real("epsilon"), p.get_real("sigma"), p.get_real("cutoff"), p.get_bool("shift")),
+      cutoff_(p.get_real("cutoff")),
+      volume_(p.get_real("atomic_volume")) {}
+
+void LJForce::declare(FieldAccess& access) const {
+  access.reads("position");
+  access.reads("kind");
+  access.reads("neighbors");
+  access.reads("force");
+  access.writes("force");
+  access.provides("potential_energy");
+  access.provides("stress");
+  access.needs_neighbors(cutoff_);
+}
+
+void LJForce::setup(Scene& scene) {
+  filter_ = false;
+  for (int k : scene.particles.kind()) filter_ = filter_ || k != static_cast<int>(Kind::MD);
+  want_energy_ = scene.particles.has("potential_energy") ? scene.demand_flag("potential_energy")
+                                                         : nullptr;
+  want_stress_ = scene.particles.has("stress") ? scene.demand_flag("stress") : nullptr;
+}
+
+void LJForce::step(Scene& scene) {
+  const bool e = want_energy_ && *want_energy_;
+  const bool v = want_stress_ && *want_stress_;
+  // One instantiation per combination: the flags cost nothing when off.
+  if (filter_) {
+    if (e && v) compute<true, true, true>(scene);
+    else if (e) compute<true, false, true>(scene);
+    else if (v) compute<false, true, true>(scene);
+    else compute<false, false, true>(scene);
+  } else {
+    if (e && v) compute<true, true, false>(scene);
+    else if (e) compute<true, false, false>(scene);
+    else if (v) compute<false, true, false>(scene);
+    else compute<false, false, false>(scene);
+  }
+}
+
+template <bool kEnergy, bool kVirial, bool kFilter>
+void LJForce::compute(Scene& scene) {
+  auto& ps = scene.particles;
+  const int threads = omp_get_max_threads();
+  const int* kind = ps.kind().data();
+  ScatterBuffer<Vec3> force(ps.f(), threads);
+  std::vector<double> dummy_e;
+  std::vector<Sym6> dummy_w;
+  auto& pe = kEnergy ? ps.get<double>("potential_energy") : dummy_e;
+  auto& st = kVirial ? ps.get<Sym6>("stress") : dummy_w;
+  if constexpr (kEnergy) std::fill(pe.begin(), pe.end(), 0.0);
+  if constexpr (kVirial) std::fill(st.begin(), st.end(), Sym6::Zero());
+  ScatterBuffer<double> energy(pe, kEnergy ? threads : 1);
+  ScatterBuffer<Sym6> stress(st, kVirial ? threads : 1);
+  const double rc2 = pair_.rc2;
+  // Per-atom stress: sigma_i = -(1/(2 Omega)) sum_j x_ij (x) f_ij; each pair adds half to both.
+  const double wscale = -0.5 / volume_;
+  const LJPair p = pair_;
+  for_each_pair(scene.neighbors, ps.x(), rc2, threads,
+                [&](int t, std::size_t i, std::size_t j, const Vec3& dx, double r2) {
+                  if constexpr (kFilter)
+                    if (kind[i] != 0 || kind[j] != 0) return;
+                  const double fp = p.fpair(r2);
+                  Vec3* f = force.for_thread(t);
+                  const Vec3 fij = fp * dx;
+                  f[i] += fij;
+                  f[j] -= fij;
+                  if constexpr (kEnergy) {
+                    const double half = 0.5 * p.energy(r2);
+                    double* en = energy.for_thread(t);
+                    en[i] += half;
+                    en[j] += half;
+                  }
+                  if constexpr (kVirial) {
+                    Sym6 w;
+                    w << dx[0] * dx[0], dx[1] * dx[1], dx[2] * dx[2], dx[0] * dx[1],
+                        dx[1] * dx[2], dx[0] * dx[2];
+                    w *= wscale * fp;
+                    Sym6* s = stress.for_thread(t);
+                    s[i] += w;
+                    s[j] += w;
+                  }
+                });
+  force.reduce();
+  if constexpr (kEnergy) energy.reduce();
+  if constexpr (kVirial) stress.reduce();
+}
+
+}  // namespace mdsph

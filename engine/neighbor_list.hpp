@@ -1,0 +1,49 @@
+// Half Verlet neighbour list built from linked cells, periodic per axis.
+//
+// Every unordered pair {i, j} within cutoff + skin is listed once, as an entry (j, image) in the
+// row of i; the partner's position is x_j + shift[image]. Periodic images are explicit, so a box
+// shorter than two cutoffs along an axis is handled exactly: an atom may list several images of
+// the same partner, and images of itself (i == j, nonzero image), which minimum-image codes miss.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "engine/box.hpp"
+
+namespace mdsph {
+
+struct Neighbor {
+  std::int32_t j;
+  std::int32_t image;  // index into NeighborList::shift; 0 = no shift
+};
+
+class NeighborList {
+ public:
+  double cutoff = 0.0;  // largest interaction cutoff any engine asked for (Å)
+  double skin = 1.0;    // Å
+
+  double list_radius() const { return cutoff + skin; }
+
+  // Bin, wrap positions into the box along periodic axes, and rebuild the list.
+  void build(const Box& box, std::vector<Vec3>& x, int threads);
+  // True when the list is stale: never built, particle count changed, or some particle moved
+  // more than skin/2 since the last build.
+  bool needs_rebuild(const std::vector<Vec3>& x) const;
+
+  std::size_t rows() const { return row.empty() ? 0 : row.size() - 1; }
+  std::size_t pairs() const { return entries.size(); }
+  long builds() const { return builds_; }
+
+  std::vector<std::size_t> row;     // CSR offsets into entries, size n + 1
+  std::vector<Neighbor> entries;    // half list
+  std::vector<std::array<int, 3>> images;  // integer box shift of each image; images[0] = 0
+  std::vector<Vec3> shift;          // Å, image shift vectors for the current box
+
+ private:
+  std::vector<Vec3> x_at_build_;
+  long builds_ = 0;
+};
+
+}  // namespace mdsph

@@ -1,0 +1,66 @@
+// The pair loop, kept apart from pair physics: engines supply only a small kernel.
+//
+//   for_each_pair(list, x, rc2, threads, body)  calls body(thread, i, j, dx, r2) for every listed
+//   pair with r2 < rc2, where dx = x_i - (x_j + shift). Rows are split over OpenMP threads in
+//   contiguous ranges. A body that scatters to particle j (Newton's third law) must write through
+//   a ScatterBuffer, which gives each thread beyond the first a private copy and sums them after.
+#pragma once
+
+#include <vector>
+
+#include <omp.h>
+
+#include "engine/neighbor_list.hpp"
+
+namespace mdsph {
+
+template <class Body>
+void for_each_pair(const NeighborList& list, const std::vector<Vec3>& x, double rc2, int threads,
+                   Body&& body) {
+  const std::size_t n = list.rows();
+  const Neighbor* entries = list.entries.data();
+  const std::size_t* row = list.row.data();
+  const Vec3* shift = list.shift.data();
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num();
+    const int nt = omp_get_num_threads();
+    const std::size_t i0 = n * t / nt, i1 = n * (t + 1) / nt;
+    for (std::size_t i = i0; i < i1; ++i) {
+      const Vec3 xi = x[i];
+      for (std::size_t k = row[i]; k < row[i + 1]; ++k) {
+        const std::size_t j = std::size_t(entries[k].j);
+        const Vec3 dx = xi - x[j] - shift[entries[k].image];
+        const double r2 = dx.squaredNorm();
+        if (r2 < rc2) body(t, i, j, dx, r2);
+      }
+    }
+  }
+}
+
+// Per-thread accumulation into a particle array. Thread 0 writes into the target directly.
+template <class T>
+class ScatterBuffer {
+ public:
+  ScatterBuffer(std::vector<T>& target, int threads) : target_(target), extra_(threads - 1) {
+    for (auto& e : extra_) e.assign(target.size(), zero());
+  }
+  T* for_thread(int t) { return t == 0 ? target_.data() : extra_[t - 1].data(); }
+  void reduce() {
+    const std::size_t n = target_.size();
+    for (auto& e : extra_) {
+#pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) target_[i] += e[i];
+    }
+  }
+
+ private:
+  static T zero() {
+    if constexpr (std::is_arithmetic_v<T>) return T(0);
+    else return T::Zero();
+  }
+  std::vector<T>& target_;
+  std::vector<std::vector<T>> extra_;
+};
+
+}  // namespace mdsph

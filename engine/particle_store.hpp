@@ -1,0 +1,106 @@
+// ParticleStore: one contiguous array per named field (structure of arrays).
+//
+// Core fields (id, kind, group, position, velocity, force, mass) always exist. Every other field
+// is optional: it is allocated only when an engine declares it (see pipeline.hpp), so a scene that
+// does not use an effect pays no memory for it. Engines look fields up by name once, at setup, and
+// keep the returned std::vector reference: a field's storage never moves once allocated (it may
+// grow when particles are added, but engines only cache after the scene is built).
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include <Eigen/Dense>
+
+namespace mdsph {
+
+using Vec3 = Eigen::Vector3d;
+// Symmetric tensor, components xx yy zz xy yz xz.
+using Sym6 = Eigen::Matrix<double, 6, 1>;
+
+enum class FieldType { Int, Real, Vec3, Sym6, Resource };
+enum class Kind : int { MD = 0, SPH = 1 };
+
+// A field known to mdsph: its name is also its VTU array name.
+struct FieldInfo {
+  std::string name;
+  FieldType type;
+  std::string unit;  // unit inside the code (metal units)
+  std::string doc;
+  bool core = false;       // always allocated
+  bool initial = false;    // written by the scene when it builds particles
+};
+
+// The catalogue of all fields (and non-particle resources such as "neighbors").
+const std::vector<FieldInfo>& field_catalogue();
+const FieldInfo* find_field(std::string_view name);  // nullptr when unknown
+std::string_view type_name(FieldType t);
+
+class ParticleStore {
+ public:
+  ParticleStore();
+
+  std::size_t size() const { return id_->size(); }
+
+  // Append one particle; optional fields get zero. Returns its index.
+  std::size_t add(Kind kind, const Vec3& x, double mass, std::uint32_t groups = 0);
+  void clear();
+
+  bool has(std::string_view name) const { return columns_.find(std::string(name)) != columns_.end(); }
+  // Allocate an optional field (idempotent). Throws std::logic_error for unknown names.
+  void allocate(std::string_view name);
+  std::vector<std::string> allocated() const;
+
+  template <class T>
+  std::vector<T>& get(std::string_view name);
+  template <class T>
+  const std::vector<T>& get(std::string_view name) const {
+    return const_cast<ParticleStore*>(this)->get<T>(name);
+  }
+  FieldType type_of(std::string_view name) const;
+
+  // Core fields.
+  std::vector<std::int64_t>& id() { return *id_; }
+  std::vector<int>& kind() { return *kind_; }
+  std::vector<std::uint32_t>& group() { return *group_; }
+  std::vector<Vec3>& x() { return *x_; }
+  std::vector<Vec3>& v() { return *v_; }
+  std::vector<Vec3>& f() { return *f_; }
+  std::vector<double>& m() { return *m_; }
+  const std::vector<std::int64_t>& id() const { return *id_; }
+  const std::vector<int>& kind() const { return *kind_; }
+  const std::vector<std::uint32_t>& group() const { return *group_; }
+  const std::vector<Vec3>& x() const { return *x_; }
+  const std::vector<Vec3>& v() const { return *v_; }
+  const std::vector<Vec3>& f() const { return *f_; }
+  const std::vector<double>& m() const { return *m_; }
+
+ private:
+  using Data = std::variant<std::vector<int>, std::vector<std::int64_t>, std::vector<std::uint32_t>,
+                            std::vector<double>, std::vector<Vec3>, std::vector<Sym6>>;
+  std::map<std::string, Data, std::less<>> columns_;  // map nodes never move
+  std::vector<std::int64_t>* id_;
+  std::vector<int>* kind_;
+  std::vector<std::uint32_t>* group_;
+  std::vector<Vec3>* x_;
+  std::vector<Vec3>* v_;
+  std::vector<Vec3>* f_;
+  std::vector<double>* m_;
+  std::int64_t next_id_ = 0;
+};
+
+template <class T>
+std::vector<T>& ParticleStore::get(std::string_view name) {
+  auto it = columns_.find(name);
+  if (it == columns_.end())
+    throw std::logic_error("particle field '" + std::string(name) + "' is not allocated");
+  auto* p = std::get_if<std::vector<T>>(&it->second);
+  if (!p) throw std::logic_error("particle field '" + std::string(name) + "' has another type");
+  return *p;
+}
+
+}  // namespace mdsph

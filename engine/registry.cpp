@@ -1,0 +1,52 @@
+#include "engine/registry.hpp"
+
+#include "engine/cell_binner.hpp"
+#include "engine/errors.hpp"
+#include "engine/force_reset.hpp"
+#include "engine/history.hpp"
+#include "engine/integrator.hpp"
+#include "engine/lj_force.hpp"
+#include "engine/vtk_writer.hpp"
+
+namespace mdsph {
+
+const Registry& Registry::instance() {
+  static const Registry reg = [] {
+    Registry r;
+    r.add<ForceReset>("ForceReset");
+    r.add<CellBinner>("CellBinner");
+    r.add<LJForce>("LJForce");
+    r.add<Integrator>("Integrator");
+    r.add<VTKWriter>("VTKWriter");
+    r.add<History>("History");
+    return r;
+  }();
+  return reg;
+}
+
+const EngineInfo* Registry::find(std::string_view name) const {
+  for (const auto& e : engines_)
+    if (e.name == name) return &e;
+  return nullptr;
+}
+
+std::vector<std::string> Registry::names() const {
+  std::vector<std::string> out;
+  for (const auto& e : engines_) out.push_back(e.name);
+  return out;
+}
+
+std::unique_ptr<Engine> Registry::create(const std::string& name,
+                                         const std::map<std::string, ParamValue>& given) const {
+  const EngineInfo* info = find(name);
+  if (!info) {
+    std::string valid;
+    for (const auto& n : names()) valid += (valid.empty() ? "" : ", ") + n;
+    throw ConfigError("unknown engine '" + name + "'; valid engines: " + valid);
+  }
+  auto engine = info->make(validate_params(info->schema, given, name));
+  engine->name_ = info->name;
+  return engine;
+}
+
+}  // namespace mdsph

@@ -1,0 +1,25 @@
+#include "engine/scene.hpp"
+
+#include "engine/errors.hpp"
+
+namespace mdsph {
+
+std::uint32_t Scene::group_bit(const std::string& name) {
+  if (name == "all") throw ConfigError("group name 'all' is reserved (it means every particle)");
+  for (std::size_t k = 0; k < group_names.size(); ++k)
+    if (group_names[k] == name) return 1u << k;
+  if (group_names.size() >= 32) throw ConfigError("at most 32 groups can be defined");
+  group_names.push_back(name);
+  return 1u << (group_names.size() - 1);
+}
+
+std::uint32_t Scene::find_group(const std::string& name) const {
+  if (name == "all") return 0;
+  for (std::size_t k = 0; k < group_names.size(); ++k)
+    if (group_names[k] == name) return 1u << k;
+  std::string valid = "all";
+  for (const auto& g : group_names) valid += ", " + g;
+  throw ConfigError("unknown group '" + name + "'; defined groups: " + valid);
+}
+
+}  // namespace mdsph

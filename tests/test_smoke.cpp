@@ -1,0 +1,5 @@
+#include <doctest/doctest.h>
+
+#include "engine/registry.hpp"
+
+TEST_CASE("registry lists the engines") { CHECK(mdsph::Registry::instance().names().size() == 6); }
