@@ -1,7 +1,10 @@
 #include "engine/lj_force.hpp"
 
+#include <cmath>
+
 #include <omp.h>
 
+#include "engine/errors.hpp"
 #include "engine/pair_loop.hpp"
 #include "engine/scene.hpp"
 
@@ -13,7 +16,7 @@ ParamSchema LJForce::schema() {
       p_real("sigma", 2.620, 1e-6, {}, "Å", "zero-crossing distance"),
       p_real("cutoff", 6.55, 1e-6, {}, "Å", "truncation radius rc (default 2.5 sigma)"),
       p_bool("shift", true, "shift the energy by phi(rc) so it is zero at rc (forces unchanged)"),
-      p_real("atomic_volume", 16.7304, 1e-6, {}, "Å³",
+      p_real("atomic_volume", 4.05996 * 4.05996 * 4.05996 / 4.0, 1e-6, {}, "Å³",
              "atomic volume Omega for the per-atom stress (default a0^3/4 of the 0 K crystal)"),
   };
 }
@@ -106,6 +109,21 @@ void LJForce::compute(Scene& scene) {
   force.reduce();
   if constexpr (kEnergy) energy.reduce();
   if constexpr (kVirial) stress.reduce();
+  check_finite(scene);
+}
+
+void LJForce::check_finite(const Scene& scene) const {
+  const auto& f = scene.particles.f();
+  const std::size_t n = f.size();
+  double sum = 0.0;
+#pragma omp parallel for reduction(+ : sum) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) sum += f[i].squaredNorm();
+  if (std::isfinite(sum)) return;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!f[i].allFinite())
+      throw NumericalError(name(), scene.step, scene.particles.id()[i],
+                           "force is not finite: two particles (almost) coincide");
+  throw NumericalError(name(), scene.step, -1, "forces overflowed");
 }
 
 }  // namespace mdsph

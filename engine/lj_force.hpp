@@ -26,6 +26,7 @@ class LJForce : public Engine {
  private:
   template <bool kEnergy, bool kVirial, bool kFilter>
   void compute(Scene& scene);
+  void check_finite(const Scene& scene) const;
 
   LJPair pair_;
   double cutoff_, volume_;

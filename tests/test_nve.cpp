@@ -1,0 +1,64 @@
+// NVE energy conservation of the LJ crystal scene (docs/PHYSICS.md §9 test), run end to end
+// through the command line entry point.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+#include "engine/cli.hpp"
+#include "test_util.hpp"
+
+using namespace mdsph;
+
+namespace {
+
+struct EnergyStats {
+  double stddev_per_atom;
+  double drift_per_atom_ps;
+};
+
+EnergyStats run_nve(const std::string& tag, double dt, long steps, long every) {
+  const auto dir = test::temp_dir("nve_" + tag);
+  std::ostringstream out, err;
+  const int rc = run_cli({"run", test::source_path("scenes/lj_crystal.lua"), "--out", dir.string(),
+                          "--set", "cells=6", "--set", "temperature=20.0", "--set", "shift=true",
+                          "--set", "dt=" + std::to_string(dt), "--set", "steps=" + std::to_string(steps),
+                          "--set", "vtk_every=0", "--set", "history_every=" + std::to_string(every)},
+                         out, err);
+  REQUIRE_MESSAGE(rc == 0, err.str());
+  auto cols = test::read_csv(dir / "history.csv");
+  const auto& t = cols.at("time[ps]");
+  const auto& e = cols.at("total[eV]");
+  const double n_atoms = 864.0;
+  const double n = double(e.size());
+  const double tm = std::accumulate(t.begin(), t.end(), 0.0) / n;
+  const double em = std::accumulate(e.begin(), e.end(), 0.0) / n;
+  double stt = 0, ste = 0, see = 0;
+  for (std::size_t k = 0; k < e.size(); ++k) {
+    stt += (t[k] - tm) * (t[k] - tm);
+    ste += (t[k] - tm) * (e[k] - em);
+    see += (e[k] - em) * (e[k] - em);
+  }
+  std::filesystem::remove_all(dir);
+  return {std::sqrt(see / n) / n_atoms, ste / stt / n_atoms};
+}
+
+}  // namespace
+
+TEST_CASE("NVE: LJ crystal at 20 K conserves energy over 10 ps") {
+  const EnergyStats s = run_nve("10ps", 1e-3, 10000, 10);
+  MESSAGE("energy std " << s.stddev_per_atom << " eV/atom, drift " << s.drift_per_atom_ps
+                        << " eV/atom/ps");
+  CHECK(s.stddev_per_atom < 1e-4);
+  CHECK(std::abs(s.drift_per_atom_ps) < 1e-5);
+}
+
+TEST_CASE("NVE: energy fluctuation scales as dt^2") {
+  const EnergyStats coarse = run_nve("dt2", 2e-3, 1000, 5);
+  const EnergyStats fine = run_nve("dt1", 1e-3, 2000, 10);
+  const double ratio = coarse.stddev_per_atom / fine.stddev_per_atom;
+  MESSAGE("fluctuation ratio for dt 2 fs / 1 fs: " << ratio);
+  CHECK(ratio > 3.0);
+  CHECK(ratio < 5.0);
+}

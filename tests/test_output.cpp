@@ -1,0 +1,153 @@
+// VTKWriter and History outputs, read back with VTK's own reader.
+#include <doctest/doctest.h>
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include <vtkDataArray.h>
+#include <vtkPointData.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridReader.h>
+
+#include "engine/cli.hpp"
+#include "engine/units.hpp"
+#include "test_util.hpp"
+
+using namespace mdsph;
+
+namespace {
+
+vtkSmartPointer<vtkUnstructuredGrid> read_vtu(const std::filesystem::path& path) {
+  auto reader = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
+  reader->SetFileName(path.string().c_str());
+  reader->Update();
+  return reader->GetOutput();
+}
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+TEST_CASE("lj_crystal writes a PVD series whose VTU files carry every listed array") {
+  const auto dir = test::temp_dir("vtk_series");
+  std::ostringstream out, err;
+  const int rc = run_cli({"run", test::source_path("scenes/lj_crystal.lua"), "--out", dir.string(),
+                          "--set", "cells=2", "--set", "steps=20", "--set", "vtk_every=10"},
+                         out, err);
+  REQUIRE_MESSAGE(rc == 0, err.str());
+  // The PVD lists the three files with their simulated times.
+  const std::string pvd = slurp(dir / "particles.pvd");
+  CHECK(pvd.find("timestep=\"0\" group=\"\" part=\"0\" file=\"particles_000000.vtu\"") != std::string::npos);
+  CHECK(pvd.find("timestep=\"0.01\" group=\"\" part=\"0\" file=\"particles_000010.vtu\"") != std::string::npos);
+  CHECK(pvd.find("timestep=\"0.02\" group=\"\" part=\"0\" file=\"particles_000020.vtu\"") != std::string::npos);
+  const std::string vtu = slurp(dir / "particles_000010.vtu");
+  CHECK(vtu.find("format=\"binary\"") != std::string::npos);
+  CHECK(vtu.find("vtkZLibDataCompressor") != std::string::npos);
+
+  auto grid = read_vtu(dir / "particles_000020.vtu");
+  REQUIRE(grid->GetNumberOfPoints() == 32);
+  CHECK(grid->GetNumberOfCells() == 32);
+  auto* pd = grid->GetPointData();
+  const std::pair<const char*, int> arrays[] = {{"id", 1},       {"kind", 1},  {"velocity", 3},
+                                                {"force", 3},    {"mass", 1},  {"potential_energy", 1},
+                                                {"stress", 6},   {"von_mises", 1}};
+  for (const auto& [name, comps] : arrays) {
+    vtkDataArray* a = pd->GetArray(name);
+    INFO("array " << name);
+    REQUIRE(a != nullptr);
+    CHECK(a->GetNumberOfComponents() == comps);
+    CHECK(a->GetNumberOfTuples() == 32);
+  }
+  // Values: mass, kind, and von Mises consistent with the stress tensor (both in GPa).
+  CHECK(pd->GetArray("mass")->GetTuple1(5) == doctest::Approx(26.9815));
+  CHECK(pd->GetArray("kind")->GetTuple1(5) == 0);
+  double s[6];
+  pd->GetArray("stress")->GetTuple(7, s);
+  const double p = (s[0] + s[1] + s[2]) / 3;
+  const double vm = std::sqrt(1.5 * ((s[0] - p) * (s[0] - p) + (s[1] - p) * (s[1] - p) +
+                                     (s[2] - p) * (s[2] - p)) +
+                              3 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]));
+  CHECK(pd->GetArray("von_mises")->GetTuple1(7) == doctest::Approx(vm).epsilon(1e-12));
+  // Energy per atom near the 0 K value at 20 K: -2.9256 + O(kT) eV.
+  double e = 0;
+  for (int i = 0; i < 32; ++i) e += pd->GetArray("potential_energy")->GetTuple1(i);
+  CHECK(e / 32 == doctest::Approx(-2.9256).epsilon(0.01));
+
+  // History: header names units; one row per 10 steps (steps 0, 10, 20).
+  auto cols = test::read_csv(dir / "history.csv");
+  CHECK(cols.at("step") == std::vector<double>{0, 10, 20});
+  CHECK(cols.count("temperature[K]") == 1);
+  CHECK(cols.at("temperature[K]")[0] == doctest::Approx(20.0));
+  CHECK(std::abs(cols.at("px[amu*A/ps]")[2]) < 1e-9);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("md_from_xyz with --steps 0 writes the step-0 forces of the file") {
+  const auto dir = test::temp_dir("xyz_step0");
+  std::ostringstream out, err;
+  const std::string xyz = test::source_path("tests/data/lammps/fcc_small_box.xyz");
+  const int rc = run_cli({"run", test::source_path("scenes/md_from_xyz.lua"), "--out",
+                          dir.string(), "--set", "input=" + xyz, "--steps", "0"},
+                         out, err);
+  REQUIRE_MESSAGE(rc == 0, err.str());
+  CHECK(std::filesystem::exists(dir / "particles_000000.vtu"));
+  CHECK_FALSE(std::filesystem::exists(dir / "particles_000001.vtu"));
+  auto grid = read_vtu(dir / "particles_000000.vtu");
+  REQUIRE(grid->GetNumberOfPoints() == 32);
+  // First atom of the LAMMPS reference (tests/data/lammps/fcc_small_box.ref, row 0).
+  double f[3];
+  grid->GetPointData()->GetArray("force")->GetTuple(0, f);
+  CHECK(f[0] == doctest::Approx(-0.70013183025053305).epsilon(1e-9));
+  CHECK(f[1] == doctest::Approx(1.1760124368644371).epsilon(1e-9));
+  CHECK(f[2] == doctest::Approx(0.56708157692578964).epsilon(1e-9));
+  CHECK(grid->GetPointData()->GetArray("potential_energy")->GetTuple1(0) ==
+        doctest::Approx(-2.8790765523213149).epsilon(1e-9));
+  // stress in GPa = virial [eV] / Omega [Å³] * 160.2177; reference vxx = -0.10393565179788807 eV.
+  double s[6];
+  grid->GetPointData()->GetArray("stress")->GetTuple(0, s);
+  CHECK(s[0] == doctest::Approx(-0.10393565179788807 / (4.05996 * 4.05996 * 4.05996 / 4.0) * units::kEvPerA3ToGPa).epsilon(1e-6));
+  auto cols = test::read_csv(dir / "history.csv");
+  CHECK(cols.at("step") == std::vector<double>{0});
+  CHECK(cols.at("potential[eV]")[0] == doctest::Approx(-90.124188158037143).epsilon(1e-12));
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("VTKWriter writes a valid file for an empty particle set") {
+  const auto dir = test::temp_dir("vtk_empty");
+  const auto scene = dir / "empty.lua";
+  std::ofstream(scene) << "box { lo = {0,0,0}, hi = {10,10,10} }\n"
+                          "simulation { dt = 0.001, steps = 2 }\n"
+                          "engines { ForceReset {}, CellBinner {}, LJForce {}, Integrator {},\n"
+                          "          VTKWriter { every = 1 }, History { every = 1 } }\n";
+  std::ostringstream out, err;
+  const int rc = run_cli({"run", scene.string(), "--out", (dir / "out").string()}, out, err);
+  REQUIRE_MESSAGE(rc == 0, err.str());
+  auto grid = read_vtu(dir / "out" / "particles_000002.vtu");
+  CHECK(grid->GetNumberOfPoints() == 0);
+  CHECK(grid->GetPointData()->GetArray("velocity") != nullptr);
+  CHECK(test::read_csv(dir / "out" / "history.csv").at("step").size() == 3);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("every run prints the per-engine timing table") {
+  const auto dir = test::temp_dir("timing");
+  std::ostringstream out, err;
+  const int rc = run_cli({"run", test::source_path("scenes/lj_crystal.lua"), "--out", dir.string(),
+                          "--set", "cells=2", "--set", "steps=10", "--set", "vtk_every=0"},
+                         out, err);
+  REQUIRE(rc == 0);
+  const std::string t = out.str();
+  CHECK(t.find("per-engine timing") != std::string::npos);
+  for (const char* e : {"ForceReset", "CellBinner", "LJForce", "Integrator", "VTKWriter", "History"})
+    CHECK(std::regex_search(t, std::regex(std::string("\n") + e + " +[0-9]+ +[0-9.]+")));
+  CHECK(std::regex_search(t, std::regex("\nLJForce +11 ")));  // step 0 + 10 steps
+  CHECK(std::regex_search(t, std::regex("\nVTKWriter +0 ")));  // vtk_every = 0: never
+  std::filesystem::remove_all(dir);
+}
