@@ -183,17 +183,23 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
         << loaded.steps << " steps of " << scene.dt << " ps, " << omp_get_max_threads()
         << " threads, output in " << out_dir.string() << "\n";
     Progress progress(err, &err == &std::cerr && isatty(STDERR_FILENO));
+    using clock = std::chrono::steady_clock;
+    const auto t0 = clock::now();
+    scene.last_step = scene.step + loaded.steps;
+    pipeline.initialize(scene);
+    const auto t1 = clock::now();
     progress.start(scene.step);
-    const auto t0 = std::chrono::steady_clock::now();
     pipeline.run(scene, loaded.steps, [&](const Scene& s) { progress(s); });
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const auto t2 = clock::now();
+    const double setup = std::chrono::duration<double>(t1 - t0).count();
+    const double loop = std::chrono::duration<double>(t2 - t1).count();
     pipeline.print_timing(out);
-    out << "wall time " << std::fixed << std::setprecision(3) << wall << " s, "
-        << std::setprecision(1)
-        << (loaded.steps > 0 && scene.particles.size() > 0
-                ? wall * 1e9 / (double(loaded.steps) * double(scene.particles.size()))
-                : 0.0)
-        << " ns per particle-step, " << scene.neighbors.builds() << " neighbour-list builds\n";
+    const double atom_steps = double(loaded.steps) * double(scene.particles.size());
+    out << "loop time " << std::fixed << std::setprecision(3) << loop << " s, "
+        << std::setprecision(1) << (atom_steps > 0 ? loop * 1e9 / atom_steps : 0.0)
+        << " ns per particle-step (steps 1.." << loaded.steps << "; setup and step 0: "
+        << std::setprecision(3) << setup << " s), " << scene.neighbors.builds()
+        << " neighbour-list builds\n";
     out.unsetf(std::ios::floatfield);
     return kExitOk;
   } catch (const ConfigError& e) {

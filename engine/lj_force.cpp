@@ -81,31 +81,36 @@ void LJForce::compute(Scene& scene) {
   // Per-atom stress: sigma_i = -(1/(2 Omega)) sum_j x_ij (x) f_ij; each pair adds half to both.
   const double wscale = -0.5 / volume_;
   const LJPair p = pair_;
-  for_each_pair(scene.neighbors, ps.x(), rc2, threads,
-                [&](int t, std::size_t i, std::size_t j, const Vec3& dx, double r2) {
-                  if constexpr (kFilter)
-                    if (kind[i] != 0 || kind[j] != 0) return;
-                  const double fp = p.fpair(r2);
-                  Vec3* f = force.for_thread(t);
-                  const Vec3 fij = fp * dx;
-                  f[i] += fij;
-                  f[j] -= fij;
-                  if constexpr (kEnergy) {
-                    const double half = 0.5 * p.energy(r2);
-                    double* en = energy.for_thread(t);
-                    en[i] += half;
-                    en[j] += half;
-                  }
-                  if constexpr (kVirial) {
-                    Sym6 w;
-                    w << dx[0] * dx[0], dx[1] * dx[1], dx[2] * dx[2], dx[0] * dx[1],
-                        dx[1] * dx[2], dx[0] * dx[2];
-                    w *= wscale * fp;
-                    Sym6* s = stress.for_thread(t);
-                    s[i] += w;
-                    s[j] += w;
-                  }
-                });
+  auto fpair = [&](std::size_t i, std::size_t j, double r2) {
+    if constexpr (kFilter)
+      if (kind[i] != 0 || kind[j] != 0) return 0.0;
+    return p.fpair(r2);
+  };
+  if constexpr (!kEnergy && !kVirial) {
+    central_pair_forces(scene.neighbors, ps.x(), rc2, threads, force, fpair, NoExtra{});
+  } else {
+    central_pair_forces(
+        scene.neighbors, ps.x(), rc2, threads, force, fpair,
+        [&](int t, std::size_t i, std::size_t j, const Vec3& dx, double r2, double fp) {
+          if constexpr (kFilter)
+            if (kind[i] != 0 || kind[j] != 0) return;
+          if constexpr (kEnergy) {
+            const double half = 0.5 * p.energy(r2);
+            double* en = energy.for_thread(t);
+            en[i] += half;
+            en[j] += half;
+          }
+          if constexpr (kVirial) {
+            Sym6 w;
+            w << dx[0] * dx[0], dx[1] * dx[1], dx[2] * dx[2], dx[0] * dx[1], dx[1] * dx[2],
+                dx[0] * dx[2];
+            w *= wscale * fp;
+            Sym6* s = stress.for_thread(t);
+            s[i] += w;
+            s[j] += w;
+          }
+        });
+  }
   force.reduce();
   if constexpr (kEnergy) energy.reduce();
   if constexpr (kVirial) stress.reduce();

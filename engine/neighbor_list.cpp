@@ -138,6 +138,9 @@ void NeighborList::build(const Box& box, std::vector<Vec3>& x, int threads) {
               if (dx.squaredNorm() < rl2) out.push_back({std::int32_t(j), std::int32_t(img)});
             }
           }
+      // Ascending partners: the scatter to f[j] then walks memory forwards.
+      std::sort(out.begin() + std::ptrdiff_t(before), out.end(),
+                [](const Neighbor& a, const Neighbor& b) { return a.j < b.j; });
       count[i] = out.size() - before;
     }
   }

@@ -63,4 +63,54 @@ class ScatterBuffer {
   std::vector<std::vector<T>> extra_;
 };
 
+// Central pair forces f_ij = fpair(i, j, r2) * dx with Newton's third law, the common case of
+// pair potentials. The force on i is kept in registers over its row; `extra(t, i, j, dx, r2, fp)`
+// adds optional per-pair outputs (energy, virial) and is empty when none is asked for.
+// Pass as `extra` when a pair loop needs no per-pair outputs.
+struct NoExtra {
+  void operator()(int, std::size_t, std::size_t, const Vec3&, double, double) const {}
+};
+
+template <class Fpair, class Extra>
+void central_pair_forces(const NeighborList& list, const std::vector<Vec3>& x, double rc2,
+                         int threads, ScatterBuffer<Vec3>& force, Fpair&& fpair, Extra&& extra) {
+  const std::size_t n = list.rows();
+  const Neighbor* entries = list.entries.data();
+  const std::size_t* row = list.row.data();
+  const Vec3* shift = list.shift.data();
+  const Vec3* xp = x.data();
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num();
+    const int nt = omp_get_num_threads();
+    const std::size_t i0 = n * t / nt, i1 = n * (t + 1) / nt;
+    Vec3* f = force.for_thread(t);
+    for (std::size_t i = i0; i < i1; ++i) {
+      const double xi = xp[i][0], yi = xp[i][1], zi = xp[i][2];
+      double fx = 0, fy = 0, fz = 0;
+      for (std::size_t k = row[i]; k < row[i + 1]; ++k) {
+        const std::size_t j = std::size_t(entries[k].j);
+        const Vec3& s = shift[entries[k].image];
+        const double dx = xi - xp[j][0] - s[0];
+        const double dy = yi - xp[j][1] - s[1];
+        const double dz = zi - xp[j][2] - s[2];
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        if (r2 >= rc2) continue;
+        const double fp = fpair(i, j, r2);
+        fx += fp * dx;
+        fy += fp * dy;
+        fz += fp * dz;
+        f[j][0] -= fp * dx;
+        f[j][1] -= fp * dy;
+        f[j][2] -= fp * dz;
+        if constexpr (!std::is_same_v<std::decay_t<Extra>, NoExtra>)
+          extra(t, i, j, Vec3(dx, dy, dz), r2, fp);
+      }
+      f[i][0] += fx;
+      f[i][1] += fy;
+      f[i][2] += fz;
+    }
+  }
+}
+
 }  // namespace mdsph

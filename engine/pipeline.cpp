@@ -116,12 +116,15 @@ void Pipeline::pass(Scene& scene, bool pre) {
   }
 }
 
+void Pipeline::initialize(Scene& scene) {
+  if (initial_done_) return;
+  pass(scene, false);  // forces and outputs of the initial state
+  initial_done_ = true;
+}
+
 void Pipeline::run(Scene& scene, long steps, const std::function<void(const Scene&)>& progress) {
+  initialize(scene);
   scene.last_step = scene.step + steps;
-  if (!initial_done_) {
-    pass(scene, false);  // forces and outputs of the initial state
-    initial_done_ = true;
-  }
   for (long s = 0; s < steps; ++s) {
     ++scene.step;
     scene.time += scene.dt;

@@ -22,8 +22,9 @@ class Pipeline {
   explicit Pipeline(std::vector<std::unique_ptr<Engine>> engines);
 
   void setup(Scene& scene);  // throws ConfigError
-  // Compute the initial state (step 0 pass), then advance `steps` steps. `progress` is called
-  // after every step.
+  // Compute the initial state (the step-0 pass: forces, first outputs). run() calls it if needed.
+  void initialize(Scene& scene);
+  // Advance `steps` steps, then let every engine finish. `progress` is called after every step.
   void run(Scene& scene, long steps, const std::function<void(const Scene&)>& progress = {});
 
   void print_plan(std::ostream& os, const Scene& scene) const;

@@ -82,8 +82,8 @@ echo
 
 # --- runs -----------------------------------------------------------------------------------
 # Per-atom-step cost from each program's own timer of its run loop:
-#   mdsph: "wall time X s, Y ns per particle-step" (Y = X / (atoms * steps); X times
-#          pipeline.run: the initial force pass plus the STEPS steps);
+#   mdsph: "loop time X s, Y ns per particle-step" (Y = X / (atoms * steps); X times the
+#          STEPS steps; setup, the first neighbour list and the step-0 forces not included);
 #   LAMMPS: "Loop time of X" (the STEPS steps; setup and the initial forces not included),
 #          converted here to X / (atoms * steps).
 ns_per_atom_step() { awk -v t="$1" -v n="$NATOMS" -v s="$STEPS" 'BEGIN { printf "%.1f", t * 1e9 / (n * s) }'; }
@@ -97,10 +97,10 @@ for ((r = 1; r <= REPEATS; ++r)); do
     cat "$out/stdout" "$out/stderr" >&2
     die "mdsph run $r failed"
   fi
-  # "wall time X s, Y ns per particle-step, ..."
-  read -r wall ns < <(sed -n 's/^wall time \([0-9.eE+-]*\) s, \([0-9.eE+-]*\) ns per particle-step.*/\1 \2/p' \
+  # "loop time X s, Y ns per particle-step (...)"
+  read -r wall ns < <(sed -n 's/^loop time \([0-9.eE+-]*\) s, \([0-9.eE+-]*\) ns per particle-step.*/\1 \2/p' \
     "$out/stdout" | tail -n1) || true
-  [[ -n ${ns:-} ]] || { cat "$out/stdout" >&2; die "no 'wall time X s, Y ns per particle-step' line in mdsph's output"; }
+  [[ -n ${ns:-} ]] || { cat "$out/stdout" >&2; die "no 'loop time X s, Y ns per particle-step' line in mdsph's output"; }
   md_ns+=("$ns")
   echo "repeat $r  mdsph   $(printf '%8.3f' "$wall") s  ${md_ns[-1]} ns/atom-step"
 
@@ -137,7 +137,7 @@ rm_=$(closest "$md_med" "${md_ns[@]}")
 rl_=$(closest "$lmp_med" "${lmp_ns[@]}")
 echo
 echo "--- mdsph timing of repeat $rm_ ---"
-sed -n '/^per-engine timing/,/^wall time/p' "$TMP/mdsph_$rm_/stdout"
+sed -n '/^per-engine timing/,/^loop time/p' "$TMP/mdsph_$rm_/stdout"
 echo
 echo "--- LAMMPS timing of repeat $rl_ ---"
 sed -n '/^Loop time of/,/^Other/p' "$TMP/lmp_$rl_/stdout"
