@@ -10,3 +10,13 @@ add_test(NAME cli_exit_codes
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.sh $<TARGET_FILE:mdsph>
                  ${CMAKE_SOURCE_DIR})
 set_tests_properties(unit_and_physics cli_exit_codes PROPERTIES TIMEOUT 900)
+
+# The PVD/VTU series of the LJ crystal scene must be readable by python3-vtk9 with every array.
+find_program(SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(SYSTEM_PYTHON3)
+  add_test(NAME vtu_readable_by_python_vtk
+           COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; \
+$<TARGET_FILE:mdsph> run ${CMAKE_SOURCE_DIR}/scenes/lj_crystal.lua --out $d --set cells=2 \
+--set steps=20 --set vtk_every=10 >/dev/null 2>&1; \
+${SYSTEM_PYTHON3} ${CMAKE_SOURCE_DIR}/viz/check_vtu.py $d/particles.pvd")
+endif()

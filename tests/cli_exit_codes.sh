@@ -1,2 +1,58 @@
-#!/bin/bash
-exit 0
+#!/usr/bin/env bash
+# The mdsph executable's exit statuses and messages: 0 ok, 2 bad input, 3 numerical failure.
+# usage: cli_exit_codes.sh PATH/TO/mdsph SOURCE_DIR
+set -uo pipefail
+mdsph=$1
+src=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+pass=0 fail=0
+
+# expect STATUS PATTERN -- ARGS...: run mdsph, check the exit status and that stdout+stderr
+# match the extended regular expression PATTERN.
+expect() {
+  local want=$1 pattern=$2
+  shift 3
+  local out rc
+  out=$("$mdsph" "$@" 2>&1)
+  rc=$?
+  if [[ $rc -eq $want ]] && grep -Eq -- "$pattern" <<<"$out"; then
+    pass=$((pass + 1))
+  else
+    fail=$((fail + 1))
+    echo "FAIL: mdsph $* -> status $rc (want $want), output:"
+    echo "$out" | head -5
+    echo "  (expected to match: $pattern)"
+  fi
+}
+
+cat >"$tmp/bad_key.lua" <<'LUA'
+box { lo = {0, 0, 0}, hi = {10, 10, 10} }
+simulation { dt = 0.001, steps = 1 }
+engines { ForceReset {}, CellBinner { skim = 1 } }
+LUA
+cat >"$tmp/coincident.lua" <<'LUA'
+box { lo = {0, 0, 0}, hi = {20, 20, 20} }
+fcc { a = 10.0, cells = 1, mass = 26.98 }
+fcc { a = 10.0, cells = 1, mass = 26.98 }
+simulation { dt = 0.001, steps = 3 }
+engines { ForceReset {}, CellBinner {}, LJForce {}, Integrator {} }
+LUA
+
+expect 0 "usage: mdsph run" -- --help
+expect 0 "^mdsph [0-9]+\.[0-9]+\.[0-9]+" -- --version
+expect 0 "LJForce" -- engines
+expect 2 "missing command" --
+expect 2 "unknown command 'jump'" -- jump scenes/x.lua
+expect 2 "missing scene file" -- run
+expect 2 "cannot open scene file 'nope.lua'" -- run nope.lua
+expect 2 "--threads must be at least 1" -- run "$src/scenes/lj_crystal.lua" --threads 0 --out "$tmp/o"
+expect 2 "--set expects NAME=VALUE" -- plan "$src/scenes/lj_crystal.lua" --set cells
+expect 2 "bad_key.lua:3: CellBinner: unknown parameter 'skim'" -- run "$tmp/bad_key.lua" --out "$tmp/o"
+expect 2 "does not declare a parameter 'colour'" -- plan "$src/scenes/lj_crystal.lua" --set colour=red
+expect 3 "numerical failure: step 0, particle id 0, engine LJForce" -- run "$tmp/coincident.lua" --out "$tmp/o"
+expect 0 "particle fields allocated" -- plan "$src/scenes/lj_crystal.lua" --set cells=2
+expect 0 "loop time" -- run "$src/scenes/lj_crystal.lua" --set cells=2 --steps 5 --out "$tmp/ok"
+
+echo "$pass passed, $fail failed"
+[[ $fail -eq 0 ]]

@@ -1,0 +1,66 @@
+// The registry: every engine constructs from its defaults, every engine source is registered,
+// and docs/engines.md is what the schemas generate.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "engine/cli.hpp"
+#include "engine/errors.hpp"
+#include "engine/registry.hpp"
+#include "test_util.hpp"
+
+using namespace mdsph;
+
+TEST_CASE("every registered engine constructs from its default parameters") {
+  for (const auto& name : Registry::instance().names()) {
+    INFO("engine " << name);
+    auto e = Registry::instance().create(name, {});
+    REQUIRE(e != nullptr);
+    CHECK(e->name() == name);
+    FieldAccess access;
+    e->declare(access);  // must not throw
+  }
+}
+
+TEST_CASE("every Engine subclass under engine/ is registered under its class name") {
+  const auto names = Registry::instance().names();
+  const std::regex engine_class(R"(class\s+(\w+)\s*(?:final\s*)?:\s*public\s+Engine\b)");
+  std::size_t found = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(test::source_path("engine"))) {
+    if (entry.path().extension() != ".hpp") continue;
+    std::ifstream in(entry.path());
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string text = ss.str();
+    for (std::sregex_iterator it(text.begin(), text.end(), engine_class), end; it != end; ++it) {
+      const std::string cls = (*it)[1];
+      INFO("class " << cls << " in " << entry.path().filename().string());
+      CHECK(std::find(names.begin(), names.end(), cls) != names.end());
+      ++found;
+    }
+  }
+  CHECK(found == names.size());
+}
+
+TEST_CASE("docs/engines.md is generated from the schemas and up to date") {
+  std::ostringstream out, err;
+  REQUIRE(run_cli({"engines", "--markdown"}, out, err) == 0);
+  std::ifstream in(test::source_path("docs/engines.md"));
+  std::stringstream doc;
+  doc << in.rdbuf();
+  CHECK_MESSAGE(doc.str() == out.str(),
+                "docs/engines.md is stale: regenerate with build/mdsph engines --markdown > docs/engines.md");
+}
+
+TEST_CASE("unknown engine names list the valid ones") {
+  try {
+    Registry::instance().create("LJForc", {});
+    FAIL("no error");
+  } catch (const ConfigError& e) {
+    CHECK(std::string(e.what()).find("valid engines: ForceReset, CellBinner, LJForce") !=
+          std::string::npos);
+  }
+}
