@@ -38,7 +38,8 @@ void Integrator::setup(Scene& scene) {
                         " has mass " + std::to_string(m[i]) + " amu; masses must be positive");
 }
 
-void Integrator::kick(Scene& scene) {
+// Second half kick, with a check that every velocity is finite (one pass over memory).
+double Integrator::kick(Scene& scene) {
   auto& ps = scene.particles;
   auto& v = ps.v();
   const auto& f = ps.f();
@@ -47,37 +48,41 @@ void Integrator::kick(Scene& scene) {
   const double half = 0.5 * scene.dt * units::kFtm2v;
   const std::size_t n = v.size();
   const std::uint32_t mask = fixed_mask_;
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
+  double sum = 0.0;
+#pragma omp parallel for reduction(+ : sum) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
     if (!(g[i] & mask)) v[i] += (half / m[i]) * f[i];
+    sum += v[i].squaredNorm();
+  }
+  return sum;
 }
 
 void Integrator::pre_step(Scene& scene) {
-  kick(scene);
   auto& ps = scene.particles;
   auto& x = ps.x();
-  const auto& v = ps.v();
+  auto& v = ps.v();
+  const auto& f = ps.f();
+  const auto& m = ps.m();
   const auto& g = ps.group();
+  const double half = 0.5 * scene.dt * units::kFtm2v;
   const double dt = scene.dt;
   const std::size_t n = x.size();
   const std::uint32_t mask = fixed_mask_;
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
-    if (!(g[i] & mask)) x[i] += dt * v[i];
+  for (std::size_t i = 0; i < n; ++i) {
+    if (g[i] & mask) continue;
+    v[i] += (half / m[i]) * f[i];
+    x[i] += dt * v[i];
+  }
   kicked_ = true;
 }
 
 void Integrator::step(Scene& scene) {
   if (!kicked_) return;  // the initial pass (step 0) only computes forces
-  kick(scene);
   kicked_ = false;
+  if (std::isfinite(kick(scene))) return;
   const auto& v = scene.particles.v();
-  const std::size_t n = v.size();
-  double sum = 0.0;
-#pragma omp parallel for reduction(+ : sum) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) sum += v[i].squaredNorm();
-  if (std::isfinite(sum)) return;
-  for (std::size_t i = 0; i < n; ++i)
+  for (std::size_t i = 0; i < v.size(); ++i)
     if (!v[i].allFinite() || !scene.particles.x()[i].allFinite())
       throw NumericalError(name(), scene.step, scene.particles.id()[i],
                            "velocity is not finite (force " +

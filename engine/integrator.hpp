@@ -24,7 +24,7 @@ class Integrator : public Engine {
   void step(Scene& scene) override;
 
  private:
-  void kick(Scene& scene);
+  double kick(Scene& scene);  // returns sum |v|^2 (non-finite if any velocity is)
   std::uint32_t fixed_mask_ = 0;
   bool kicked_ = false;  // the first half kick of this step has been applied
 };

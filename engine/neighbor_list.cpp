@@ -96,7 +96,10 @@ void NeighborList::build(const Box& box, std::vector<Vec3>& x, int threads) {
 
   // Rows, built in parallel over contiguous ranges of i, then concatenated.
   threads = std::max(1, threads);
-  std::vector<std::vector<Neighbor>> buf(threads);
+  struct Entry {
+    std::int32_t j, image;
+  };
+  std::vector<std::vector<Entry>> buf(threads);
   std::vector<std::size_t> count(n, 0);
 #pragma omp parallel num_threads(threads)
   {
@@ -138,21 +141,27 @@ void NeighborList::build(const Box& box, std::vector<Vec3>& x, int threads) {
               if (dx.squaredNorm() < rl2) out.push_back({std::int32_t(j), std::int32_t(img)});
             }
           }
-      // Ascending partners: the scatter to f[j] then walks memory forwards.
-      std::sort(out.begin() + std::ptrdiff_t(before), out.end(),
-                [](const Neighbor& a, const Neighbor& b) { return a.j < b.j; });
+      // Unshifted partners first, each part ascending: the scatter to f[j] walks forwards.
+      std::sort(out.begin() + std::ptrdiff_t(before), out.end(), [](const Entry& a, const Entry& b) {
+        return (a.image != 0) != (b.image != 0) ? a.image == 0 : a.j < b.j;
+      });
       count[i] = out.size() - before;
     }
   }
   row.assign(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i) row[i + 1] = row[i] + count[i];
-  entries.resize(row[n]);
+  partner.resize(row[n]);
+  image.resize(row[n]);
   {
     std::size_t pos = 0;
-    for (int t = 0; t < threads; ++t) {
-      std::copy(buf[t].begin(), buf[t].end(), entries.begin() + std::ptrdiff_t(pos));
-      pos += buf[t].size();
-    }
+    for (int t = 0; t < threads; ++t)
+      for (const Entry& e : buf[t]) partner[pos] = e.j, image[pos++] = e.image;
+  }
+  shifted.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t k = row[i];
+    while (k < row[i + 1] && image[k] == 0) ++k;
+    shifted[i] = k;
   }
   x_at_build_ = x;
   ++builds_;

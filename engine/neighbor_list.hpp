@@ -1,7 +1,10 @@
 // Half Verlet neighbour list built from linked cells, periodic per axis.
 //
-// Every unordered pair {i, j} within cutoff + skin is listed once, as an entry (j, image) in the
-// row of i; the partner's position is x_j + shift[image]. Periodic images are explicit, so a box
+// Every unordered pair {i, j} within cutoff + skin is listed once, as an entry in the row of i:
+// partner[k] = j and image[k]; the partner's position is x_j + shift[image[k]]. Within a row the
+// unshifted entries (image 0) come first, from row[i] to shifted[i], then the entries with an
+// image shift up to row[i + 1]; each part sorted by j. Pair loops read only `partner` for the
+// first part, which is nearly all pairs in a large box. Periodic images are explicit, so a box
 // shorter than two cutoffs along an axis is handled exactly: an atom may list several images of
 // the same partner, and images of itself (i == j, nonzero image), which minimum-image codes miss.
 #pragma once
@@ -13,11 +16,6 @@
 #include "engine/box.hpp"
 
 namespace mdsph {
-
-struct Neighbor {
-  std::int32_t j;
-  std::int32_t image;  // index into NeighborList::shift; 0 = no shift
-};
 
 class NeighborList {
  public:
@@ -33,11 +31,13 @@ class NeighborList {
   bool needs_rebuild(const std::vector<Vec3>& x) const;
 
   std::size_t rows() const { return row.empty() ? 0 : row.size() - 1; }
-  std::size_t pairs() const { return entries.size(); }
+  std::size_t pairs() const { return partner.size(); }
   long builds() const { return builds_; }
 
-  std::vector<std::size_t> row;     // CSR offsets into entries, size n + 1
-  std::vector<Neighbor> entries;    // half list
+  std::vector<std::size_t> row;       // CSR offsets, size n + 1
+  std::vector<std::size_t> shifted;   // first entry of row i with a nonzero image, size n
+  std::vector<std::int32_t> partner;  // j of each entry (half list)
+  std::vector<std::int32_t> image;    // image index of each entry, into `shift`
   std::vector<std::array<int, 3>> images;  // integer box shift of each image; images[0] = 0
   std::vector<Vec3> shift;          // Å, image shift vectors for the current box
 

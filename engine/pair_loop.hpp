@@ -18,7 +18,8 @@ template <class Body>
 void for_each_pair(const NeighborList& list, const std::vector<Vec3>& x, double rc2, int threads,
                    Body&& body) {
   const std::size_t n = list.rows();
-  const Neighbor* entries = list.entries.data();
+  const std::int32_t* partner = list.partner.data();
+  const std::int32_t* image = list.image.data();
   const std::size_t* row = list.row.data();
   const Vec3* shift = list.shift.data();
 #pragma omp parallel num_threads(threads)
@@ -29,8 +30,8 @@ void for_each_pair(const NeighborList& list, const std::vector<Vec3>& x, double 
     for (std::size_t i = i0; i < i1; ++i) {
       const Vec3 xi = x[i];
       for (std::size_t k = row[i]; k < row[i + 1]; ++k) {
-        const std::size_t j = std::size_t(entries[k].j);
-        const Vec3 dx = xi - x[j] - shift[entries[k].image];
+        const std::size_t j = std::size_t(partner[k]);
+        const Vec3 dx = xi - x[j] - shift[image[k]];
         const double r2 = dx.squaredNorm();
         if (r2 < rc2) body(t, i, j, dx, r2);
       }
@@ -75,8 +76,10 @@ template <class Fpair, class Extra>
 void central_pair_forces(const NeighborList& list, const std::vector<Vec3>& x, double rc2,
                          int threads, ScatterBuffer<Vec3>& force, Fpair&& fpair, Extra&& extra) {
   const std::size_t n = list.rows();
-  const Neighbor* entries = list.entries.data();
+  const std::int32_t* partner = list.partner.data();
+  const std::int32_t* image = list.image.data();
   const std::size_t* row = list.row.data();
+  const std::size_t* shifted = list.shifted.data();
   const Vec3* shift = list.shift.data();
   const Vec3* xp = x.data();
 #pragma omp parallel num_threads(threads)
@@ -86,16 +89,10 @@ void central_pair_forces(const NeighborList& list, const std::vector<Vec3>& x, d
     const std::size_t i0 = n * t / nt, i1 = n * (t + 1) / nt;
     Vec3* f = force.for_thread(t);
     for (std::size_t i = i0; i < i1; ++i) {
-      const double xi = xp[i][0], yi = xp[i][1], zi = xp[i][2];
       double fx = 0, fy = 0, fz = 0;
-      for (std::size_t k = row[i]; k < row[i + 1]; ++k) {
-        const std::size_t j = std::size_t(entries[k].j);
-        const Vec3& s = shift[entries[k].image];
-        const double dx = xi - xp[j][0] - s[0];
-        const double dy = yi - xp[j][1] - s[1];
-        const double dz = zi - xp[j][2] - s[2];
+      auto pair = [&](std::size_t j, double dx, double dy, double dz) {
         const double r2 = dx * dx + dy * dy + dz * dz;
-        if (r2 >= rc2) continue;
+        if (r2 >= rc2) return;
         const double fp = fpair(i, j, r2);
         fx += fp * dx;
         fy += fp * dy;
@@ -105,6 +102,18 @@ void central_pair_forces(const NeighborList& list, const std::vector<Vec3>& x, d
         f[j][2] -= fp * dz;
         if constexpr (!std::is_same_v<std::decay_t<Extra>, NoExtra>)
           extra(t, i, j, Vec3(dx, dy, dz), r2, fp);
+      };
+      const double xi = xp[i][0], yi = xp[i][1], zi = xp[i][2];
+      // Unshifted partners (almost all pairs in a large box), then partners seen through a
+      // periodic image.
+      for (std::size_t k = row[i]; k < shifted[i]; ++k) {
+        const std::size_t j = std::size_t(partner[k]);
+        pair(j, xi - xp[j][0], yi - xp[j][1], zi - xp[j][2]);
+      }
+      for (std::size_t k = shifted[i]; k < row[i + 1]; ++k) {
+        const std::size_t j = std::size_t(partner[k]);
+        const Vec3& s = shift[image[k]];
+        pair(j, xi - xp[j][0] - s[0], yi - xp[j][1] - s[1], zi - xp[j][2] - s[2]);
       }
       f[i][0] += fx;
       f[i][1] += fy;

@@ -56,7 +56,11 @@ void check_against_brute_force(Box box, std::size_t n, double cutoff, double ski
   std::size_t self = 0;
   for (std::size_t i = 0; i < list.rows(); ++i)
     for (std::size_t k = list.row[i]; k < list.row[i + 1]; ++k) {
-      const auto& e = list.entries[k];
+      struct {
+        std::size_t j;
+        int image;
+      } e{std::size_t(list.partner[k]), list.image[k]};
+      CHECK((k < list.shifted[i]) == (e.image == 0));  // unshifted entries first
       const auto& w = list.images[e.image];
       const std::size_t a = std::min<std::size_t>(i, e.j), b = std::max<std::size_t>(i, e.j);
       // Normalise to i <= j: the pair (j, i, -w) is the same pair as (i, j, w).
@@ -109,7 +113,7 @@ TEST_CASE("neighbour list has no self pairs without images and rebuild criterion
   CHECK(list.needs_rebuild(x));
   list.build(box, x, 1);
   CHECK(list.pairs() == 1);
-  CHECK(list.entries[0].j == 1);
+  CHECK(list.partner[0] == 1);
   CHECK_FALSE(list.needs_rebuild(x));
   x[2][0] += 0.49;
   CHECK_FALSE(list.needs_rebuild(x));

@@ -6,7 +6,8 @@
 #
 # BUILD_DIR  mdsph build folder (default: <repo>/build; built in Release if it has no mdsph)
 # REPEATS    runs of each code, alternating mdsph, lmp, mdsph, lmp, ... (default 3)
-# Environment: LMP (LAMMPS executable, default lmp), BENCH_CELLS (default 20) and
+# Environment: LMP (LAMMPS executable, default lmp), BENCH_CPU (core to pin both codes to,
+# default 0; "none" to not pin), BENCH_CELLS (default 20) and
 # BENCH_STEPS (default 200) for quick tries on a smaller system.
 set -euo pipefail
 
@@ -22,6 +23,11 @@ REPEATS=${2:-3}
 CELLS=${BENCH_CELLS:-20}
 STEPS=${BENCH_STEPS:-200}
 LMP=${LMP:-lmp}
+# Both codes run pinned to the same core (BENCH_CPU, default 0): the cores of a shared machine
+# can differ in speed, which otherwise dominates the ratio. BENCH_CPU=none disables pinning.
+BENCH_CPU=${BENCH_CPU:-0}
+PIN=()
+if [[ $BENCH_CPU != none ]] && command -v taskset >/dev/null 2>&1; then PIN=(taskset -c "$BENCH_CPU"); fi
 [[ $# -le 2 ]] || die "usage: bash $0 [BUILD_DIR] [REPEATS]"
 [[ $REPEATS =~ ^[1-9][0-9]*$ ]] || die "REPEATS must be a positive integer, got '$REPEATS'"
 [[ $CELLS =~ ^[1-9][0-9]*$ ]] || die "BENCH_CELLS must be a positive integer, got '$CELLS'"
@@ -88,11 +94,11 @@ echo
 #          converted here to X / (atoms * steps).
 ns_per_atom_step() { awk -v t="$1" -v n="$NATOMS" -v s="$STEPS" 'BEGIN { printf "%.1f", t * 1e9 / (n * s) }'; }
 
-md_ns=() lmp_ns=()
+md_ns=() lmp_ns=() ratios=()
 for ((r = 1; r <= REPEATS; ++r)); do
   out="$TMP/mdsph_$r"
   mkdir -p "$out"
-  if ! OMP_NUM_THREADS=1 "$MDSPH" run "$SCENE" --out "$out/run" --threads 1 \
+  if ! OMP_NUM_THREADS=1 "${PIN[@]}" "$MDSPH" run "$SCENE" --out "$out/run" --threads 1 \
       --set cells="$CELLS" --set steps="$STEPS" >"$out/stdout" 2>"$out/stderr"; then
     cat "$out/stdout" "$out/stderr" >&2
     die "mdsph run $r failed"
@@ -106,7 +112,7 @@ for ((r = 1; r <= REPEATS; ++r)); do
 
   out="$TMP/lmp_$r"
   mkdir -p "$out"
-  if ! (cd "$out" && OMP_NUM_THREADS=1 "$LMP" -sf opt -nocite -log none -in "$LMP_INPUT" \
+  if ! (cd "$out" && OMP_NUM_THREADS=1 "${PIN[@]}" "$LMP" -sf opt -nocite -log none -in "$LMP_INPUT" \
       -var cells "$CELLS" -var steps "$STEPS" >stdout 2>stderr); then
     cat "$out/stdout" "$out/stderr" >&2
     die "LAMMPS run $r failed"
@@ -115,17 +121,19 @@ for ((r = 1; r <= REPEATS; ++r)); do
   [[ -n $loop ]] || { cat "$out/stdout" >&2; die "no 'Loop time of X on 1 procs' line in LAMMPS' output"; }
   lmp_ns+=("$(ns_per_atom_step "$loop")")
   ratio=$(awk -v a="${md_ns[-1]}" -v b="${lmp_ns[-1]}" 'BEGIN { printf "%.2f", a / b }')
+  ratios+=("$ratio")
   echo "repeat $r  LAMMPS  $(printf '%8.3f' "$loop") s  ${lmp_ns[-1]} ns/atom-step" \
     "  ratio mdsph/LAMMPS $ratio"
 done
 
-median() { printf '%s\n' "$@" | sort -g | awk '{ v[NR] = $1 } END {
-  printf "%.1f", NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+median() { printf '%s\n' "$@" | sort -g | awk -v fmt="${MEDIAN_FMT:-%.1f}" '{ v[NR] = $1 } END {
+  printf fmt, NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 md_med=$(median "${md_ns[@]}")
 lmp_med=$(median "${lmp_ns[@]}")
 echo
 echo "median of $REPEATS:  mdsph $md_med ns/atom-step   LAMMPS $lmp_med ns/atom-step" \
   "  ratio mdsph/LAMMPS $(awk -v a="$md_med" -v b="$lmp_med" 'BEGIN { printf "%.2f", a / b }')"
+echo "median of the per-repeat ratios (each pair ran back to back): $(MEDIAN_FMT=%.2f median "${ratios[@]}")"
 
 # --- details of one run each (the repeat closest to the median) --------------------------------
 closest() {  # index (1-based) of the value closest to $1 among the rest
