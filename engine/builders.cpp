@@ -134,9 +134,8 @@ std::vector<double> numbers(const std::string& text, std::size_t expected, const
   double d;
   while (is >> d) v.push_back(d);
   if (v.size() != expected || !is.eof())
-    throw ConfigError(what + " must hold " + std::to_string(expected) + " numbers, got \"" + text +
-                          "\"",
-                      where);
+    throw ConfigError(
+        what + " must hold " + std::to_string(expected) + " numbers, got \"" + text + "\"", where);
   return v;
 }
 
@@ -177,9 +176,12 @@ std::size_t read_extended_xyz(Scene& scene, const std::string& path, Kind kind,
     int a = 0;
     while (is >> t) {
       if (a >= 3) throw ConfigError("pbc must hold 3 flags (T or F)", where(2));
-      if (t == "T" || t == "t" || t == "True" || t == "true" || t == "1") pbc[a] = true;
-      else if (t == "F" || t == "f" || t == "False" || t == "false" || t == "0") pbc[a] = false;
-      else throw ConfigError("pbc flag '" + t + "' must be T or F", where(2));
+      if (t == "T" || t == "t" || t == "True" || t == "true" || t == "1")
+        pbc[a] = true;
+      else if (t == "F" || t == "f" || t == "False" || t == "false" || t == "0")
+        pbc[a] = false;
+      else
+        throw ConfigError("pbc flag '" + t + "' must be T or F", where(2));
       ++a;
     }
     if (a != 3) throw ConfigError("pbc must hold 3 flags (T or F)", where(2));
@@ -217,9 +219,8 @@ std::size_t read_extended_xyz(Scene& scene, const std::string& path, Kind kind,
   for (long i = 0; i < n; ++i) {
     const int l = int(i) + 3;
     if (!std::getline(in, line))
-      throw ConfigError("file ends after " + std::to_string(i) + " of " + std::to_string(n) +
-                            " atoms",
-                        where(l));
+      throw ConfigError(
+          "file ends after " + std::to_string(i) + " of " + std::to_string(n) + " atoms", where(l));
     std::istringstream is(line);
     std::vector<std::string> tok;
     std::string t;
@@ -238,9 +239,12 @@ std::size_t read_extended_xyz(Scene& scene, const std::string& path, Kind kind,
     };
     const std::string& sp = tok[c_species];
     double m = 0;
-    if (c_mass >= 0) m = num(c_mass);
-    else if (masses.count(sp)) m = masses.at(sp);
-    else m = standard_mass(sp);
+    if (c_mass >= 0)
+      m = num(c_mass);
+    else if (masses.count(sp))
+      m = masses.at(sp);
+    else
+      m = standard_mass(sp);
     if (!(m > 0))
       throw ConfigError("no mass for species '" + sp + "': give masses = {" + sp + " = ...} (amu)",
                         where(l));

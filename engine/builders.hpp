@@ -11,10 +11,10 @@
 namespace mdsph {
 
 struct FccSpec {
-  double a = 4.05996;                  // lattice constant, Å
-  std::array<int, 3> cells{1, 1, 1};   // conventional cells along x, y, z
-  Vec3 origin = Vec3::Zero();          // Å, corner of the block
-  double mass = 26.9815;               // amu
+  double a = 4.05996;                 // lattice constant, Å
+  std::array<int, 3> cells{1, 1, 1};  // conventional cells along x, y, z
+  Vec3 origin = Vec3::Zero();         // Å, corner of the block
+  double mass = 26.9815;              // amu
   Kind kind = Kind::MD;
   std::uint32_t groups = 0;
 };
@@ -24,8 +24,8 @@ std::size_t build_fcc(Scene& scene, const FccSpec& spec);
 
 struct Selection {
   std::optional<std::array<int, 2>> layers;  // inclusive layer range along `axis`
-  int axis = 1;                               // 0 x, 1 y, 2 z
-  double spacing = 0;                         // layer spacing, Å (required with layers)
+  int axis = 1;                              // 0 x, 1 y, 2 z
+  double spacing = 0;                        // layer spacing, Å (required with layers)
   std::optional<Vec3> region_lo, region_hi;  // box region, Å (lo inclusive, hi exclusive)
 };
 // Layers are counted from the lowest particle along `axis`: layer k holds particles whose

@@ -33,8 +33,7 @@ void CellBinner::step(Scene& scene) {
   if (!scene.neighbors.needs_rebuild(x)) return;
   for (std::size_t i = 0; i < x.size(); ++i)
     if (!x[i].allFinite())
-      throw NumericalError(name(), scene.step, scene.particles.id()[i],
-                           "position is not finite");
+      throw NumericalError(name(), scene.step, scene.particles.id()[i], "position is not finite");
   scene.neighbors.build(scene.box, x, omp_get_max_threads());
 }
 

@@ -41,10 +41,12 @@ class Progress {
     const double rate = elapsed > 0 ? done / elapsed : 0;
     const double eta = rate > 0 ? (s.last_step - s.step) / rate : 0;
     char line[160];
-    std::snprintf(line, sizeof line, "step %ld/%ld  t = %.4f ps  %.1f steps/s  ETA %.0f s",
-                  s.step, s.last_step, s.time, rate, eta);
-    if (tty_) err_ << "\r" << line << "\033[K" << (s.step == s.last_step ? "\n" : "") << std::flush;
-    else err_ << line << "\n" << std::flush;
+    std::snprintf(line, sizeof line, "step %ld/%ld  t = %.4f ps  %.1f steps/s  ETA %.0f s", s.step,
+                  s.last_step, s.time, rate, eta);
+    if (tty_)
+      err_ << "\r" << line << "\033[K" << (s.step == s.last_step ? "\n" : "") << std::flush;
+    else
+      err_ << line << "\n" << std::flush;
   }
   void start(long step) { first_ = step; }
 
@@ -123,8 +125,8 @@ void print_engines_markdown(std::ostream& out) {
       }
       for (const auto& c : p.choices) range += (range.empty() ? "" : ", ") + c;
       out << "| `" << p.name << "` | " << type_name(p.type) << " | " << p.unit << " | "
-          << (p.fallback ? code(to_string(*p.fallback)) : std::string("required")) << " | "
-          << range << " | " << p.doc << " |\n";
+          << (p.fallback ? code(to_string(*p.fallback)) : std::string("required")) << " | " << range
+          << " | " << p.doc << " |\n";
     }
   }
 }
@@ -166,13 +168,16 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   }
   const std::string command = vm.count("command") ? vm["command"].as<std::string>() : "";
   if (command == "engines") {
-    if (vm.count("markdown")) print_engines_markdown(out);
-    else print_engines(out);
+    if (vm.count("markdown"))
+      print_engines_markdown(out);
+    else
+      print_engines(out);
     return kExitOk;
   }
   if (command != "run" && command != "plan") {
     err << "mdsph: " << (command.empty() ? "missing command" : "unknown command '" + command + "'")
-        << "\n" << kUsage;
+        << "\n"
+        << kUsage;
     return kExitBadInput;
   }
   if (!vm.count("scene")) {
@@ -232,7 +237,8 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
 
     std::error_code ec;
     std::filesystem::create_directories(out_dir, ec);
-    if (ec) throw ConfigError("cannot create output folder " + out_dir.string() + ": " + ec.message());
+    if (ec)
+      throw ConfigError("cannot create output folder " + out_dir.string() + ": " + ec.message());
     scene.output_dir = out_dir;
     pipeline.setup(scene);
     err << "mdsph: " << scene_path << ": " << scene.particles.size() << " particles, "
@@ -253,9 +259,9 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     const double atom_steps = double(loaded.steps) * double(scene.particles.size());
     out << "loop time " << std::fixed << std::setprecision(3) << loop << " s, "
         << std::setprecision(1) << (atom_steps > 0 ? loop * 1e9 / atom_steps : 0.0)
-        << " ns per particle-step (steps 1.." << loaded.steps << "; setup and step 0: "
-        << std::setprecision(3) << setup << " s), " << scene.neighbors.builds()
-        << " neighbour-list builds\n";
+        << " ns per particle-step (steps 1.." << loaded.steps
+        << "; setup and step 0: " << std::setprecision(3) << setup << " s), "
+        << scene.neighbors.builds() << " neighbour-list builds\n";
     out.unsetf(std::ios::floatfield);
     return kExitOk;
   } catch (const ConfigError& e) {

@@ -75,12 +75,14 @@ void History::step(Scene& scene) {
   std::snprintf(line, sizeof line,
                 "%ld,%.10g,%.15g,%.15g,%.15g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n",
                 scene.step, scene.time, g.kinetic, g.potential, g.kinetic + g.potential,
-                g.temperature, g.momentum[0], g.momentum[1], g.momentum[2],
-                g.angular_momentum[0], g.angular_momentum[1], g.angular_momentum[2]);
+                g.temperature, g.momentum[0], g.momentum[1], g.momentum[2], g.angular_momentum[0],
+                g.angular_momentum[1], g.angular_momentum[2]);
   out_ << line;
   out_.flush();
 }
 
-void History::finish(Scene&) { out_.flush(); }
+void History::finish(Scene&) {
+  out_.flush();
+}
 
 }  // namespace mdsph

@@ -41,8 +41,8 @@ void LJForce::declare(FieldAccess& access) const {
 void LJForce::setup(Scene& scene) {
   filter_ = false;
   for (int k : scene.particles.kind()) filter_ = filter_ || k != static_cast<int>(Kind::MD);
-  want_energy_ = scene.particles.has("potential_energy") ? scene.demand_flag("potential_energy")
-                                                         : nullptr;
+  want_energy_ =
+      scene.particles.has("potential_energy") ? scene.demand_flag("potential_energy") : nullptr;
   want_stress_ = scene.particles.has("stress") ? scene.demand_flag("stress") : nullptr;
 }
 
@@ -51,15 +51,23 @@ void LJForce::step(Scene& scene) {
   const bool v = want_stress_ && *want_stress_;
   // One instantiation per combination: the flags cost nothing when off.
   if (filter_) {
-    if (e && v) compute<true, true, true>(scene);
-    else if (e) compute<true, false, true>(scene);
-    else if (v) compute<false, true, true>(scene);
-    else compute<false, false, true>(scene);
+    if (e && v)
+      compute<true, true, true>(scene);
+    else if (e)
+      compute<true, false, true>(scene);
+    else if (v)
+      compute<false, true, true>(scene);
+    else
+      compute<false, false, true>(scene);
   } else {
-    if (e && v) compute<true, true, false>(scene);
-    else if (e) compute<true, false, false>(scene);
-    else if (v) compute<false, true, false>(scene);
-    else compute<false, false, false>(scene);
+    if (e && v)
+      compute<true, true, false>(scene);
+    else if (e)
+      compute<true, false, false>(scene);
+    else if (v)
+      compute<false, true, false>(scene);
+    else
+      compute<false, false, false>(scene);
   }
 }
 

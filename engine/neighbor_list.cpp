@@ -9,7 +9,9 @@ namespace mdsph {
 
 namespace {
 
-int floor_div(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+int floor_div(int a, int b) {
+  return a >= 0 ? a / b : -((-a + b - 1) / b);
+}
 
 bool lex_positive(const std::array<int, 3>& w) {
   for (int a = 0; a < 3; ++a)
@@ -84,8 +86,8 @@ void NeighborList::build(const Box& box, std::vector<Vec3>& x, int threads) {
   };
   for (std::size_t i = 0; i < n; ++i) {
     for (int a = 0; a < 3; ++a)
-      cell_of[i][a] = std::clamp(static_cast<int>(std::floor((x[i][a] - lo[a]) / cs[a])), 0,
-                                 nc[a] - 1);
+      cell_of[i][a] =
+          std::clamp(static_cast<int>(std::floor((x[i][a] - lo[a]) / cs[a])), 0, nc[a] - 1);
     ++start[flat(cell_of[i]) + 1];
   }
   for (std::size_t c = 0; c < ncell; ++c) start[c + 1] += start[c];
@@ -142,9 +144,10 @@ void NeighborList::build(const Box& box, std::vector<Vec3>& x, int threads) {
             }
           }
       // Unshifted partners first, each part ascending: the scatter to f[j] walks forwards.
-      std::sort(out.begin() + std::ptrdiff_t(before), out.end(), [](const Entry& a, const Entry& b) {
-        return (a.image != 0) != (b.image != 0) ? a.image == 0 : a.j < b.j;
-      });
+      std::sort(out.begin() + std::ptrdiff_t(before), out.end(),
+                [](const Entry& a, const Entry& b) {
+                  return (a.image != 0) != (b.image != 0) ? a.image == 0 : a.j < b.j;
+                });
       count[i] = out.size() - before;
     }
   }
@@ -173,7 +176,8 @@ bool NeighborList::needs_rebuild(const std::vector<Vec3>& x) const {
   double worst = 0.0;
   const std::size_t n = x.size();
 #pragma omp parallel for reduction(max : worst) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) worst = std::max(worst, (x[i] - x_at_build_[i]).squaredNorm());
+  for (std::size_t i = 0; i < n; ++i)
+    worst = std::max(worst, (x[i] - x_at_build_[i]).squaredNorm());
   return worst > limit2;
 }
 

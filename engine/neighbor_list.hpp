@@ -34,12 +34,12 @@ class NeighborList {
   std::size_t pairs() const { return partner.size(); }
   long builds() const { return builds_; }
 
-  std::vector<std::size_t> row;       // CSR offsets, size n + 1
-  std::vector<std::size_t> shifted;   // first entry of row i with a nonzero image, size n
-  std::vector<std::int32_t> partner;  // j of each entry (half list)
-  std::vector<std::int32_t> image;    // image index of each entry, into `shift`
+  std::vector<std::size_t> row;            // CSR offsets, size n + 1
+  std::vector<std::size_t> shifted;        // first entry of row i with a nonzero image, size n
+  std::vector<std::int32_t> partner;       // j of each entry (half list)
+  std::vector<std::int32_t> image;         // image index of each entry, into `shift`
   std::vector<std::array<int, 3>> images;  // integer box shift of each image; images[0] = 0
-  std::vector<Vec3> shift;          // Å, image shift vectors for the current box
+  std::vector<Vec3> shift;                 // Å, image shift vectors for the current box
 
  private:
   std::vector<Vec3> x_at_build_;

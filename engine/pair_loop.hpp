@@ -57,8 +57,10 @@ class ScatterBuffer {
 
  private:
   static T zero() {
-    if constexpr (std::is_arithmetic_v<T>) return T(0);
-    else return T::Zero();
+    if constexpr (std::is_arithmetic_v<T>)
+      return T(0);
+    else
+      return T::Zero();
   }
   std::vector<T>& target_;
   std::vector<std::vector<T>> extra_;

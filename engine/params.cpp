@@ -24,11 +24,16 @@ std::string format_real(double v) {
 
 std::string given_type(const ParamValue& v) {
   switch (v.index()) {
-    case 0: return "a boolean";
-    case 1: return "an integer";
-    case 2: return "a number";
-    case 3: return "a string";
-    default: return "a list";
+    case 0:
+      return "a boolean";
+    case 1:
+      return "an integer";
+    case 2:
+      return "a number";
+    case 3:
+      return "a string";
+    default:
+      return "a list";
   }
 }
 
@@ -36,21 +41,30 @@ std::string given_type(const ParamValue& v) {
 
 std::string_view type_name(ParamType t) {
   switch (t) {
-    case ParamType::Bool: return "boolean";
-    case ParamType::Int: return "integer";
-    case ParamType::Real: return "number";
-    case ParamType::String: return "string";
-    case ParamType::Choice: return "choice";
-    case ParamType::StringList: return "list of strings";
+    case ParamType::Bool:
+      return "boolean";
+    case ParamType::Int:
+      return "integer";
+    case ParamType::Real:
+      return "number";
+    case ParamType::String:
+      return "string";
+    case ParamType::Choice:
+      return "choice";
+    case ParamType::StringList:
+      return "list of strings";
   }
   return "?";
 }
 
 std::string to_string(const ParamValue& v) {
   switch (v.index()) {
-    case 0: return std::get<bool>(v) ? "true" : "false";
-    case 1: return std::to_string(std::get<std::int64_t>(v));
-    case 2: return format_real(std::get<double>(v));
+    case 0:
+      return std::get<bool>(v) ? "true" : "false";
+    case 1:
+      return std::to_string(std::get<std::int64_t>(v));
+    case 2:
+      return format_real(std::get<double>(v));
     case 3: {
       std::string out(1, '"');
       out.append(std::get<std::string>(v)).push_back('"');
@@ -76,7 +90,8 @@ double ParamTable::get_real(const std::string& k) const {
   return std::get<double>(v);
 }
 
-ParamTable validate_params(const ParamSchema& schema, const std::map<std::string, ParamValue>& given,
+ParamTable validate_params(const ParamSchema& schema,
+                           const std::map<std::string, ParamValue>& given,
                            const std::string& owner) {
   std::vector<std::string> valid;
   for (const auto& s : schema) valid.push_back(s.name);
@@ -137,8 +152,8 @@ ParamTable validate_params(const ParamSchema& schema, const std::map<std::string
         break;
     }
     if (s.type == ParamType::Int || s.type == ParamType::Real) {
-      const double x = s.type == ParamType::Int ? double(std::get<std::int64_t>(v))
-                                                : std::get<double>(v);
+      const double x =
+          s.type == ParamType::Int ? double(std::get<std::int64_t>(v)) : std::get<double>(v);
       const std::string u = s.unit.empty() ? "" : " " + s.unit;
       if (s.min && x < *s.min)
         throw ConfigError(label + " = " + format_real(x) + u + " is below its minimum " +
@@ -169,7 +184,7 @@ ParamSpec p_real(std::string name, std::optional<double> def, std::optional<doub
 }
 ParamSpec p_choice(std::string name, std::string def, std::vector<std::string> choices,
                    std::string doc) {
-  return {std::move(name), ParamType::Choice, "", ParamValue(std::move(def)), {}, {},
+  return {std::move(name),    ParamType::Choice, "", ParamValue(std::move(def)), {}, {},
           std::move(choices), std::move(doc)};
 }
 ParamSpec p_string(std::string name, std::optional<std::string> def, std::string doc) {

@@ -15,13 +15,12 @@ namespace mdsph {
 
 enum class ParamType { Bool, Int, Real, String, Choice, StringList };
 
-using ParamValue =
-    std::variant<bool, std::int64_t, double, std::string, std::vector<std::string>>;
+using ParamValue = std::variant<bool, std::int64_t, double, std::string, std::vector<std::string>>;
 
 struct ParamSpec {
   std::string name;
   ParamType type;
-  std::string unit;                   // "" when dimensionless
+  std::string unit;                    // "" when dimensionless
   std::optional<ParamValue> fallback;  // default; std::nullopt = required
   std::optional<double> min, max;      // for Int/Real (inclusive)
   std::vector<std::string> choices;    // for Choice
@@ -35,9 +34,7 @@ class ParamTable {
   bool get_bool(const std::string& k) const { return std::get<bool>(at(k)); }
   std::int64_t get_int(const std::string& k) const { return std::get<std::int64_t>(at(k)); }
   double get_real(const std::string& k) const;  // accepts Int values too
-  const std::string& get_string(const std::string& k) const {
-    return std::get<std::string>(at(k));
-  }
+  const std::string& get_string(const std::string& k) const { return std::get<std::string>(at(k)); }
   const std::vector<std::string>& get_list(const std::string& k) const {
     return std::get<std::vector<std::string>>(at(k));
   }
@@ -51,7 +48,8 @@ class ParamTable {
 
 // Check `given` against `schema`, fill in defaults. `owner` names the engine in messages.
 // Throws ConfigError.
-ParamTable validate_params(const ParamSchema& schema, const std::map<std::string, ParamValue>& given,
+ParamTable validate_params(const ParamSchema& schema,
+                           const std::map<std::string, ParamValue>& given,
                            const std::string& owner);
 
 std::string to_string(const ParamValue& v);

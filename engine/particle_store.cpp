@@ -9,7 +9,8 @@ const std::vector<FieldInfo>& field_catalogue() {
   static const std::vector<FieldInfo> kFields = {
       {"id", FieldType::Int, "", "particle id, unique, 0-based in creation order", true, true},
       {"kind", FieldType::Int, "", "0 MD atom, 1 SPH particle", true, true},
-      {"group", FieldType::Int, "", "group bits (bit k = k-th group the scene defined)", true, true},
+      {"group", FieldType::Int, "", "group bits (bit k = k-th group the scene defined)", true,
+       true},
       {"position", FieldType::Vec3, "Å", "position", true, true},
       {"velocity", FieldType::Vec3, "Å/ps", "velocity", true, true},
       {"force", FieldType::Vec3, "eV/Å", "total force", true, false},
@@ -17,7 +18,8 @@ const std::vector<FieldInfo>& field_catalogue() {
       {"potential_energy", FieldType::Real, "eV", "per-atom potential energy (half of each pair)",
        false, false},
       {"stress", FieldType::Sym6, "eV/Å³",
-       "per-particle Cauchy stress xx yy zz xy yz xz, tension positive (MD: virial / atomic volume)",
+       "per-particle Cauchy stress xx yy zz xy yz xz, tension positive (MD: virial / atomic "
+       "volume)",
        false, false},
       {"neighbors", FieldType::Resource, "", "half Verlet neighbour list (not a particle array)",
        false, false},
@@ -33,11 +35,16 @@ const FieldInfo* find_field(std::string_view name) {
 
 std::string_view type_name(FieldType t) {
   switch (t) {
-    case FieldType::Int: return "int";
-    case FieldType::Real: return "real";
-    case FieldType::Vec3: return "vector(3)";
-    case FieldType::Sym6: return "symmetric tensor(6)";
-    case FieldType::Resource: return "resource";
+    case FieldType::Int:
+      return "int";
+    case FieldType::Real:
+      return "real";
+    case FieldType::Vec3:
+      return "vector(3)";
+    case FieldType::Sym6:
+      return "symmetric tensor(6)";
+    case FieldType::Resource:
+      return "resource";
   }
   return "?";
 }
@@ -54,14 +61,15 @@ ParticleStore::ParticleStore() {
 
 std::size_t ParticleStore::add(Kind kind, const Vec3& x, double mass, std::uint32_t groups) {
   const std::size_t i = size();
-  for (auto& [name, data] : columns_)
-    std::visit([](auto& vec) { vec.emplace_back(); }, data);
+  for (auto& [name, data] : columns_) std::visit([](auto& vec) { vec.emplace_back(); }, data);
   for (auto& [name, data] : columns_)
     std::visit(
         [i](auto& vec) {
           using T = typename std::decay_t<decltype(vec)>::value_type;
-          if constexpr (std::is_arithmetic_v<T>) vec[i] = T(0);
-          else vec[i].setZero();
+          if constexpr (std::is_arithmetic_v<T>)
+            vec[i] = T(0);
+          else
+            vec[i].setZero();
         },
         data);
   (*id_)[i] = next_id_++;
@@ -84,11 +92,20 @@ void ParticleStore::allocate(std::string_view name) {
   const std::size_t n = size();
   Data data;
   switch (info->type) {
-    case FieldType::Int: data = std::vector<int>(n, 0); break;
-    case FieldType::Real: data = std::vector<double>(n, 0.0); break;
-    case FieldType::Vec3: data = std::vector<Vec3>(n, Vec3::Zero()); break;
-    case FieldType::Sym6: data = std::vector<Sym6>(n, Sym6::Zero()); break;
-    case FieldType::Resource: return;  // not a particle array
+    case FieldType::Int:
+      data = std::vector<int>(n, 0);
+      break;
+    case FieldType::Real:
+      data = std::vector<double>(n, 0.0);
+      break;
+    case FieldType::Vec3:
+      data = std::vector<Vec3>(n, Vec3::Zero());
+      break;
+    case FieldType::Sym6:
+      data = std::vector<Sym6>(n, Sym6::Zero());
+      break;
+    case FieldType::Resource:
+      return;  // not a particle array
   }
   columns_.emplace(std::string(name), std::move(data));
 }

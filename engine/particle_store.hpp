@@ -31,8 +31,8 @@ struct FieldInfo {
   FieldType type;
   std::string unit;  // unit inside the code (metal units)
   std::string doc;
-  bool core = false;       // always allocated
-  bool initial = false;    // written by the scene when it builds particles
+  bool core = false;     // always allocated
+  bool initial = false;  // written by the scene when it builds particles
 };
 
 // The catalogue of all fields (and non-particle resources such as "neighbors").
@@ -50,7 +50,9 @@ class ParticleStore {
   std::size_t add(Kind kind, const Vec3& x, double mass, std::uint32_t groups = 0);
   void clear();
 
-  bool has(std::string_view name) const { return columns_.find(std::string(name)) != columns_.end(); }
+  bool has(std::string_view name) const {
+    return columns_.find(std::string(name)) != columns_.end();
+  }
   // Allocate an optional field (idempotent). Throws std::logic_error for unknown names.
   void allocate(std::string_view name);
   std::vector<std::string> allocated() const;

@@ -142,7 +142,8 @@ void Pipeline::print_plan(std::ostream& os, const Scene& scene) const {
     os << "  " << k + 1 << ". " << e.name();
     if (!e.origin().empty()) os << "   [" << e.origin() << "]";
     os << "\n     runs: " << e.trigger().describe() << "\n";
-    for (const auto& [key, value] : e.params().values()) os << "     " << key << " = " << to_string(value) << "\n";
+    for (const auto& [key, value] : e.params().values())
+      os << "     " << key << " = " << to_string(value) << "\n";
     auto list = [&](const char* label, const std::vector<std::string>& v) {
       if (v.empty()) return;
       os << "     " << label << ":";

@@ -16,10 +16,10 @@ namespace mdsph {
 
 struct Scene {
   Box box;
-  double dt = 1.0e-3;    // ps
-  double time = 0.0;     // ps, simulated time of the current state
-  long step = 0;         // index of the current state (0 = initial)
-  long last_step = 0;    // index of the final state of this run
+  double dt = 1.0e-3;  // ps
+  double time = 0.0;   // ps, simulated time of the current state
+  long step = 0;       // index of the current state (0 = initial)
+  long last_step = 0;  // index of the final state of this run
   ParticleStore particles;
   NeighborList neighbors;
   std::filesystem::path output_dir = ".";

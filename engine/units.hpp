@@ -4,8 +4,8 @@
 
 namespace mdsph::units {
 
-inline constexpr double kMvv2e = 1.0364269e-4;  // amu·Å²/ps² → eV
-inline constexpr double kFtm2v = 1.0 / kMvv2e;  // (eV/Å)/amu → Å/ps²
+inline constexpr double kMvv2e = 1.0364269e-4;        // amu·Å²/ps² → eV
+inline constexpr double kFtm2v = 1.0 / kMvv2e;        // (eV/Å)/amu → Å/ps²
 inline constexpr double kBoltzmann = 8.617333262e-5;  // eV/K
 inline constexpr double kEvPerA3ToGPa = 160.2177;     // 1 eV/Å³ in GPa
 inline constexpr double kGPa = 1.0 / kEvPerA3ToGPa;   // 1 GPa in eV/Å³

@@ -25,9 +25,8 @@ namespace mdsph {
 
 namespace {
 
-const std::vector<std::string> kArrays = {"id",    "kind",  "group",            "velocity",
-                                          "force", "mass",  "potential_energy", "stress",
-                                          "von_mises"};
+const std::vector<std::string> kArrays = {
+    "id", "kind", "group", "velocity", "force", "mass", "potential_energy", "stress", "von_mises"};
 
 double von_mises(const Sym6& s) {
   const double p = (s[0] + s[1] + s[2]) / 3.0;
@@ -38,7 +37,9 @@ double von_mises(const Sym6& s) {
 
 }  // namespace
 
-std::vector<std::string> VTKWriter::valid_arrays() { return kArrays; }
+std::vector<std::string> VTKWriter::valid_arrays() {
+  return kArrays;
+}
 
 ParamSchema VTKWriter::schema() {
   return {
@@ -92,8 +93,7 @@ void VTKWriter::step(Scene& scene) {
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(static_cast<vtkIdType>(n));
-  for (std::size_t i = 0; i < n; ++i)
-    points->SetPoint(static_cast<vtkIdType>(i), ps.x()[i].data());
+  for (std::size_t i = 0; i < n; ++i) points->SetPoint(static_cast<vtkIdType>(i), ps.x()[i].data());
   grid->SetPoints(points);
   vtkNew<vtkCellArray> cells;
   for (std::size_t i = 0; i < n; ++i) {
@@ -175,8 +175,7 @@ void VTKWriter::step(Scene& scene) {
   writer->SetInputData(grid);
   writer->SetDataModeToBinary();
   writer->SetCompressorTypeToZLib();
-  if (writer->Write() != 1)
-    throw std::runtime_error("VTKWriter: cannot write " + tmp);
+  if (writer->Write() != 1) throw std::runtime_error("VTKWriter: cannot write " + tmp);
   commit_file(tmp, path);
 
   written_.emplace_back(scene.time, file);

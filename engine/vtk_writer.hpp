@@ -30,8 +30,8 @@ class VTKWriter : public Engine {
 
  private:
   std::string prefix_;
-  std::vector<std::string> requested_;  // empty = everything available
-  std::vector<std::string> arrays_;     // resolved at setup
+  std::vector<std::string> requested_;                   // empty = everything available
+  std::vector<std::string> arrays_;                      // resolved at setup
   std::vector<std::pair<double, std::string>> written_;  // (time, file name)
 };
 

@@ -43,13 +43,20 @@ struct LValue {
   std::map<std::string, LValue> fields;
   const char* type_name() const {
     switch (type) {
-      case Nil: return "nil";
-      case Bool: return "a boolean";
-      case Int: return "an integer";
-      case Real: return "a number";
-      case String: return "a string";
-      case Table: return "a table";
-      default: return "an unsupported value";
+      case Nil:
+        return "nil";
+      case Bool:
+        return "a boolean";
+      case Int:
+        return "an integer";
+      case Real:
+        return "a number";
+      case String:
+        return "a string";
+      case Table:
+        return "a table";
+      default:
+        return "an unsupported value";
     }
   }
   bool is_number() const { return type == Int || type == Real; }
@@ -60,11 +67,17 @@ LValue to_value(lua_State* L, int idx, int depth = 0) {
   idx = lua_absindex(L, idx);
   LValue v;
   switch (lua_type(L, idx)) {
-    case LUA_TNIL: v.type = LValue::Nil; break;
-    case LUA_TBOOLEAN: v.type = LValue::Bool, v.b = lua_toboolean(L, idx); break;
+    case LUA_TNIL:
+      v.type = LValue::Nil;
+      break;
+    case LUA_TBOOLEAN:
+      v.type = LValue::Bool, v.b = lua_toboolean(L, idx);
+      break;
     case LUA_TNUMBER:
-      if (lua_isinteger(L, idx)) v.type = LValue::Int, v.i = lua_tointegerx(L, idx, nullptr);
-      else v.type = LValue::Real, v.d = lua_tonumberx(L, idx, nullptr);
+      if (lua_isinteger(L, idx))
+        v.type = LValue::Int, v.i = lua_tointegerx(L, idx, nullptr);
+      else
+        v.type = LValue::Real, v.d = lua_tonumberx(L, idx, nullptr);
       break;
     case LUA_TSTRING: {
       std::size_t len = 0;
@@ -100,7 +113,9 @@ LValue to_value(lua_State* L, int idx, int depth = 0) {
       }
       break;
     }
-    default: v.type = LValue::Other; break;
+    default:
+      v.type = LValue::Other;
+      break;
   }
   return v;
 }
@@ -277,13 +292,18 @@ int guarded(lua_State* L, Body&& body) {
 
 LValue table_arg(lua_State* L, const char* fn) {
   if (lua_gettop(L) != 1 || lua_type(L, 1) != LUA_TTABLE)
-    throw ConfigError(std::string(fn) + " expects one table argument: " + fn + "{ key = value, ... }");
+    throw ConfigError(std::string(fn) + " expects one table argument: " + fn +
+                      "{ key = value, ... }");
   return to_value(L, 1);
 }
 
-int axis_of(const std::string& s) { return s == "x" ? 0 : s == "y" ? 1 : 2; }
+int axis_of(const std::string& s) {
+  return s == "x" ? 0 : s == "y" ? 1 : 2;
+}
 
-Kind kind_of(const std::string& s) { return s == "sph" ? Kind::SPH : Kind::MD; }
+Kind kind_of(const std::string& s) {
+  return s == "sph" ? Kind::SPH : Kind::MD;
+}
 
 std::uint32_t group_bits(Scene& scene, const std::vector<std::string>& names) {
   std::uint32_t bits = 0;
@@ -305,24 +325,36 @@ int l_params(lua_State* L) {
       LValue def = spec;
       if (spec.type == LValue::Table) {  // { default, unit = "...", doc = "..." }
         if (spec.array.size() != 1)
-          throw ConfigError("params: '" + name + "' = { default, unit = ..., doc = ... } needs one default");
+          throw ConfigError("params: '" + name +
+                            "' = { default, unit = ..., doc = ... } needs one default");
         def = spec.array[0];
         for (auto& [k, v] : spec.fields) {
           if (k != "unit" && k != "doc")
-            throw ConfigError("params: '" + name + "': unknown key '" + k + "'; valid keys: unit, doc");
-          if (v.type != LValue::String) throw ConfigError("params: '" + name + "': " + k + " must be a string");
+            throw ConfigError("params: '" + name + "': unknown key '" + k +
+                              "'; valid keys: unit, doc");
+          if (v.type != LValue::String)
+            throw ConfigError("params: '" + name + "': " + k + " must be a string");
           (k == "unit" ? p.unit : p.doc) = v.s;
         }
       }
       for (const auto& d : ld.out->params)
         if (d.name == name) throw ConfigError("params: '" + name + "' is declared twice");
       switch (def.type) {
-        case LValue::Bool: p.fallback = def.b; break;
-        case LValue::Int: p.fallback = def.i; break;
-        case LValue::Real: p.fallback = def.d; break;
-        case LValue::String: p.fallback = def.s; break;
+        case LValue::Bool:
+          p.fallback = def.b;
+          break;
+        case LValue::Int:
+          p.fallback = def.i;
+          break;
+        case LValue::Real:
+          p.fallback = def.d;
+          break;
+        case LValue::String:
+          p.fallback = def.s;
+          break;
         default:
-          throw ConfigError("params: default of '" + name + "' must be a boolean, number or string");
+          throw ConfigError("params: default of '" + name +
+                            "' must be a boolean, number or string");
       }
       p.value = p.fallback;
       auto set = ld.options->sets.find(name);
@@ -333,9 +365,12 @@ int l_params(lua_State* L) {
         char* end = nullptr;
         switch (def.type) {
           case LValue::Bool:
-            if (s == "true") p.value = true;
-            else if (s == "false") p.value = false;
-            else throw ConfigError(bad + "expected true or false");
+            if (s == "true")
+              p.value = true;
+            else if (s == "false")
+              p.value = false;
+            else
+              throw ConfigError(bad + "expected true or false");
             break;
           case LValue::Int: {
             const long long v = std::strtoll(s.c_str(), &end, 10);
@@ -346,18 +381,27 @@ int l_params(lua_State* L) {
           case LValue::Real: {
             const double v = std::strtod(s.c_str(), &end);
             if (s.empty() || *end != '\0' || !std::isfinite(v))
-              throw ConfigError(bad + "expected a number" + (p.unit.empty() ? "" : " in " + p.unit));
+              throw ConfigError(bad + "expected a number" +
+                                (p.unit.empty() ? "" : " in " + p.unit));
             p.value = v;
             break;
           }
-          default: p.value = s; break;
+          default:
+            p.value = s;
+            break;
         }
       }
       lua_pushlstring(L, name.data(), name.size());
       switch (p.value.index()) {
-        case 0: lua_pushboolean(L, std::get<bool>(p.value)); break;
-        case 1: lua_pushinteger(L, std::get<std::int64_t>(p.value)); break;
-        case 2: lua_pushnumber(L, std::get<double>(p.value)); break;
+        case 0:
+          lua_pushboolean(L, std::get<bool>(p.value));
+          break;
+        case 1:
+          lua_pushinteger(L, std::get<std::int64_t>(p.value));
+          break;
+        case 2:
+          lua_pushnumber(L, std::get<double>(p.value));
+          break;
         default: {
           const auto& s = std::get<std::string>(p.value);
           lua_pushlstring(L, s.data(), s.size());
@@ -422,7 +466,8 @@ int l_fcc(lua_State* L) {
     s.a = a.real("a", {}, "Å");
     const LValue* c = a.get("cells");
     if (!c) throw ConfigError("fcc: cells is required: a number or {nx, ny, nz}");
-    if (c->type == LValue::Int) s.cells = {int(c->i), int(c->i), int(c->i)};
+    if (c->type == LValue::Int)
+      s.cells = {int(c->i), int(c->i), int(c->i)};
     else {
       auto v = a.numbers_of(*c, "cells", 3, "");
       for (int k = 0; k < 3; ++k) {
@@ -455,7 +500,8 @@ int l_select(lua_State* L) {
       sel.layers = std::array<int, 2>{int(v[0]), int(v[1])};
       sel.spacing = a.real("spacing", ld.layer_spacing[sel.axis], "Å");
       if (!(sel.spacing > 0))
-        throw ConfigError("select: layers need a spacing (Å); build a lattice first or give spacing");
+        throw ConfigError(
+            "select: layers need a spacing (Å); build a lattice first or give spacing");
     } else {
       a.get("spacing");
     }
@@ -469,12 +515,14 @@ int l_select(lua_State* L) {
       sel.region_lo = Vec3(lo[0], lo[1], lo[2]);
       sel.region_hi = Vec3(hi[0], hi[1], hi[2]);
     }
-    if (!sel.layers && !sel.region_lo) throw ConfigError("select: give layers = {from, to} or region = {lo=..., hi=...}");
+    if (!sel.layers && !sel.region_lo)
+      throw ConfigError("select: give layers = {from, to} or region = {lo=..., hi=...}");
     std::optional<Kind> kind;
     if (a.has("kind")) kind = kind_of(a.choice("kind", "md", {"md", "sph"}));
     const auto groups = a.strings("group");
     a.finish();
-    if (!kind && groups.empty()) throw ConfigError("select: give kind = \"md\"|\"sph\" and/or group = \"name\"");
+    if (!kind && groups.empty())
+      throw ConfigError("select: give kind = \"md\"|\"sph\" and/or group = \"name\"");
     const std::uint32_t bits = group_bits(scene, groups);
     const auto idx = select_particles(scene, sel);
     for (std::size_t i : idx) {
@@ -508,7 +556,8 @@ int l_read_xyz(lua_State* L) {
     std::map<std::string, double> masses;
     if (const LValue* m = a.get("masses")) {
       if (m->type != LValue::Table || !m->array.empty())
-        throw ConfigError("read_xyz: masses must be a table species = mass (amu), e.g. {Al = 26.9815}");
+        throw ConfigError(
+            "read_xyz: masses must be a table species = mass (amu), e.g. {Al = 26.9815}");
       for (const auto& [sp, v] : m->fields) {
         if (!v.is_number() || !(v.number() > 0))
           throw ConfigError("read_xyz: mass of '" + sp + "' must be a positive number (amu)");
@@ -516,7 +565,8 @@ int l_read_xyz(lua_State* L) {
       }
     }
     a.finish();
-    if (ld.box_set) throw ConfigError("read_xyz sets the box from the file; do not call box{} as well");
+    if (ld.box_set)
+      throw ConfigError("read_xyz sets the box from the file; do not call box{} as well");
     const std::size_t n = read_extended_xyz(*ld.out->scene, file, kind, masses);
     ld.box_set = true;
     lua_pushinteger(L, lua_Integer(n));
@@ -568,10 +618,18 @@ int l_make_engine(lua_State* L) {
         throw ConfigError(name + ": parameters are named (key = value), not a list");
       for (auto& [k, v] : t.fields) {
         switch (v.type) {
-          case LValue::Bool: given[k] = v.b; break;
-          case LValue::Int: given[k] = v.i; break;
-          case LValue::Real: given[k] = v.d; break;
-          case LValue::String: given[k] = v.s; break;
+          case LValue::Bool:
+            given[k] = v.b;
+            break;
+          case LValue::Int:
+            given[k] = v.i;
+            break;
+          case LValue::Real:
+            given[k] = v.d;
+            break;
+          case LValue::String:
+            given[k] = v.s;
+            break;
           case LValue::Table: {
             std::vector<std::string> list;
             for (const auto& e : v.array) {
@@ -582,7 +640,8 @@ int l_make_engine(lua_State* L) {
             given[k] = list;
             break;
           }
-          default: throw ConfigError(name + ": parameter '" + k + "' has an unsupported type");
+          default:
+            throw ConfigError(name + ": parameter '" + k + "' has an unsupported type");
         }
       }
     }
@@ -606,9 +665,9 @@ int l_strict_index(lua_State* L) {
     for (const auto& n : Registry::instance().names()) engines += (engines.empty() ? "" : ", ") + n;
     if (!key.empty() && std::isupper(static_cast<unsigned char>(key[0])))
       throw ConfigError("unknown engine '" + key + "'; valid engines: " + engines);
-    throw ConfigError("unknown name '" + key +
-                      "' (not a local variable, an mdsph function or an engine; engines: " +
-                      engines + ")");
+    throw ConfigError(
+        "unknown name '" + key +
+        "' (not a local variable, an mdsph function or an engine; engines: " + engines + ")");
   });
 }
 
@@ -657,9 +716,9 @@ LoadedScene load_scene(const std::string& path, const SceneOptions& options) {
   lua_pop(L, 1);
 
   const std::pair<const char*, lua_CFunction> functions[] = {
-      {"params", l_params},         {"box", l_box},           {"simulation", l_simulation},
-      {"fcc", l_fcc},               {"select", l_select},     {"velocities", l_velocities},
-      {"read_xyz", l_read_xyz},     {"engines", l_engines},
+      {"params", l_params},     {"box", l_box},         {"simulation", l_simulation},
+      {"fcc", l_fcc},           {"select", l_select},   {"velocities", l_velocities},
+      {"read_xyz", l_read_xyz}, {"engines", l_engines},
   };
   for (const auto& [name, fn] : functions) {
     lua_pushcfunction(L, fn);
@@ -699,9 +758,11 @@ LoadedScene load_scene(const std::string& path, const SceneOptions& options) {
                             "'; declared parameters: " + (declared.empty() ? "(none)" : declared),
                         path);
     }
-  if (!ld.simulation_set) throw ConfigError("the scene never calls simulation{ dt = ..., steps = ... }", path);
+  if (!ld.simulation_set)
+    throw ConfigError("the scene never calls simulation{ dt = ..., steps = ... }", path);
   if (!ld.engines_set) throw ConfigError("the scene never calls engines{ ... }", path);
-  if (!ld.box_set) throw ConfigError("the scene defines no box: call box{...} or read_xyz{...}", path);
+  if (!ld.box_set)
+    throw ConfigError("the scene defines no box: call box{...} or read_xyz{...}", path);
   for (std::size_t k = 0; k < ld.created.size(); ++k)
     if (ld.created[k])
       throw ConfigError(ld.created[k]->name() + " is created but not listed in engines{...}",

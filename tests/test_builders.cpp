@@ -25,7 +25,8 @@ TEST_CASE("fcc builder: 4 atoms per cell on the x[100] y[010] z[001] lattice") {
   CHECK(s.particles.id()[23] == 23);
   // nearest-neighbour distance a / sqrt(2)
   double dmin = 1e9;
-  for (std::size_t i = 1; i < 24; ++i) dmin = std::min(dmin, (s.particles.x()[i] - s.particles.x()[0]).norm());
+  for (std::size_t i = 1; i < 24; ++i)
+    dmin = std::min(dmin, (s.particles.x()[i] - s.particles.x()[0]).norm());
   CHECK(dmin == doctest::Approx(4.0 / std::sqrt(2.0)));
 }
 
@@ -70,9 +71,10 @@ TEST_CASE("velocities: exact temperature, zero momentum, reproducible with the s
 TEST_CASE("extended XYZ: box, periodicity, species masses and origin from the header") {
   const auto dir = test::temp_dir("xyz_ok");
   const auto path = (dir / "a.xyz").string();
-  std::ofstream(path) << "3\nLattice=\"10.0 0.0 0.0 0.0 12.0 0.0 0.0 0.0 14.0\" Origin=\"-1 -2 -3\" "
-                         "Properties=species:S:1:pos:R:3 pbc=\"T F T\"\n"
-                         "Al 0 0 0\nCu 1 2 3\nX 4 5 6\n";
+  std::ofstream(path)
+      << "3\nLattice=\"10.0 0.0 0.0 0.0 12.0 0.0 0.0 0.0 14.0\" Origin=\"-1 -2 -3\" "
+         "Properties=species:S:1:pos:R:3 pbc=\"T F T\"\n"
+         "Al 0 0 0\nCu 1 2 3\nX 4 5 6\n";
   Scene s;
   CHECK_THROWS_AS(read_extended_xyz(s, path, Kind::MD, {}), ConfigError);  // X has no mass
   Scene t;
@@ -104,11 +106,15 @@ TEST_CASE("parameter validation: types, ranges, choices, unknown keys, defaults"
     return std::string("no error");
   };
   CHECK(msg({}) == "E: parameter 'req' (number) is required: required");
-  CHECK(msg({{"req", 1.0}, {"rr", 1.0}}) == "E: unknown parameter 'rr'; valid parameters: r, n, mode, req");
+  CHECK(msg({{"req", 1.0}, {"rr", 1.0}}) ==
+        "E: unknown parameter 'rr'; valid parameters: r, n, mode, req");
   CHECK(msg({{"req", 1.0}, {"r", 3.0}}) == "E: parameter 'r' = 3 Å is above its maximum 2 Å");
-  CHECK(msg({{"req", 1.0}, {"n", 1.5}}) == "E: parameter 'n' must be an integer, got a number (1.5)");
-  CHECK(msg({{"req", 1.0}, {"mode", std::string("c")}}) == "E: parameter 'mode' is \"c\"; valid values: a, b");
-  CHECK(msg({{"req", std::string("x")}}) == "E: parameter 'req' must be a number in eV, got a string (\"x\")");
+  CHECK(msg({{"req", 1.0}, {"n", 1.5}}) ==
+        "E: parameter 'n' must be an integer, got a number (1.5)");
+  CHECK(msg({{"req", 1.0}, {"mode", std::string("c")}}) ==
+        "E: parameter 'mode' is \"c\"; valid values: a, b");
+  CHECK(msg({{"req", std::string("x")}}) ==
+        "E: parameter 'req' must be a number in eV, got a string (\"x\")");
 }
 
 TEST_CASE("Lua unit helpers convert into metal units") {

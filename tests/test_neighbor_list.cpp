@@ -86,8 +86,8 @@ TEST_CASE("neighbour list equals brute force: periodic box larger than two cutof
 }
 
 TEST_CASE("neighbour list equals brute force: non-periodic and mixed boxes") {
-  check_against_brute_force(Box{Vec3(-5, 0, 3), Vec3(15, 18, 21), {false, false, false}}, 300,
-                            6.55, 1.0, 3, 2);
+  check_against_brute_force(Box{Vec3(-5, 0, 3), Vec3(15, 18, 21), {false, false, false}}, 300, 6.55,
+                            1.0, 3, 2);
   check_against_brute_force(Box{Vec3::Zero(), Vec3(18, 25, 18), {true, false, true}}, 300, 6.55,
                             0.5, 4, 2);
 }
@@ -97,8 +97,8 @@ TEST_CASE("neighbour list equals brute force: box shorter than two cutoffs") {
   check_against_brute_force(Box{Vec3::Zero(), Vec3(9, 10, 30), {true, true, true}}, 60, 6.55, 1.0,
                             5, 2);
   // 4 Å < cutoff: images of the particle itself, several layers of images.
-  check_against_brute_force(Box{Vec3::Zero(), Vec3(4, 5, 4.5), {true, true, true}}, 5, 6.55, 1.0,
-                            6, 1);
+  check_against_brute_force(Box{Vec3::Zero(), Vec3(4, 5, 4.5), {true, true, true}}, 5, 6.55, 1.0, 6,
+                            1);
   // thin along one axis only, non-periodic elsewhere
   check_against_brute_force(Box{Vec3::Zero(), Vec3(3.0, 20, 20), {true, false, false}}, 50, 6.55,
                             1.0, 7, 2);

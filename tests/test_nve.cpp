@@ -21,11 +21,12 @@ struct EnergyStats {
 EnergyStats run_nve(const std::string& tag, double dt, long steps, long every) {
   const auto dir = test::temp_dir("nve_" + tag);
   std::ostringstream out, err;
-  const int rc = run_cli({"run", test::source_path("scenes/lj_crystal.lua"), "--out", dir.string(),
-                          "--set", "cells=6", "--set", "temperature=20.0", "--set", "shift=true",
-                          "--set", "dt=" + std::to_string(dt), "--set", "steps=" + std::to_string(steps),
-                          "--set", "vtk_every=0", "--set", "history_every=" + std::to_string(every)},
-                         out, err);
+  const int rc =
+      run_cli({"run", test::source_path("scenes/lj_crystal.lua"), "--out", dir.string(), "--set",
+               "cells=6", "--set", "temperature=20.0", "--set", "shift=true", "--set",
+               "dt=" + std::to_string(dt), "--set", "steps=" + std::to_string(steps), "--set",
+               "vtk_every=0", "--set", "history_every=" + std::to_string(every)},
+              out, err);
   REQUIRE_MESSAGE(rc == 0, err.str());
   auto cols = test::read_csv(dir / "history.csv");
   const auto& t = cols.at("time[ps]");

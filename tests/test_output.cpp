@@ -44,9 +44,12 @@ TEST_CASE("lj_crystal writes a PVD series whose VTU files carry every listed arr
   REQUIRE_MESSAGE(rc == 0, err.str());
   // The PVD lists the three files with their simulated times.
   const std::string pvd = slurp(dir / "particles.pvd");
-  CHECK(pvd.find("timestep=\"0\" group=\"\" part=\"0\" file=\"particles_000000.vtu\"") != std::string::npos);
-  CHECK(pvd.find("timestep=\"0.01\" group=\"\" part=\"0\" file=\"particles_000010.vtu\"") != std::string::npos);
-  CHECK(pvd.find("timestep=\"0.02\" group=\"\" part=\"0\" file=\"particles_000020.vtu\"") != std::string::npos);
+  CHECK(pvd.find("timestep=\"0\" group=\"\" part=\"0\" file=\"particles_000000.vtu\"") !=
+        std::string::npos);
+  CHECK(pvd.find("timestep=\"0.01\" group=\"\" part=\"0\" file=\"particles_000010.vtu\"") !=
+        std::string::npos);
+  CHECK(pvd.find("timestep=\"0.02\" group=\"\" part=\"0\" file=\"particles_000020.vtu\"") !=
+        std::string::npos);
   const std::string vtu = slurp(dir / "particles_000010.vtu");
   CHECK(vtu.find("format=\"binary\"") != std::string::npos);
   CHECK(vtu.find("vtkZLibDataCompressor") != std::string::npos);
@@ -55,8 +58,9 @@ TEST_CASE("lj_crystal writes a PVD series whose VTU files carry every listed arr
   REQUIRE(grid->GetNumberOfPoints() == 32);
   CHECK(grid->GetNumberOfCells() == 32);
   auto* pd = grid->GetPointData();
-  const std::pair<const char*, int> arrays[] = {{"id", 1},       {"kind", 1},  {"velocity", 3},
-                                                {"force", 3},    {"mass", 1},  {"potential_energy", 1},
+  const std::pair<const char*, int> arrays[] = {{"id", 1},       {"kind", 1},
+                                                {"velocity", 3}, {"force", 3},
+                                                {"mass", 1},     {"potential_energy", 1},
                                                 {"stress", 6},   {"von_mises", 1}};
   for (const auto& [name, comps] : arrays) {
     vtkDataArray* a = pd->GetArray(name);
@@ -71,9 +75,9 @@ TEST_CASE("lj_crystal writes a PVD series whose VTU files carry every listed arr
   double s[6];
   pd->GetArray("stress")->GetTuple(7, s);
   const double p = (s[0] + s[1] + s[2]) / 3;
-  const double vm = std::sqrt(1.5 * ((s[0] - p) * (s[0] - p) + (s[1] - p) * (s[1] - p) +
-                                     (s[2] - p) * (s[2] - p)) +
-                              3 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]));
+  const double vm = std::sqrt(
+      1.5 * ((s[0] - p) * (s[0] - p) + (s[1] - p) * (s[1] - p) + (s[2] - p) * (s[2] - p)) +
+      3 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]));
   CHECK(pd->GetArray("von_mises")->GetTuple1(7) == doctest::Approx(vm).epsilon(1e-12));
   // Energy per atom near the 0 K value at 20 K: -2.9256 + O(kT) eV.
   double e = 0;
@@ -93,8 +97,8 @@ TEST_CASE("md_from_xyz with --steps 0 writes the step-0 forces of the file") {
   const auto dir = test::temp_dir("xyz_step0");
   std::ostringstream out, err;
   const std::string xyz = test::source_path("tests/data/lammps/fcc_small_box.xyz");
-  const int rc = run_cli({"run", test::source_path("scenes/md_from_xyz.lua"), "--out",
-                          dir.string(), "--set", "input=" + xyz, "--steps", "0"},
+  const int rc = run_cli({"run", test::source_path("scenes/md_from_xyz.lua"), "--out", dir.string(),
+                          "--set", "input=" + xyz, "--steps", "0"},
                          out, err);
   REQUIRE_MESSAGE(rc == 0, err.str());
   CHECK(std::filesystem::exists(dir / "particles_000000.vtu"));
@@ -112,7 +116,9 @@ TEST_CASE("md_from_xyz with --steps 0 writes the step-0 forces of the file") {
   // stress in GPa = virial [eV] / Omega [Å³] * 160.2177; reference vxx = -0.10393565179788807 eV.
   double s[6];
   grid->GetPointData()->GetArray("stress")->GetTuple(0, s);
-  CHECK(s[0] == doctest::Approx(-0.10393565179788807 / (4.05996 * 4.05996 * 4.05996 / 4.0) * units::kEvPerA3ToGPa).epsilon(1e-6));
+  CHECK(s[0] == doctest::Approx(-0.10393565179788807 / (4.05996 * 4.05996 * 4.05996 / 4.0) *
+                                units::kEvPerA3ToGPa)
+                    .epsilon(1e-6));
   auto cols = test::read_csv(dir / "history.csv");
   CHECK(cols.at("step") == std::vector<double>{0});
   CHECK(cols.at("potential[eV]")[0] == doctest::Approx(-90.124188158037143).epsilon(1e-12));
@@ -145,9 +151,10 @@ TEST_CASE("every run prints the per-engine timing table") {
   REQUIRE(rc == 0);
   const std::string t = out.str();
   CHECK(t.find("per-engine timing") != std::string::npos);
-  for (const char* e : {"ForceReset", "CellBinner", "LJForce", "Integrator", "VTKWriter", "History"})
+  for (const char* e :
+       {"ForceReset", "CellBinner", "LJForce", "Integrator", "VTKWriter", "History"})
     CHECK(std::regex_search(t, std::regex(std::string("\n") + e + " +[0-9]+ +[0-9.]+")));
-  CHECK(std::regex_search(t, std::regex("\nLJForce +11 ")));  // step 0 + 10 steps
+  CHECK(std::regex_search(t, std::regex("\nLJForce +11 ")));   // step 0 + 10 steps
   CHECK(std::regex_search(t, std::regex("\nVTKWriter +0 ")));  // vtk_every = 0: never
   std::filesystem::remove_all(dir);
 }

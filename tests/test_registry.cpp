@@ -51,8 +51,9 @@ TEST_CASE("docs/engines.md is generated from the schemas and up to date") {
   std::ifstream in(test::source_path("docs/engines.md"));
   std::stringstream doc;
   doc << in.rdbuf();
-  CHECK_MESSAGE(doc.str() == out.str(),
-                "docs/engines.md is stale: regenerate with build/mdsph engines --markdown > docs/engines.md");
+  CHECK_MESSAGE(
+      doc.str() == out.str(),
+      "docs/engines.md is stale: regenerate with build/mdsph engines --markdown > docs/engines.md");
 }
 
 TEST_CASE("unknown engine names list the valid ones") {

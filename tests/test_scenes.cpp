@@ -27,12 +27,13 @@ Result cli(std::vector<std::string> args) {
 
 // A minimal valid scene, with `body` inserted before engines{}; `list` is the engine list.
 std::string scene_text(const std::string& body, const std::string& list) {
-  return "local a = 4.05996\n"                                                  // 1
-         "box { lo = {0, 0, 0}, hi = {3 * a, 3 * a, 3 * a} }\n"                 // 2
-         "fcc { a = a, cells = 3, mass = 26.9815 }\n"                           // 3
-         "simulation { dt = 0.001, steps = 5 }\n" +                             // 4
-         body +                                                                  // 5...
-         "engines {\n" + list + "}\n";
+  return "local a = 4.05996\n"                                   // 1
+         "box { lo = {0, 0, 0}, hi = {3 * a, 3 * a, 3 * a} }\n"  // 2
+         "fcc { a = a, cells = 3, mass = 26.9815 }\n"            // 3
+         "simulation { dt = 0.001, steps = 5 }\n" +              // 4
+         body +                                                  // 5...
+         "engines {\n" +
+         list + "}\n";
 }
 
 const std::string kGoodList =
@@ -46,8 +47,8 @@ std::string write_scene(const std::string& name, const std::string& text) {
 }
 
 // Run a bad scene: exit 2, message starts with the file and contains `line` and `what`.
-void expect_bad(const std::string& name, const std::string& text, int line,
-                const std::string& what, std::vector<std::string> extra = {}) {
+void expect_bad(const std::string& name, const std::string& text, int line, const std::string& what,
+                std::vector<std::string> extra = {}) {
   const std::string path = write_scene(name, text);
   std::vector<std::string> args = {"run", path, "--out", (test::temp_dir("out_" + name)).string()};
   args.insert(args.end(), extra.begin(), extra.end());
@@ -72,21 +73,26 @@ TEST_CASE("bad scenes: each error class names file:line and exits with status 2"
              "below its minimum");
   expect_bad("unknown_engine", scene_text("", "  ForceReset {},\n  LJForc {},\n"), 7,
              "unknown engine 'LJForc'; valid engines: ForceReset, CellBinner, LJForce");
-  expect_bad("misordered",
-             scene_text("", "  CellBinner {},\n  LJForce {},\n  ForceReset {},\n  Integrator {},\n"),
-             7, "LJForce reads 'force', which is written only by ForceReset");
-  expect_bad("missing_binner", scene_text("", "  ForceReset {},\n  LJForce {},\n  Integrator {},\n"),
-             7, "LJForce reads 'neighbors', which neither the scene nor any engine in the list writes");
-  expect_bad("bad_choice", scene_text("fcc { a = 4.0, cells = 1, mass = 1.0, kind = \"fluid\" }\n",
-                                      kGoodList),
-             5, "kind = \"fluid\" is not valid; valid values: md, sph");
-  expect_bad("builder_key", scene_text("velocities { temperature = 10.0, seed = 1, sed = 1 }\n", kGoodList), 5,
+  expect_bad(
+      "misordered",
+      scene_text("", "  CellBinner {},\n  LJForce {},\n  ForceReset {},\n  Integrator {},\n"), 7,
+      "LJForce reads 'force', which is written only by ForceReset");
+  expect_bad(
+      "missing_binner", scene_text("", "  ForceReset {},\n  LJForce {},\n  Integrator {},\n"), 7,
+      "LJForce reads 'neighbors', which neither the scene nor any engine in the list writes");
+  expect_bad("bad_choice",
+             scene_text("fcc { a = 4.0, cells = 1, mass = 1.0, kind = \"fluid\" }\n", kGoodList), 5,
+             "kind = \"fluid\" is not valid; valid values: md, sph");
+  expect_bad("builder_key",
+             scene_text("velocities { temperature = 10.0, seed = 1, sed = 1 }\n", kGoodList), 5,
              "unknown key 'sed'");
   expect_bad("unknown_global", scene_text("local x = undefined_thing + 1\n", kGoodList), 5,
              "unknown name 'undefined_thing'");
   expect_bad("lua_syntax", scene_text("local x = = 1\n", kGoodList), 5, "unexpected symbol");
-  expect_bad("unknown_group", scene_text("", "  ForceReset {},\n  CellBinner {},\n  LJForce {},\n"
-                                             "  Integrator { fixed = {\"bottom\"} },\n"),
+  expect_bad("unknown_group",
+             scene_text("",
+                        "  ForceReset {},\n  CellBinner {},\n  LJForce {},\n"
+                        "  Integrator { fixed = {\"bottom\"} },\n"),
              9, "unknown group 'bottom'");
   expect_bad("engine_not_listed", scene_text("local spare = History {}\n", kGoodList), 5,
              "History is created but not listed");
@@ -95,18 +101,21 @@ TEST_CASE("bad scenes: each error class names file:line and exits with status 2"
 TEST_CASE("bad --set: undeclared name and wrong type exit with status 2") {
   const std::string text = "local p = params { cells = { 3, doc = \"cells\" }, hot = false }\n" +
                            scene_text("", kGoodList);
-  expect_bad("set_undeclared", text, 0, "--set colour: the scene does not declare a parameter 'colour'",
+  expect_bad("set_undeclared", text, 0,
+             "--set colour: the scene does not declare a parameter 'colour'",
              {"--set", "colour=red"});
-  expect_bad("set_type_int", text, 1, "--set cells=2.5: expected an integer", {"--set", "cells=2.5"});
-  expect_bad("set_type_bool", text, 1, "--set hot=yes: expected true or false", {"--set", "hot=yes"});
+  expect_bad("set_type_int", text, 1, "--set cells=2.5: expected an integer",
+             {"--set", "cells=2.5"});
+  expect_bad("set_type_bool", text, 1, "--set hot=yes: expected true or false",
+             {"--set", "hot=yes"});
 }
 
 TEST_CASE("bad extended-XYZ input names the data file line") {
   const auto dir = test::temp_dir("bad_xyz");
   const auto xyz = (dir / "bad.xyz").string();
   std::ofstream(xyz) << "2\nLattice=\"10 0 0 0 10 0 0 0 10\" pbc=\"T T T\"\nAl 0 0 0\nAl 1.0 x 2\n";
-  const Result r = cli({"run", test::source_path("scenes/md_from_xyz.lua"), "--set",
-                        "input=" + xyz, "--out", (dir / "out").string()});
+  const Result r = cli({"run", test::source_path("scenes/md_from_xyz.lua"), "--set", "input=" + xyz,
+                        "--out", (dir / "out").string()});
   CHECK(r.rc == kExitBadInput);
   CHECK(r.err.find(xyz + ":4: column 3 is not a number") != std::string::npos);
   CHECK(r.err.find("md_from_xyz.lua:") != std::string::npos);
@@ -144,18 +153,19 @@ TEST_CASE("a pure MD scene allocates no SPH field and plan lists none") {
   loaded.scene->dry_run = true;
   p.setup(*loaded.scene);
   // Exactly the core fields plus the two optional LJ outputs that the writers read.
-  const std::vector<std::string> expected = {"force",    "group",    "id",
-                                             "kind",     "mass",     "position",
-                                             "potential_energy", "stress", "velocity"};
+  const std::vector<std::string> expected = {
+      "force", "group", "id", "kind", "mass", "position", "potential_energy", "stress", "velocity"};
   CHECK(loaded.scene->particles.allocated() == expected);
   const Result r = cli({"plan", test::source_path("scenes/lj_crystal.lua"), "--set", "cells=2"});
   REQUIRE(r.rc == 0);
   const auto line_start = r.out.find("particle fields allocated:");
   REQUIRE(line_start != std::string::npos);
   const std::string line = r.out.substr(line_start, r.out.find('\n', line_start) - line_start);
-  CHECK(line == "particle fields allocated: force group id kind mass position potential_energy "
-                "stress velocity");
-  for (const char* sph : {"density", "pressure", "plastic_strain", "deviatoric", "velocity_gradient"})
+  CHECK(line ==
+        "particle fields allocated: force group id kind mass position potential_energy "
+        "stress velocity");
+  for (const char* sph :
+       {"density", "pressure", "plastic_strain", "deviatoric", "velocity_gradient"})
     CHECK(r.out.find(sph) == std::string::npos);
 }
 

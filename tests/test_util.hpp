@@ -69,7 +69,8 @@ inline std::map<std::string, std::vector<double>> read_csv(const std::filesystem
   while (std::getline(in, line)) {
     std::stringstream ss(line);
     std::string item;
-    for (std::size_t k = 0; std::getline(ss, item, ','); ++k) cols[names.at(k)].push_back(std::stod(item));
+    for (std::size_t k = 0; std::getline(ss, item, ','); ++k)
+      cols[names.at(k)].push_back(std::stod(item));
   }
   return cols;
 }
