@@ -11,7 +11,7 @@ local p = params {
   history_every = { 10, doc = "steps between history rows" },
   seed = { 12345, doc = "random seed of the initial velocities" },
 }
-if p.cells < 1 then error("cells must be at least 1", 0) end
+if p.cells < 1 then error("cells must be at least 1") end
 
 local al = lj_aluminium
 local L = p.cells * al.a0

@@ -13,7 +13,7 @@ local p = params {
   skin = { 1.0, unit = "Å", doc = "Verlet skin" },
   vtk_every = { 1, doc = "steps between VTU files and history rows" },
 }
-if p.input == "" then error("give the input file: --set input=PATH", 0) end
+if p.input == "" then error("give the input file: --set input=PATH") end
 
 read_xyz { file = p.input, kind = "md" }
 simulation { dt = p.dt, steps = p.steps }

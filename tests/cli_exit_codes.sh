@@ -51,6 +51,7 @@ expect 2 "--set expects NAME=VALUE" -- plan "$src/scenes/lj_crystal.lua" --set c
 expect 2 "bad_key.lua:3: CellBinner: unknown parameter 'skim'" -- run "$tmp/bad_key.lua" --out "$tmp/o"
 expect 2 "does not declare a parameter 'colour'" -- plan "$src/scenes/lj_crystal.lua" --set colour=red
 expect 3 "numerical failure: step 0, particle id 0, engine LJForce" -- run "$tmp/coincident.lua" --out "$tmp/o"
+expect 2 "md_from_xyz.lua:[0-9]+: give the input file" -- plan "$src/scenes/md_from_xyz.lua"
 expect 0 "particle fields allocated" -- plan "$src/scenes/lj_crystal.lua" --set cells=2
 expect 0 "loop time" -- run "$src/scenes/lj_crystal.lua" --set cells=2 --steps 5 --out "$tmp/ok"
 

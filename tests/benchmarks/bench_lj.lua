@@ -7,7 +7,7 @@ local p = params {
   temperature = { 300.0, unit = "K", doc = "initial temperature" },
   seed = { 4928, doc = "random seed of the initial velocities" },
 }
-if p.cells < 1 then error("cells must be at least 1", 0) end
+if p.cells < 1 then error("cells must be at least 1") end
 
 local al = lj_aluminium   -- epsilon 0.392 eV, sigma 2.620 Å, cutoff 6.55 Å, mass 26.9815, a0 4.05996 Å
 local L = p.cells * al.a0
