@@ -19,6 +19,7 @@
 #include "engine/errors.hpp"
 #include "engine/output_files.hpp"
 #include "engine/scene.hpp"
+#include "engine/tensor.hpp"
 #include "engine/units.hpp"
 
 namespace mdsph {
@@ -28,12 +29,6 @@ namespace {
 const std::vector<std::string> kArrays = {
     "id", "kind", "group", "velocity", "force", "mass", "potential_energy", "stress", "von_mises"};
 
-double von_mises(const Sym6& s) {
-  const double p = (s[0] + s[1] + s[2]) / 3.0;
-  const double a = s[0] - p, b = s[1] - p, c = s[2] - p;
-  const double j2 = 0.5 * (a * a + b * b + c * c) + s[3] * s[3] + s[4] * s[4] + s[5] * s[5];
-  return std::sqrt(3.0 * j2);
-}
 
 }  // namespace
 
