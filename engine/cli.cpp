@@ -94,9 +94,12 @@ void print_engines_markdown(std::ostream& out) {
          "scene with its file:line.\n";
   for (const auto& e : Registry::instance().engines()) {
     out << "\n## " << e.name << "\n\n" << e.doc << "\n\n";
-    {  // fields, as declared by an instance with default parameters
+    {  // fields, as declared by an instance with default parameters (where all have defaults)
       FieldAccess access;
-      Registry::instance().create(e.name, {})->declare(access);
+      bool all_defaults = true;
+      for (const auto& p : e.schema) all_defaults = all_defaults && p.fallback.has_value();
+      if (all_defaults) Registry::instance().create(e.name, {})->declare(access);
+      else out << "- fields: depend on the required parameters\n";
       auto list = [&](const char* label, const std::vector<std::string>& v) {
         if (v.empty()) return;
         out << "- " << label << ":";

@@ -1,6 +1,8 @@
 #include "engine/history.hpp"
 
 #include <cstdio>
+#include <cstring>
+#include <string_view>
 
 #include "engine/errors.hpp"
 #include "engine/scene.hpp"
@@ -65,10 +67,16 @@ void History::setup(Scene& scene) {
   const auto path = scene.output_dir / file_;
   out_.open(path, std::ios::trunc);
   if (!out_) throw ConfigError("History: cannot write " + path.string());
-  out_ << header() << "\n";
+  header_written_ = false;  // written at the first row: engines listed later add observables
 }
 
 void History::step(Scene& scene) {
+  if (!header_written_) {
+    out_ << header();
+    for (const auto& o : scene.observables) out_ << "," << o.name;
+    out_ << "\n";
+    header_written_ = true;
+  }
   const GlobalSums g =
       global_sums(scene, has_pe_ ? &scene.particles.get<double>("potential_energy") : nullptr);
   char line[512];
@@ -77,7 +85,12 @@ void History::step(Scene& scene) {
                 scene.step, scene.time, g.kinetic, g.potential, g.kinetic + g.potential,
                 g.temperature, g.momentum[0], g.momentum[1], g.momentum[2], g.angular_momentum[0],
                 g.angular_momentum[1], g.angular_momentum[2]);
-  out_ << line;
+  out_ << std::string_view(line, std::strlen(line) - 1);
+  for (const auto& o : scene.observables) {
+    std::snprintf(line, sizeof line, ",%.12g", o.value);
+    out_ << line;
+  }
+  out_ << "\n";
   out_.flush();
 }
 

@@ -28,7 +28,8 @@ class History : public Engine {
   static constexpr const char* kDoc =
       "Appends a row to FILE (CSV) every `every` steps: step, time [ps], kinetic, potential and "
       "total energy [eV], temperature [K], momentum [amu*A/ps] and angular momentum about the "
-      "centre of mass [amu*A^2/ps]. Potential energy is 0 when no engine provides it.";
+      "centre of mass [amu*A^2/ps], then one column per observable the scene's engines report "
+      "(indenter force, probe averages...). Potential energy is 0 when no engine provides it.";
   static ParamSchema schema();
   explicit History(const ParamTable& p);
 
@@ -43,6 +44,7 @@ class History : public Engine {
   std::string file_;
   std::ofstream out_;
   bool has_pe_ = false;
+  bool header_written_ = false;
 };
 
 }  // namespace mdsph

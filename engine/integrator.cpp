@@ -9,7 +9,9 @@
 namespace mdsph {
 
 ParamSchema Integrator::schema() {
-  return {p_list("fixed", {}, "groups whose particles keep position and velocity")};
+  return {p_list("fixed", {}, "groups whose particles keep position and velocity"),
+          p_list("moving", {}, "groups whose particles keep their velocity and move with it "
+                               "(prescribed motion, e.g. driven grips)")};
 }
 
 Integrator::Integrator(const ParamTable& p) : Engine(p) {}
@@ -25,12 +27,19 @@ void Integrator::declare(FieldAccess& access) const {
 }
 
 void Integrator::setup(Scene& scene) {
-  fixed_mask_ = 0;
+  fixed_mask_ = moving_mask_ = 0;
   for (const auto& g : params().get_list("fixed")) {
     const std::uint32_t bit = scene.find_group(g);
     if (bit == 0) throw ConfigError("Integrator: fixing group 'all' would freeze everything");
     fixed_mask_ |= bit;
   }
+  for (const auto& g : params().get_list("moving")) {
+    const std::uint32_t bit = scene.find_group(g);
+    if (bit == 0) throw ConfigError("Integrator: group 'all' cannot be 'moving'");
+    moving_mask_ |= bit;
+  }
+  if (fixed_mask_ & moving_mask_)
+    throw ConfigError("Integrator: a group cannot be both fixed and moving");
   const auto& m = scene.particles.m();
   for (std::size_t i = 0; i < m.size(); ++i)
     if (!(m[i] > 0))
@@ -47,7 +56,7 @@ double Integrator::kick(Scene& scene) {
   const auto& g = ps.group();
   const double half = 0.5 * scene.dt * units::kFtm2v;
   const std::size_t n = v.size();
-  const std::uint32_t mask = fixed_mask_;
+  const std::uint32_t mask = fixed_mask_ | moving_mask_;
   double sum = 0.0;
 #pragma omp parallel for reduction(+ : sum) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -67,11 +76,11 @@ void Integrator::pre_step(Scene& scene) {
   const double half = 0.5 * scene.dt * units::kFtm2v;
   const double dt = scene.dt;
   const std::size_t n = x.size();
-  const std::uint32_t mask = fixed_mask_;
+  const std::uint32_t fixed = fixed_mask_, moving = moving_mask_;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (g[i] & mask) continue;
-    v[i] += (half / m[i]) * f[i];
+    if (g[i] & fixed) continue;
+    if (!(g[i] & moving)) v[i] += (half / m[i]) * f[i];
     x[i] += dt * v[i];
   }
   kicked_ = true;

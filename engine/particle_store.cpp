@@ -21,6 +21,13 @@ const std::vector<FieldInfo>& field_catalogue() {
        "per-particle Cauchy stress xx yy zz xy yz xz, tension positive (MD: virial / atomic "
        "volume)",
        false, false},
+      {"density", FieldType::Real, "amu/Å³", "SPH density (continuity or summation)", false, false},
+      {"pressure", FieldType::Real, "eV/Å³", "SPH pressure from the equation of state, compression positive",
+       false, false},
+      {"deviatoric_stress", FieldType::Sym6, "eV/Å³", "SPH deviatoric stress S (xx yy zz xy yz xz)",
+       false, false},
+      {"plastic_strain", FieldType::Real, "", "SPH equivalent plastic strain", false, false},
+      {"yielded", FieldType::Int, "", "1 if the SPH particle yielded in the last step", false, false},
       {"neighbors", FieldType::Resource, "", "half Verlet neighbour list (not a particle array)",
        false, false},
   };

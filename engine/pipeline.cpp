@@ -118,7 +118,9 @@ void Pipeline::pass(Scene& scene, bool pre) {
 
 void Pipeline::initialize(Scene& scene) {
   if (initial_done_) return;
+  scene.initial_pass = true;
   pass(scene, false);  // forces and outputs of the initial state
+  scene.initial_pass = false;
   initial_done_ = true;
 }
 
@@ -155,6 +157,18 @@ void Pipeline::print_plan(std::ostream& os, const Scene& scene) const {
     list("writes", a.writes());
     list("provides on demand", a.provides());
     if (a.neighbor_cutoff() > 0) os << "     neighbour cutoff: " << a.neighbor_cutoff() << " Å\n";
+  }
+  if (scene.neighbors.cutoff > 0)
+    os << "neighbour list: cutoff " << scene.neighbors.cutoff << " Å + skin "
+       << scene.neighbors.skin << " Å\n";
+  if (scene.sph.defined)
+    os << "SPH: kernel " << scene.sph.kernel << ", spacing " << scene.sph.spacing << " Å, h "
+       << scene.sph.h << " Å (support " << scene.sph.support() << " Å), rho0 " << scene.sph.rho0
+       << " amu/Å³\n";
+  if (!scene.observables.empty()) {
+    os << "history observables:";
+    for (const auto& o : scene.observables) os << " " << o.name;
+    os << "\n";
   }
   os << "particle fields allocated:";
   for (const auto& f : scene.particles.allocated()) os << " " << f;

@@ -6,6 +6,7 @@
 #include "engine/history.hpp"
 #include "engine/integrator.hpp"
 #include "engine/lj_force.hpp"
+#include "engine/probe.hpp"
 #include "engine/vtk_writer.hpp"
 
 namespace mdsph {
@@ -19,6 +20,7 @@ const Registry& Registry::instance() {
     r.add<Integrator>("Integrator");
     r.add<VTKWriter>("VTKWriter");
     r.add<History>("History");
+    r.add<Probe>("Probe");
     return r;
   }();
   return reg;

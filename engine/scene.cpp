@@ -13,6 +13,13 @@ std::uint32_t Scene::group_bit(const std::string& name) {
   return 1u << (group_names.size() - 1);
 }
 
+std::size_t Scene::register_observable(const std::string& name) {
+  for (const auto& o : observables)
+    if (o.name == name) throw ConfigError("two engines report the observable '" + name + "'");
+  observables.push_back({name, 0.0});
+  return observables.size() - 1;
+}
+
 std::uint32_t Scene::find_group(const std::string& name) const {
   if (name == "all") return 0;
   for (std::size_t k = 0; k < group_names.size(); ++k)

@@ -14,6 +14,25 @@
 
 namespace mdsph {
 
+// The SPH discretisation shared by all SPH engines of a scene, set by the Lua call sph{...}.
+struct SPHSettings {
+  bool defined = false;
+  std::string kernel = "cubic_spline";  // cubic_spline | wendland_c2
+  double spacing = 0;                   // Δx, initial particle spacing (Å)
+  double h = 0;                         // smoothing length = h_factor · Δx (Å)
+  double rho0 = 0;                      // reference density (amu/Å³)
+  double support() const { return 2.0 * h; }
+  // Set by SPHStress at setup from its material, read by SPHForce (viscosity, time step guard).
+  double c0 = 0;  // bulk sound speed sqrt(K/ρ0), Å/ps
+  double cL = 0;  // P-wave speed sqrt((K + 4G/3)/ρ0), Å/ps
+};
+
+// A global quantity an engine reports each step it runs; History writes one column per entry.
+struct Observable {
+  std::string name;  // column name, with its unit: "indenter_force[eV/A]"
+  double value = 0;
+};
+
 struct Scene {
   Box box;
   double dt = 1.0e-3;  // ps
@@ -25,6 +44,13 @@ struct Scene {
   std::filesystem::path output_dir = ".";
   std::string scene_file;  // for messages and output metadata
   bool dry_run = false;    // `mdsph plan`: set up, but open no output files
+  bool initial_pass = false;  // true during the step-0 pass (no time has elapsed)
+  SPHSettings sph;
+
+  // Observables, in registration order (History columns). register_observable returns a stable
+  // index; engines write observables[index].value when they run.
+  std::vector<Observable> observables;
+  std::size_t register_observable(const std::string& name);
 
   // Groups: bit k of the `group` field = membership of group_names[k]. "all" is implicit.
   std::vector<std::string> group_names;

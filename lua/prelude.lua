@@ -27,4 +27,26 @@ lj_aluminium = {
   mass = 26.9815,    -- amu
   a0 = 4.05996,      -- Å, 0 K lattice constant with rc = 2.5 sigma (zero stress)
   atomic_volume = 4.05996^3 / 4,  -- Å³
+  rho0 = 26.9815 / (4.05996^3 / 4),  -- amu/Å³, 1.61273 (2678 kg/m³)
+  spacing = (4.05996^3 / 4)^(1 / 3),  -- Å, equivalent particle spacing Δx = Ω0^(1/3) = 2.5576
 }
+
+-- Elastic-plastic materials for SPHStress (docs/PHYSICS.md §5, §13). The keys are SPHStress
+-- parameter names, so a scene writes SPHStress(materials.saitoh2010) or, with changes,
+-- SPHStress(with(materials.saitoh2010, { hardening = "ludwik" })).
+materials = {
+  -- Saitoh et al., Table 1: fitted to MD uniaxial tension of LJ Al (seed paper).
+  saitoh2010 = { E = 311.1 * units.GPa, nu = 0.361, sigma_y = 7.002 * units.GPa,
+                 F = 56.47 * units.GPa, n = 0.3605, hardening = "swift" },
+  -- Consistent with the LJ crystal's C11, C12 along [100] (PHYSICS §7.4): same plastic constants.
+  lj_consistent = { E = 200.3 * units.GPa, nu = 0.363, sigma_y = 7.002 * units.GPa,
+                    F = 56.47 * units.GPa, n = 0.3605, hardening = "swift" },
+}
+
+-- A copy of table t with the entries of changes set (neither argument is modified).
+function with(t, changes)
+  local out = {}
+  for k, v in pairs(t) do out[k] = v end
+  for k, v in pairs(changes or {}) do out[k] = v end
+  return out
+end

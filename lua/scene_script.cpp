@@ -488,6 +488,120 @@ int l_fcc(lua_State* L) {
   });
 }
 
+int l_sph(lua_State* L) {
+  return guarded(L, [&] {
+    Loader& ld = loader(L);
+    SPHSettings& sph = ld.out->scene->sph;
+    if (sph.defined) throw ConfigError("sph{...} may be called only once");
+    Args a("sph", table_arg(L, "sph"));
+    sph.kernel = a.choice("kernel", "cubic_spline", {"cubic_spline", "wendland_c2"});
+    sph.spacing = a.real("spacing", {}, "Å");
+    const double lo = sph.kernel == "cubic_spline" ? 1.2 : 1.3;
+    const double hi = sph.kernel == "cubic_spline" ? 1.5 : 2.0;
+    const double factor = a.real("h_factor", 1.3);
+    sph.rho0 = a.real("rho0", {}, "amu/Å³");
+    a.finish();
+    if (!(sph.spacing > 0)) throw ConfigError("sph: spacing must be positive (Å)");
+    if (!(sph.rho0 > 0)) throw ConfigError("sph: rho0 must be positive (amu/Å³)");
+    if (factor < lo || factor > hi) {
+      std::ostringstream os;
+      os << "sph: h_factor = " << factor << " is outside the admissible range [" << lo << ", "
+         << hi << "] of the " << sph.kernel << " kernel (docs/PHYSICS.md §1.3)";
+      throw ConfigError(os.str());
+    }
+    sph.h = factor * sph.spacing;
+    sph.defined = true;
+    return 0;
+  });
+}
+
+// A simple cubic block of particles: spacing dx, first particle at lo + dx/2, mass = density dx³.
+int l_block(lua_State* L) {
+  return guarded(L, [&] {
+    Loader& ld = loader(L);
+    Scene& scene = *ld.out->scene;
+    Args a("block", table_arg(L, "block"));
+    const Vec3 lo = a.vec3("lo", {}, "Å");
+    const Vec3 hi = a.vec3("hi", {}, "Å");
+    const double dx = a.real("spacing", {}, "Å");
+    const double density = a.real("density", {}, "amu/Å³");
+    const Kind kind = kind_of(a.choice("kind", "sph", {"md", "sph"}));
+    const std::uint32_t groups = group_bits(scene, a.strings("group"));
+    a.finish();
+    if (!(dx > 0) || !(density > 0)) throw ConfigError("block: spacing and density must be positive");
+    std::array<long, 3> n{};
+    for (int k = 0; k < 3; ++k) {
+      n[k] = std::lround((hi[k] - lo[k]) / dx);
+      if (n[k] < 1) throw ConfigError("block: hi - lo must hold at least one spacing along every axis");
+      if (std::abs(n[k] * dx - (hi[k] - lo[k])) > 1e-6 * dx)
+        throw ConfigError("block: hi - lo must be a whole number of spacings along every axis");
+    }
+    if (double(n[0]) * double(n[1]) * double(n[2]) > 5e7) throw ConfigError("block: more than 5e7 particles");
+    const double mass = density * dx * dx * dx;
+    for (long i = 0; i < n[0]; ++i)
+      for (long j = 0; j < n[1]; ++j)
+        for (long k = 0; k < n[2]; ++k)
+          scene.particles.add(kind, lo + dx * Vec3(i + 0.5, j + 0.5, k + 0.5), mass, groups);
+    ld.layer_spacing = Vec3::Constant(dx);
+    lua_pushinteger(L, lua_Integer(n[0] * n[1] * n[2]));
+    return 1;
+  });
+}
+
+// Set the velocity of a group (Å/ps): uniform (v = {vx, vy, vz}) or a Lua function of the
+// position (fn = function(x, y, z) return vx, vy, vz end).
+int l_set_velocity(lua_State* L) {
+  return guarded(L, [&] {
+    Loader& ld = loader(L);
+    Scene& scene = *ld.out->scene;
+    Args a("set_velocity", table_arg(L, "set_velocity"));
+    const std::uint32_t mask = scene.find_group(a.string("group", "all"));
+    const bool has_fn = a.get("fn") != nullptr;
+    const bool has_v = a.has("v");
+    if (has_fn == has_v) throw ConfigError("set_velocity: give exactly one of v = {vx, vy, vz} or fn");
+    const Vec3 v = has_v ? a.vec3("v", {}, "Å/ps") : Vec3::Zero();
+    a.finish();
+    if (has_fn) {
+      lua_pushstring(L, "fn");
+      lua_rawget(L, 1);
+      if (lua_type(L, -1) != LUA_TFUNCTION)
+        throw ConfigError("set_velocity: fn must be a function(x, y, z) returning vx, vy, vz");
+      lua_pop(L, 1);
+    }
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < scene.particles.size(); ++i) {
+      if (mask != 0 && !(scene.particles.group()[i] & mask)) continue;
+      ++count;
+      if (!has_fn) {
+        scene.particles.v()[i] = v;
+        continue;
+      }
+      const Vec3& x = scene.particles.x()[i];
+      lua_pushstring(L, "fn");
+      lua_rawget(L, 1);
+      for (int k = 0; k < 3; ++k) lua_pushnumber(L, x[k]);
+      if (lua_pcall(L, 3, 3, 0) != LUA_OK) {
+        std::string msg = lua_tostring(L, -1) ? lua_tostring(L, -1) : "error";
+        lua_pop(L, 1);
+        throw ConfigError("set_velocity: fn failed: " + msg);
+      }
+      Vec3 out;
+      for (int k = 0; k < 3; ++k) {
+        int isnum = 0;
+        out[k] = lua_tonumberx(L, -3 + k, &isnum);
+        if (!isnum || !std::isfinite(out[k])) {
+          lua_pop(L, 3);
+          throw ConfigError("set_velocity: fn must return three finite numbers (Å/ps)");
+        }
+      }
+      lua_pop(L, 3);
+      scene.particles.v()[i] = out;
+    }
+    lua_pushinteger(L, lua_Integer(count));
+    return 1;
+  });
+}
+
 int l_select(lua_State* L) {
   return guarded(L, [&] {
     Loader& ld = loader(L);
@@ -718,7 +832,8 @@ LoadedScene load_scene(const std::string& path, const SceneOptions& options) {
   const std::pair<const char*, lua_CFunction> functions[] = {
       {"params", l_params},     {"box", l_box},         {"simulation", l_simulation},
       {"fcc", l_fcc},           {"select", l_select},   {"velocities", l_velocities},
-      {"read_xyz", l_read_xyz}, {"engines", l_engines},
+      {"read_xyz", l_read_xyz}, {"sph", l_sph}, {"block", l_block},
+      {"set_velocity", l_set_velocity}, {"engines", l_engines},
   };
   for (const auto& [name, fn] : functions) {
     lua_pushcfunction(L, fn);

@@ -15,9 +15,17 @@
 using namespace mdsph;
 
 TEST_CASE("every registered engine constructs from its default parameters") {
-  for (const auto& name : Registry::instance().names()) {
+  for (const auto& info : Registry::instance().engines()) {
+    const std::string& name = info.name;
     INFO("engine " << name);
-    auto e = Registry::instance().create(name, {});
+    std::map<std::string, ParamValue> required;  // sample values for parameters without default
+    for (const auto& p : info.schema)
+      if (!p.fallback) {
+        if (p.type == ParamType::String) required[p.name] = std::string("sample");
+        else if (p.type == ParamType::Int) required[p.name] = std::int64_t(1);
+        else required[p.name] = p.min ? *p.min : 1.0;
+      }
+    auto e = Registry::instance().create(name, required);
     REQUIRE(e != nullptr);
     CHECK(e->name() == name);
     FieldAccess access;

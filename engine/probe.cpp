@@ -1,0 +1,87 @@
+#include "engine/probe.hpp"
+
+#include "engine/errors.hpp"
+#include "engine/scene.hpp"
+#include "engine/units.hpp"
+
+namespace mdsph {
+
+namespace {
+
+const std::vector<std::string> kFields = {"position", "velocity",       "force",
+                                          "stress",   "density",        "pressure",
+                                          "plastic_strain", "potential_energy"};
+
+}  // namespace
+
+ParamSchema Probe::schema() {
+  return {
+      p_string("name", std::nullopt, "column prefix in history.csv"),
+      p_choice("field", "position", kFields, "the particle field to reduce"),
+      p_string("group", std::string("all"), "the particles to reduce over"),
+      p_choice("reduce", "mean", {"mean", "sum"}, "mean or sum over the group"),
+      p_int("every", 1, 1, {}, "steps", "evaluate every N steps (match History's every)"),
+  };
+}
+
+Probe::Probe(const ParamTable& p)
+    : Engine(p),
+      name_(p.get_string("name")),
+      field_(p.get_string("field")),
+      group_(p.get_string("group")),
+      sum_(p.get_string("reduce") == "sum") {
+  trigger_.every = p.get_int("every");
+  if (name_.empty() || name_.find_first_of(",\n\"") != std::string::npos)
+    throw ConfigError("Probe: name must be non-empty and contain no comma or quote");
+}
+
+void Probe::declare(FieldAccess& access) const {
+  access.reads("group");
+  access.reads(field_);
+}
+
+void Probe::setup(Scene& scene) {
+  mask_ = scene.find_group(group_);
+  slots_.clear();
+  auto add = [&](const std::string& comp, const std::string& unit) {
+    slots_.push_back(scene.register_observable(name_ + (comp.empty() ? "" : "_" + comp) + "[" + unit + "]"));
+  };
+  if (field_ == "position" || field_ == "velocity" || field_ == "force") {
+    const std::string unit = field_ == "position" ? "A" : field_ == "velocity" ? "A/ps" : "eV/A";
+    for (const char* c : {"x", "y", "z"}) add(c, unit);
+  } else if (field_ == "stress") {
+    for (const char* c : {"xx", "yy", "zz", "xy", "yz", "xz"}) add(c, "GPa");
+  } else {
+    const std::string unit = field_ == "density"          ? "amu/A^3"
+                             : field_ == "pressure"         ? "GPa"
+                             : field_ == "potential_energy" ? "eV"
+                                                            : "1";
+    add("", unit);
+  }
+}
+
+void Probe::step(Scene& scene) {
+  const auto& ps = scene.particles;
+  const auto& g = ps.group();
+  const std::size_t n = ps.size();
+  std::vector<double> acc(slots_.size(), 0.0);
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (mask_ != 0 && !(g[i] & mask_)) continue;
+    ++count;
+    if (field_ == "position" || field_ == "velocity" || field_ == "force") {
+      const Vec3& v = ps.get<Vec3>(field_)[i];
+      for (int c = 0; c < 3; ++c) acc[c] += v[c];
+    } else if (field_ == "stress") {
+      const Sym6& s = ps.get<Sym6>("stress")[i];
+      for (int c = 0; c < 6; ++c) acc[c] += s[c] * units::kEvPerA3ToGPa;
+    } else {
+      const double v = ps.get<double>(field_)[i];
+      acc[0] += field_ == "pressure" ? v * units::kEvPerA3ToGPa : v;
+    }
+  }
+  const double scale = sum_ || count == 0 ? 1.0 : 1.0 / double(count);
+  for (std::size_t k = 0; k < slots_.size(); ++k) scene.observables[slots_[k]].value = acc[k] * scale;
+}
+
+}  // namespace mdsph

@@ -1,0 +1,31 @@
+// Probe: the mean (or sum) of a particle field over a group, reported as history observables.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/engine.hpp"
+
+namespace mdsph {
+
+class Probe : public Engine {
+ public:
+  static constexpr const char* kDoc =
+      "Averages (or sums) a particle field over a group every `every` steps and reports it as "
+      "history columns NAME_<component>[unit]: position, velocity, force (3 components), stress "
+      "(6, GPa), density, pressure (GPa), plastic_strain, potential_energy (1).";
+  static ParamSchema schema();
+  explicit Probe(const ParamTable& p);
+
+  void declare(FieldAccess& access) const override;
+  void setup(Scene& scene) override;
+  void step(Scene& scene) override;
+
+ private:
+  std::string name_, field_, group_;
+  bool sum_ = false;
+  std::uint32_t mask_ = 0;
+  std::vector<std::size_t> slots_;  // observable indices
+};
+
+}  // namespace mdsph
