@@ -98,8 +98,10 @@ void print_engines_markdown(std::ostream& out) {
       FieldAccess access;
       bool all_defaults = true;
       for (const auto& p : e.schema) all_defaults = all_defaults && p.fallback.has_value();
-      if (all_defaults) Registry::instance().create(e.name, {})->declare(access);
-      else out << "- fields: depend on the required parameters\n";
+      if (all_defaults)
+        Registry::instance().create(e.name, {})->declare(access);
+      else
+        out << "- fields: depend on the required parameters\n";
       auto list = [&](const char* label, const std::vector<std::string>& v) {
         if (v.empty()) return;
         out << "- " << label << ":";

@@ -29,7 +29,7 @@ struct J2Material {
   double G() const { return E / (2.0 * (1.0 + nu)); }        // shear modulus
   double K() const { return E / (3.0 * (1.0 - 2.0 * nu)); }  // bulk modulus
   double lambda() const { return K() - 2.0 * G() / 3.0; }    // Lamé's first parameter
-  double eps0() const;  // Swift ε0 = (σ_y/F)^(1/n) (0 when F or n is 0)
+  double eps0() const;  // Swift ε0 = (σ_y/F)^(1/n) (0 unless σ_y, F, n > 0)
 };
 
 // Flow stress σ_f(ε̄p) (PHYSICS §5.2), capped at sigma_max when that is > 0:
@@ -56,10 +56,14 @@ struct ReturnResult {
   bool yielded = false;   // true when the trial state was outside the yield surface
 };
 
-// Radial return (PHYSICS §5.4 steps 2–4) of a trial deviator S_trial at equivalent plastic strain
-// eps_p_n: elastic if σ̄* ≤ σ_f(ε̄p_n); else Δε̄p solves g(Δε̄p) = σ̄* − 3G Δε̄p − σ_f(ε̄p_n + Δε̄p) = 0
-// (Newton, |g| < 1e-10 σ_y, ≤ 50 iterations, safeguarded by the bracket [0, σ̄*/(3G)] with
-// bisection; closed form for linear hardening) and S = σ_f(ε̄p_n + Δε̄p)/σ̄* · S_trial.
+// Radial return (PHYSICS §5.4 steps 2–4) of a trial deviator S_trial at equivalent plastic
+// strain eps_p_n: elastic if σ̄* ≤ σ_f(ε̄p_n); otherwise Δε̄p solves
+//   g(Δε̄p) = σ̄* − 3G Δε̄p − σ_f(ε̄p_n + Δε̄p) = 0
+// (closed form for linear hardening; else Newton from 0, |g| < 1e-10 σ_y, ≤ 50 iterations,
+// safeguarded by the bracket [0, σ̄*/(3G)]: an iterate leaving it is replaced by the Illinois
+// false-position point, or the midpoint) and S = σ_f(ε̄p_n + Δε̄p)/σ̄* · S_trial. Ludwik: Newton
+// uses the exact H' for ε̄p > 0 and the floored one only at ε̄p = 0 (see constitutive.cpp).
+// Hardening::None returns S_trial unchanged (never yields).
 ReturnResult j2_return_map(const Mat3& S_trial, double eps_p_n, const J2Material& m);
 
 // The whole deviatoric update of one material point over dt: jaumann_trial + j2_return_map.

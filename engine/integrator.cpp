@@ -10,8 +10,9 @@ namespace mdsph {
 
 ParamSchema Integrator::schema() {
   return {p_list("fixed", {}, "groups whose particles keep position and velocity"),
-          p_list("moving", {}, "groups whose particles keep their velocity and move with it "
-                               "(prescribed motion, e.g. driven grips)")};
+          p_list("moving", {},
+                 "groups whose particles keep their velocity and move with it "
+                 "(prescribed motion, e.g. driven grips)")};
 }
 
 Integrator::Integrator(const ParamTable& p) : Engine(p) {}

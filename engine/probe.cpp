@@ -8,8 +8,8 @@ namespace mdsph {
 
 namespace {
 
-const std::vector<std::string> kFields = {"position", "velocity",       "force",
-                                          "stress",   "density",        "pressure",
+const std::vector<std::string> kFields = {"position",       "velocity",        "force",
+                                          "stress",         "density",         "pressure",
                                           "plastic_strain", "potential_energy"};
 
 }  // namespace
@@ -44,7 +44,8 @@ void Probe::setup(Scene& scene) {
   mask_ = scene.find_group(group_);
   slots_.clear();
   auto add = [&](const std::string& comp, const std::string& unit) {
-    slots_.push_back(scene.register_observable(name_ + (comp.empty() ? "" : "_" + comp) + "[" + unit + "]"));
+    slots_.push_back(
+        scene.register_observable(name_ + (comp.empty() ? "" : "_" + comp) + "[" + unit + "]"));
   };
   if (field_ == "position" || field_ == "velocity" || field_ == "force") {
     const std::string unit = field_ == "position" ? "A" : field_ == "velocity" ? "A/ps" : "eV/A";
@@ -52,7 +53,7 @@ void Probe::setup(Scene& scene) {
   } else if (field_ == "stress") {
     for (const char* c : {"xx", "yy", "zz", "xy", "yz", "xz"}) add(c, "GPa");
   } else {
-    const std::string unit = field_ == "density"          ? "amu/A^3"
+    const std::string unit = field_ == "density"            ? "amu/A^3"
                              : field_ == "pressure"         ? "GPa"
                              : field_ == "potential_energy" ? "eV"
                                                             : "1";
@@ -81,7 +82,8 @@ void Probe::step(Scene& scene) {
     }
   }
   const double scale = sum_ || count == 0 ? 1.0 : 1.0 / double(count);
-  for (std::size_t k = 0; k < slots_.size(); ++k) scene.observables[slots_[k]].value = acc[k] * scale;
+  for (std::size_t k = 0; k < slots_.size(); ++k)
+    scene.observables[slots_[k]].value = acc[k] * scale;
 }
 
 }  // namespace mdsph

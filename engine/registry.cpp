@@ -7,6 +7,9 @@
 #include "engine/integrator.hpp"
 #include "engine/lj_force.hpp"
 #include "engine/probe.hpp"
+#include "engine/sph_density.hpp"
+#include "engine/sph_force.hpp"
+#include "engine/sph_stress.hpp"
 #include "engine/vtk_writer.hpp"
 
 namespace mdsph {
@@ -17,6 +20,9 @@ const Registry& Registry::instance() {
     r.add<ForceReset>("ForceReset");
     r.add<CellBinner>("CellBinner");
     r.add<LJForce>("LJForce");
+    r.add<SPHDensity>("SPHDensity");
+    r.add<SPHStress>("SPHStress");
+    r.add<SPHForce>("SPHForce");
     r.add<Integrator>("Integrator");
     r.add<VTKWriter>("VTKWriter");
     r.add<History>("History");

@@ -42,8 +42,8 @@ struct Scene {
   ParticleStore particles;
   NeighborList neighbors;
   std::filesystem::path output_dir = ".";
-  std::string scene_file;  // for messages and output metadata
-  bool dry_run = false;    // `mdsph plan`: set up, but open no output files
+  std::string scene_file;     // for messages and output metadata
+  bool dry_run = false;       // `mdsph plan`: set up, but open no output files
   bool initial_pass = false;  // true during the step-0 pass (no time has elapsed)
   SPHSettings sph;
 

@@ -25,7 +25,9 @@ inline Sym6 to_sym6(const Mat3& m) {
   return s;
 }
 
-inline Mat3 deviator(const Mat3& m) { return m - (m.trace() / 3.0) * Mat3::Identity(); }
+inline Mat3 deviator(const Mat3& m) {
+  return m - (m.trace() / 3.0) * Mat3::Identity();
+}
 
 // Von Mises equivalent stress sqrt(3/2 S:S) of a stress tensor (deviator taken inside).
 inline double von_mises(const Mat3& sigma) {

@@ -29,7 +29,6 @@ namespace {
 const std::vector<std::string> kArrays = {
     "id", "kind", "group", "velocity", "force", "mass", "potential_energy", "stress", "von_mises"};
 
-
 }  // namespace
 
 std::vector<std::string> VTKWriter::valid_arrays() {

@@ -505,8 +505,8 @@ int l_sph(lua_State* L) {
     if (!(sph.rho0 > 0)) throw ConfigError("sph: rho0 must be positive (amu/Å³)");
     if (factor < lo || factor > hi) {
       std::ostringstream os;
-      os << "sph: h_factor = " << factor << " is outside the admissible range [" << lo << ", "
-         << hi << "] of the " << sph.kernel << " kernel (docs/PHYSICS.md §1.3)";
+      os << "sph: h_factor = " << factor << " is outside the admissible range [" << lo << ", " << hi
+         << "] of the " << sph.kernel << " kernel (docs/PHYSICS.md §1.3)";
       throw ConfigError(os.str());
     }
     sph.h = factor * sph.spacing;
@@ -528,15 +528,18 @@ int l_block(lua_State* L) {
     const Kind kind = kind_of(a.choice("kind", "sph", {"md", "sph"}));
     const std::uint32_t groups = group_bits(scene, a.strings("group"));
     a.finish();
-    if (!(dx > 0) || !(density > 0)) throw ConfigError("block: spacing and density must be positive");
+    if (!(dx > 0) || !(density > 0))
+      throw ConfigError("block: spacing and density must be positive");
     std::array<long, 3> n{};
     for (int k = 0; k < 3; ++k) {
       n[k] = std::lround((hi[k] - lo[k]) / dx);
-      if (n[k] < 1) throw ConfigError("block: hi - lo must hold at least one spacing along every axis");
+      if (n[k] < 1)
+        throw ConfigError("block: hi - lo must hold at least one spacing along every axis");
       if (std::abs(n[k] * dx - (hi[k] - lo[k])) > 1e-6 * dx)
         throw ConfigError("block: hi - lo must be a whole number of spacings along every axis");
     }
-    if (double(n[0]) * double(n[1]) * double(n[2]) > 5e7) throw ConfigError("block: more than 5e7 particles");
+    if (double(n[0]) * double(n[1]) * double(n[2]) > 5e7)
+      throw ConfigError("block: more than 5e7 particles");
     const double mass = density * dx * dx * dx;
     for (long i = 0; i < n[0]; ++i)
       for (long j = 0; j < n[1]; ++j)
@@ -558,7 +561,8 @@ int l_set_velocity(lua_State* L) {
     const std::uint32_t mask = scene.find_group(a.string("group", "all"));
     const bool has_fn = a.get("fn") != nullptr;
     const bool has_v = a.has("v");
-    if (has_fn == has_v) throw ConfigError("set_velocity: give exactly one of v = {vx, vy, vz} or fn");
+    if (has_fn == has_v)
+      throw ConfigError("set_velocity: give exactly one of v = {vx, vy, vz} or fn");
     const Vec3 v = has_v ? a.vec3("v", {}, "Å/ps") : Vec3::Zero();
     a.finish();
     if (has_fn) {
@@ -830,10 +834,12 @@ LoadedScene load_scene(const std::string& path, const SceneOptions& options) {
   lua_pop(L, 1);
 
   const std::pair<const char*, lua_CFunction> functions[] = {
-      {"params", l_params},     {"box", l_box},         {"simulation", l_simulation},
-      {"fcc", l_fcc},           {"select", l_select},   {"velocities", l_velocities},
-      {"read_xyz", l_read_xyz}, {"sph", l_sph}, {"block", l_block},
-      {"set_velocity", l_set_velocity}, {"engines", l_engines},
+      {"params", l_params},         {"box", l_box},
+      {"simulation", l_simulation}, {"fcc", l_fcc},
+      {"select", l_select},         {"velocities", l_velocities},
+      {"read_xyz", l_read_xyz},     {"sph", l_sph},
+      {"block", l_block},           {"set_velocity", l_set_velocity},
+      {"engines", l_engines},
   };
   for (const auto& [name, fn] : functions) {
     lua_pushcfunction(L, fn);

@@ -21,10 +21,17 @@ TEST_CASE("every registered engine constructs from its default parameters") {
     std::map<std::string, ParamValue> required;  // sample values for parameters without default
     for (const auto& p : info.schema)
       if (!p.fallback) {
-        if (p.type == ParamType::String) required[p.name] = std::string("sample");
-        else if (p.type == ParamType::Int) required[p.name] = std::int64_t(1);
-        else required[p.name] = p.min ? *p.min : 1.0;
+        if (p.type == ParamType::String)
+          required[p.name] = std::string("sample");
+        else if (p.type == ParamType::Int)
+          required[p.name] = std::int64_t(1);
+        else
+          required[p.name] = p.min ? *p.min : 1.0;
       }
+    if (name == "SPHStress") {  // a material needs consistent values: the saitoh2010 preset
+      required = {
+          {"E", 1.94173}, {"nu", 0.361}, {"sigma_y", 0.043703}, {"F", 0.352458}, {"n", 0.3605}};
+    }
     auto e = Registry::instance().create(name, required);
     REQUIRE(e != nullptr);
     CHECK(e->name() == name);

@@ -1,0 +1,151 @@
+#include "engine/sph_force.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include <omp.h>
+
+#include "engine/errors.hpp"
+#include "engine/pair_loop.hpp"
+#include "engine/scene.hpp"
+#include "engine/sph_pair.hpp"
+#include "engine/units.hpp"
+
+namespace mdsph {
+
+ParamSchema SPHForce::schema() {
+  return {
+      p_real("alpha", 1.0, 0.0, 10.0, "", "artificial viscosity, linear term (0 = off)"),
+      p_real("beta", 1.0, 0.0, 10.0, "", "artificial viscosity, quadratic term (0 = off)"),
+      p_bool("artificial_stress", true,
+             "Gray-Monaghan artificial stress against tensile instability"),
+      p_real("eps_as", 0.3, 0.0, 1.0, "", "artificial stress factor epsilon"),
+      p_real("n_as", 4.0, 1.0, 10.0, "", "artificial stress exponent n of f_ij = W(r)/W(dp)"),
+      p_real("cfl", 0.3, 0.01, 1.0, "", "Courant factor of the time-step guard"),
+      p_int("check_every", 10, 0, {}, "steps", "time-step guard period (0 = only at setup)"),
+  };
+}
+
+SPHForce::SPHForce(const ParamTable& p)
+    : Engine(p),
+      alpha_(p.get_real("alpha")),
+      beta_(p.get_real("beta")),
+      eps_as_(p.get_real("eps_as")),
+      n_as_(p.get_real("n_as")),
+      cfl_(p.get_real("cfl")),
+      artificial_stress_(p.get_bool("artificial_stress")),
+      check_every_(p.get_int("check_every")) {}
+
+void SPHForce::declare(FieldAccess& access) const {
+  access.reads("position");
+  access.reads("velocity");
+  access.reads("mass");
+  access.reads("kind");
+  access.reads("density");
+  access.reads("stress");
+  access.reads("neighbors");
+  access.reads("force");
+  access.writes("force");
+}
+
+void SPHForce::setup(Scene& scene) {
+  if (!scene.sph.defined)
+    throw ConfigError("SPHForce needs the SPH settings: call sph{ spacing = ..., rho0 = ... }");
+  if (!(scene.sph.c0 > 0))
+    throw ConfigError(
+        "SPHForce needs SPHStress earlier in the engine list (it sets the sound speed)");
+  sph::KernelType type{};
+  sph::kernel_from_name(scene.sph.kernel, type);
+  kernel_ = sph::Kernel{type, scene.sph.h};
+  scene.neighbors.cutoff = std::max(scene.neighbors.cutoff, kernel_.support());
+  w_dp_ = kernel_.w(scene.sph.spacing);
+  check_time_step(scene, false);
+}
+
+void SPHForce::check_time_step(const Scene& scene, bool with_forces) const {
+  const auto& ps = scene.particles;
+  const double h = kernel_.h, cL = scene.sph.cL;
+  double limit = 1e300;
+  std::size_t who = 0;
+  std::string why;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.kind()[i] != 1) continue;
+    const double v = ps.v()[i].norm();
+    const double dt_c = cfl_ * h / (cL + v);
+    if (dt_c < limit) {
+      limit = dt_c, who = i;
+      std::ostringstream os;
+      os << "cfl h/(c_L + |v|) with h = " << h << " Å, c_L = " << cL << " Å/ps, |v| = " << v
+         << " Å/ps";
+      why = os.str();
+    }
+    if (with_forces) {
+      const double a = units::kFtm2v * ps.f()[i].norm() / ps.m()[i];
+      const double dt_a = a > 0 ? 0.25 * std::sqrt(h / a) : 1e300;
+      if (dt_a < limit) {
+        limit = dt_a, who = i;
+        std::ostringstream os;
+        os << "0.25 sqrt(h/|a|) with h = " << h << " Å, |a| = " << a << " Å/ps²";
+        why = os.str();
+      }
+    }
+  }
+  if (scene.dt <= limit) return;
+  std::ostringstream os;
+  os << "time step " << scene.dt << " ps exceeds the SPH limit " << limit << " ps = " << why
+     << "; use dt <= " << limit << " ps";
+  throw NumericalError(name(), scene.step, ps.id()[who], os.str());
+}
+
+void SPHForce::step(Scene& scene) {
+  auto& ps = scene.particles;
+  const std::size_t n = ps.size();
+  const auto& m = ps.m();
+  const auto& v = ps.v();
+  const auto& rho = ps.get<double>("density");
+  const auto& sigma = ps.get<Sym6>("stress");
+  const int* kind = ps.kind().data();
+  a_.resize(n);
+  r_.resize(n);
+  const bool as = artificial_stress_ && eps_as_ > 0;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (kind[i] != 1) continue;
+    const Mat3 s = to_mat3(sigma[i]);
+    a_[i] = s / (rho[i] * rho[i]);
+    r_[i] = as ? sph::artificial_stress(s, rho[i], eps_as_) : Mat3::Zero();
+  }
+  const int threads = omp_get_max_threads();
+  const sph::Kernel k = kernel_;
+  const double rc2 = k.support() * k.support();
+  const double c0 = scene.sph.c0, alpha = alpha_, beta = beta_, n_as = n_as_, w_dp = w_dp_;
+  const bool viscous = alpha > 0 || beta > 0;
+  const bool n4 = n_as == 4.0;  // the default exponent: two multiplications instead of pow
+  ScatterBuffer<Vec3> force(ps.f(), threads);
+  for_each_pair(
+      scene.neighbors, ps.x(), rc2, threads,
+      [&](int t, std::size_t i, std::size_t j, const Vec3& dx, double r2) {
+        if (kind[i] != 1 || kind[j] != 1) return;
+        const double r = std::sqrt(r2);
+        const Vec3 g = k.grad(dx, r);
+        const double pi = viscous ? sph::monaghan_viscosity(v[i] - v[j], dx, r2, k.h, c0,
+                                                            0.5 * (rho[i] + rho[j]), alpha, beta)
+                                  : 0.0;
+        Vec3 fij;
+        if (as) {
+          const double q = k.w(r) / w_dp;
+          const double fn = n4 ? (q * q) * (q * q) : std::pow(q, n_as);
+          fij = sph::momentum_pair_force(m[i], m[j], a_[i], a_[j], fn * (r_[i] + r_[j]), pi, g);
+        } else {
+          fij = sph::momentum_pair_force(m[i], m[j], a_[i], a_[j], Mat3::Zero(), pi, g);
+        }
+        Vec3* f = force.for_thread(t);
+        f[i] += fij;
+        f[j] -= fij;
+      });
+  force.reduce();
+  if (check_every_ > 0 && !scene.initial_pass && scene.step % check_every_ == 0)
+    check_time_step(scene, true);
+}
+
+}  // namespace mdsph

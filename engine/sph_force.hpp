@@ -1,0 +1,40 @@
+// SPHForce: the SPH momentum equation (seed eq. 3, docs/PHYSICS.md §2.2) with Monaghan artificial
+// viscosity (§3) and Gray-Monaghan artificial stress (§4), plus the SPH time-step guard (§9.2).
+#pragma once
+
+#include <vector>
+
+#include "engine/engine.hpp"
+#include "engine/sph_kernel.hpp"
+#include "engine/tensor.hpp"
+
+namespace mdsph {
+
+class SPHForce : public Engine {
+ public:
+  static constexpr const char* kDoc =
+      "SPH pair forces F_ij = m_i m_j [sigma_i/rho_i^2 + sigma_j/rho_j^2 + (R_i + R_j) f^n - "
+      "Pi_ij] "
+      "grad_i W_ij between SPH particles, equal and opposite. Artificial viscosity (alpha, beta; "
+      "approaching pairs only) and artificial stress (eps_as, n_as) can be switched off. Stops "
+      "the run (exit 3) when dt exceeds the SPH limit cfl h/(c_L + |v|) or 0.25 sqrt(h/|a|), "
+      "checked at setup and every check_every steps. Needs SPHStress earlier in the list.";
+  static ParamSchema schema();
+  explicit SPHForce(const ParamTable& p);
+
+  void declare(FieldAccess& access) const override;
+  void setup(Scene& scene) override;
+  void step(Scene& scene) override;
+
+ private:
+  void check_time_step(const Scene& scene, bool with_forces) const;
+
+  double alpha_, beta_, eps_as_, n_as_, cfl_;
+  bool artificial_stress_;
+  long check_every_;
+  sph::Kernel kernel_;
+  double w_dp_ = 1.0;        // W(Δp)
+  std::vector<Mat3> a_, r_;  // per particle sigma/rho^2 and R
+};
+
+}  // namespace mdsph

@@ -1,0 +1,148 @@
+#include "engine/sph_stress.hpp"
+
+#include <cmath>
+
+#include <omp.h>
+
+#include "engine/errors.hpp"
+#include "engine/pair_loop.hpp"
+#include "engine/scene.hpp"
+#include "engine/units.hpp"
+
+namespace mdsph {
+
+ParamSchema SPHStress::schema() {
+  return {
+      p_real("E", std::nullopt, 1e-9, {}, "eV/Å³", "Young's modulus (GPa: multiply by units.GPa)"),
+      p_real("nu", std::nullopt, -0.99, 0.4999, "", "Poisson ratio"),
+      p_choice("hardening", "swift", {"swift", "ludwik", "linear", "none"},
+               "hardening law; none = elastic (no yield)"),
+      p_real("sigma_y", 0.0, 0.0, {}, "eV/Å³", "initial yield stress (required unless none)"),
+      p_real("n", 0.0, 0.0, 1.0, "", "hardening exponent (swift, ludwik)"),
+      p_real("F", 0.0, 0.0, {}, "eV/Å³", "strength coefficient (swift, ludwik)"),
+      p_real("H", 0.0, 0.0, {}, "eV/Å³", "hardening modulus (linear)"),
+      p_real("sigma_max", 0.0, 0.0, {}, "eV/Å³", "cap on the flow stress (0 = none)"),
+      p_choice("eos", "linear", {"linear", "tait"}, "equation of state"),
+      p_real("tait_n", 7.0, 1e-3, 20.0, "", "exponent of the Tait/Murnaghan EOS"),
+      p_bool("correction", false,
+             "first-order kernel gradient correction (Randles-Libersky) of the velocity gradient"),
+  };
+}
+
+SPHStress::SPHStress(const ParamTable& p)
+    : Engine(p),
+      tait_(p.get_string("eos") == "tait"),
+      correction_(p.get_bool("correction")),
+      tait_n_(p.get_real("tait_n")) {
+  mat_.E = p.get_real("E");
+  mat_.nu = p.get_real("nu");
+  material::hardening_from_name(p.get_string("hardening"), mat_.hardening);
+  mat_.sigma_y = p.get_real("sigma_y");
+  mat_.n = p.get_real("n");
+  mat_.F = p.get_real("F");
+  mat_.H = p.get_real("H");
+  mat_.sigma_max = p.get_real("sigma_max");
+  using material::Hardening;
+  if (mat_.hardening != Hardening::None && !(mat_.sigma_y > 0))
+    throw ConfigError("SPHStress: hardening " + p.get_string("hardening") +
+                      " needs sigma_y > 0 (or hardening = \"none\" for an elastic solid)");
+  if ((mat_.hardening == Hardening::Swift || mat_.hardening == Hardening::Ludwik) &&
+      !(mat_.n > 0 && mat_.F > 0))
+    throw ConfigError("SPHStress: hardening " + p.get_string("hardening") +
+                      " needs n > 0 and F > 0");
+  if (mat_.hardening == Hardening::Swift && mat_.F <= mat_.sigma_y)
+    throw ConfigError("SPHStress: swift hardening needs F > sigma_y");
+}
+
+void SPHStress::declare(FieldAccess& access) const {
+  access.reads("position");
+  access.reads("velocity");
+  access.reads("mass");
+  access.reads("kind");
+  access.reads("density");
+  access.reads("neighbors");
+  access.writes("deviatoric_stress");
+  access.writes("plastic_strain");
+  access.writes("yielded");
+  access.writes("pressure");
+  access.writes("stress");
+}
+
+void SPHStress::setup(Scene& scene) {
+  if (!scene.sph.defined)
+    throw ConfigError("SPHStress needs the SPH settings: call sph{ spacing = ..., rho0 = ... }");
+  sph::KernelType type{};
+  sph::kernel_from_name(scene.sph.kernel, type);
+  kernel_ = sph::Kernel{type, scene.sph.h};
+  scene.neighbors.cutoff = std::max(scene.neighbors.cutoff, kernel_.support());
+  scene.sph.c0 = std::sqrt(units::kFtm2v * mat_.K() / scene.sph.rho0);
+  scene.sph.cL = std::sqrt(units::kFtm2v * (mat_.K() + 4.0 * mat_.G() / 3.0) / scene.sph.rho0);
+}
+
+void SPHStress::step(Scene& scene) {
+  auto& ps = scene.particles;
+  const std::size_t n = ps.size();
+  const auto& m = ps.m();
+  const auto& v = ps.v();
+  const auto& rho = ps.get<double>("density");
+  const int* kind = ps.kind().data();
+  const int threads = omp_get_max_threads();
+  const sph::Kernel k = kernel_;
+  const double rc2 = k.support() * k.support();
+
+  // Pass 1: for each pair, grad_i W_ij = g; both partners get -(x_ij g^T) V_partner in the moment
+  // matrix and -(v_ij g^T) V_partner in the raw velocity gradient.
+  moment_.assign(n, Mat3::Zero());
+  grad_.assign(n, Mat3::Zero());
+  {
+    ScatterBuffer<Mat3> mom(moment_, threads), grd(grad_, threads);
+    for_each_pair(scene.neighbors, ps.x(), rc2, threads,
+                  [&](int t, std::size_t i, std::size_t j, const Vec3& dx, double r2) {
+                    if (kind[i] != 1 || kind[j] != 1) return;
+                    const Vec3 g = k.grad(dx, std::sqrt(r2));
+                    const Mat3 xg = dx * g.transpose();
+                    const Mat3 vg = (v[i] - v[j]) * g.transpose();
+                    const double vi = m[i] / rho[i], vj = m[j] / rho[j];
+                    Mat3* mo = mom.for_thread(t);
+                    Mat3* gr = grd.for_thread(t);
+                    mo[i] -= vj * xg;
+                    mo[j] -= vi * xg;
+                    gr[i] -= vj * vg;
+                    gr[j] -= vi * vg;
+                  });
+    mom.reduce();
+    grd.reduce();
+  }
+
+  // Pass 2: per particle, corrected gradient, constitutive update, stress.
+  auto& S6 = ps.get<Sym6>("deviatoric_stress");
+  auto& eps_p = ps.get<double>("plastic_strain");
+  auto& yielded = ps.get<int>("yielded");
+  auto& p = ps.get<double>("pressure");
+  auto& sigma = ps.get<Sym6>("stress");
+  const double rho0 = scene.sph.rho0, K = mat_.K(), dt = scene.dt;
+  const bool advance = !scene.initial_pass;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (kind[i] != 1) continue;
+    Mat3 L = grad_[i];
+    if (correction_) {
+      // Fall back to the uncorrected gradient where the neighbourhood is too incomplete.
+      const double det = moment_[i].determinant();
+      if (std::abs(det) > 1e-3) L = L * moment_[i].inverse();
+    }
+    Mat3 S = to_mat3(S6[i]);
+    if (advance) {
+      const material::ReturnResult r = material::j2_update(S, eps_p[i], L, dt, mat_);
+      S = r.S;
+      eps_p[i] += r.d_eps_p;
+      yielded[i] = r.yielded ? 1 : 0;
+      S6[i] = to_sym6(S);
+    }
+    p[i] = tait_ ? material::pressure_tait(rho[i], rho0, K, tait_n_)
+                 : material::pressure_linear(rho[i], rho0, K);
+    sigma[i] = to_sym6(S - p[i] * Mat3::Identity());
+  }
+}
+
+}  // namespace mdsph

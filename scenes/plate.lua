@@ -1,0 +1,64 @@
+-- Oscillating cantilever plate (Gray, Monaghan & Swift 2001; docs/PHYSICS.md §11.2).
+-- A plate of length L and thickness t along x, clamped at x < 0 (fixed particles), periodic in
+-- z (plane strain), starts from the first-mode velocity profile of an Euler-Bernoulli cantilever
+-- and swings in y. The tip displacement goes to history.csv (column tip_y[A]); its period is to
+-- be compared with T1 = 2 pi / omega1, omega1 = (k1 L)^2 (t/L^2) sqrt(E'/(12 rho0)),
+-- k1 L = 1.8751, E' = E/(1 - nu^2): 107.1 ps for L = 200 Å, t = 20 Å, saitoh2010.
+local al = lj_aluminium
+local p = params {
+  length = { 200.0, unit = "Å", doc = "free length L of the plate" },
+  thickness = { 20.0, unit = "Å", doc = "thickness t" },
+  spacing = { 4.0, unit = "Å", doc = "particle spacing (t / spacing particles across)" },
+  kernel = { "cubic_spline", doc = "cubic_spline or wendland_c2" },
+  h_factor = { 1.3, doc = "h / spacing" },
+  amplitude = { 0.2, unit = "Å/ps", doc = "initial tip velocity (keep <= 0.01 c0 = 1.2 Å/ps)" },
+  periods = { 1.2, doc = "simulated time in units of the Euler-Bernoulli period" },
+  dt = { 0.01, unit = "ps", doc = "time step (SPH limit 0.3 h/c_L = 0.011 ps at spacing 4)" },
+  material = { "saitoh2010", doc = "material preset (run elastic)" },
+  alpha = { 0.2, doc = "artificial viscosity alpha" },
+  correction = { false, doc = "kernel gradient correction of the velocity gradient" },
+  artificial_stress = { false, doc = "Gray-Monaghan artificial stress (it softens the tensile side; see docs/results.md)" },
+  layers_z = { 2, doc = "particles across the periodic z direction" },
+  vtk_every = { 0, doc = "steps between VTU files (0 = none)" },
+  history_every = { 20, doc = "steps between history rows" },
+}
+local m = materials[p.material]
+if m == nil then error("unknown material '" .. p.material .. "'; valid: saitoh2010, lj_consistent") end
+local dx, L, t = p.spacing, p.length, p.thickness
+local clamp = 4 * dx
+local wz = p.layers_z * dx
+box { lo = { -clamp - 5 * dx, -L, 0 }, hi = { L + 5 * dx, L, wz }, periodic = { false, false, true } }
+block { lo = { -clamp, -t / 2, 0 }, hi = { L, t / 2, wz }, spacing = dx, density = al.rho0 }
+select { region = { lo = { -clamp - 1, -t, -1 }, hi = { 0, t, wz + 1 } }, group = "clamp" }
+select { region = { lo = { L - dx, -t, -1 }, hi = { L + 1, t, wz + 1 } }, group = "tip" }
+
+-- First cantilever mode, normalised to 1 at the tip.
+local k = 1.8751 / L
+local function mode(x)
+  local c = (math.cosh(k * L) + math.cos(k * L)) / (math.sinh(k * L) + math.sin(k * L))
+  return math.cosh(k * x) - math.cos(k * x) - c * (math.sinh(k * x) - math.sin(k * x))
+end
+local tip = mode(L)
+set_velocity { group = "all", fn = function(x, y, z)
+  if x < 0 then return 0, 0, 0 end
+  return 0, p.amplitude * mode(x) / tip, 0
+end }
+
+-- Euler-Bernoulli period (plane strain), for the duration and for the reader.
+local Ep = m.E / (1 - m.nu ^ 2)
+local omega = 1.8751 ^ 2 * t / L ^ 2 * math.sqrt(Ep * 9648.533 / (12 * al.rho0))
+local period = 2 * math.pi / omega
+sph { kernel = p.kernel, spacing = dx, h_factor = p.h_factor, rho0 = al.rho0 }
+simulation { dt = p.dt, steps = math.floor(p.periods * period / p.dt + 0.5) }
+
+engines {
+  ForceReset {},
+  CellBinner { skin = 0.1 * dx },
+  SPHDensity {},
+  SPHStress(with(m, { hardening = "none", correction = p.correction })),
+  SPHForce { alpha = p.alpha, beta = 0.0, artificial_stress = p.artificial_stress },
+  Integrator { fixed = { "clamp" } },
+  Probe { name = "tip", group = "tip", field = "position", every = p.history_every },
+  VTKWriter { every = p.vtk_every },
+  History { every = p.history_every },
+}
