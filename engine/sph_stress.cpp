@@ -122,6 +122,7 @@ void SPHStress::step(Scene& scene) {
   auto& sigma = ps.get<Sym6>("stress");
   const double rho0 = scene.sph.rho0, K = mat_.K(), dt = scene.dt;
   const bool advance = !scene.initial_pass;
+  L_.assign(n, Mat3::Zero());
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (kind[i] != 1) continue;
@@ -131,6 +132,7 @@ void SPHStress::step(Scene& scene) {
       const double det = moment_[i].determinant();
       if (std::abs(det) > 1e-3) L = L * moment_[i].inverse();
     }
+    L_[i] = L;
     Mat3 S = to_mat3(S6[i]);
     if (advance) {
       const material::ReturnResult r = material::j2_update(S, eps_p[i], L, dt, mat_);

@@ -27,14 +27,16 @@ class SPHStress : public Engine {
   void step(Scene& scene) override;
 
   const material::J2Material& material() const { return mat_; }
+  // Velocity gradient L_ab = dv_a/dx_b of each particle at the last step (1/ps), for tests.
+  const std::vector<Mat3>& velocity_gradient() const { return L_; }
 
  private:
   material::J2Material mat_;
   bool tait_ = false, correction_ = false;
   double tait_n_ = 7.0;
   sph::Kernel kernel_;
-  std::vector<Mat3> moment_,
-      grad_;  // per particle: sum V (x_j - x_i) (x) gradW, sum V v_ji (x) gradW
+  // Per particle: sum V (x_j - x_i) (x) gradW, sum V (v_j - v_i) (x) gradW, and the result L.
+  std::vector<Mat3> moment_, grad_, L_;
 };
 
 }  // namespace mdsph

@@ -1,0 +1,268 @@
+// SPH engines against analytic answers (docs/PHYSICS.md §2-§4, §11): zero strain rate under rigid
+// motion, the uniaxial-strain modulus, artificial viscosity and stress, momentum conservation,
+// the time-step guard, and scene-level wave speed, plate period and tension.
+#include <doctest/doctest.h>
+
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "engine/cli.hpp"
+#include "engine/errors.hpp"
+#include "engine/sph_pair.hpp"
+#include "engine/sph_stress.hpp"
+#include "engine/units.hpp"
+#include "lua/scene_script.hpp"
+#include "test_util.hpp"
+
+using namespace mdsph;
+
+namespace {
+
+// Build a scene from Lua text; return it with its pipeline set up and the step-0 pass done.
+struct Loaded {
+  LoadedScene scene;
+  std::unique_ptr<Pipeline> pipeline;
+};
+
+Loaded load_text(const std::string& name, const std::string& text, bool initialize = true) {
+  const auto dir = test::temp_dir("sph_" + name);
+  const auto path = (dir / (name + ".lua")).string();
+  std::ofstream(path) << text;
+  Loaded out{load_scene(path, {}), nullptr};
+  out.pipeline = std::make_unique<Pipeline>(std::move(out.scene.engines));
+  out.scene.scene->dry_run = true;
+  out.scene.scene->output_dir = dir;
+  out.pipeline->setup(*out.scene.scene);
+  if (initialize) out.pipeline->initialize(*out.scene.scene);
+  return out;
+}
+
+const SPHStress& stress_engine(const Pipeline& p) {
+  for (const auto& e : p.engines())
+    if (e->name() == "SPHStress") return static_cast<const SPHStress&>(*e);
+  throw std::logic_error("no SPHStress");
+}
+
+const char* kBlock =
+    "box { lo = {-20, -20, -20}, hi = {40, 40, 40}, periodic = {false, false, false} }\n"
+    "block { lo = {0, 0, 0}, hi = {15, 15, 15}, spacing = 2.5, density = 1.6 }\n"
+    "sph { spacing = 2.5, h_factor = 1.3, rho0 = 1.6 }\n"
+    "simulation { dt = 0.001, steps = 1 }\n";
+
+std::map<std::string, std::vector<double>> run_scene(const std::string& scene,
+                                                     std::vector<std::string> sets) {
+  const auto dir = test::temp_dir("sphscene_" + std::filesystem::path(scene).stem().string());
+  std::vector<std::string> args = {
+      "run", test::source_path(scene), "--out", dir.string(), "--threads", "1"};
+  for (const auto& s : sets) args.insert(args.end(), {"--set", s});
+  std::ostringstream out, err;
+  const int rc = run_cli(args, out, err);
+  REQUIRE_MESSAGE(rc == 0, err.str());
+  auto cols = test::read_csv(dir / "history.csv");
+  std::filesystem::remove_all(dir);
+  return cols;
+}
+
+// Times at which `y - y[0]` changes sign (linear interpolation).
+std::vector<double> zero_crossings(const std::vector<double>& t, const std::vector<double>& y) {
+  std::vector<double> c;
+  for (std::size_t k = 1; k < y.size(); ++k) {
+    const double a = y[k - 1] - y[0], b = y[k] - y[0];
+    if (a * b < 0) c.push_back(t[k - 1] + (t[k] - t[k - 1]) * a / (a - b));
+  }
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("SPH: rigid translation and rotation give zero strain rate with the correction on") {
+  const std::string engines =
+      "engines { ForceReset {}, CellBinner {}, SPHDensity {},\n"
+      "  SPHStress(with(materials.saitoh2010, { correction = true })) }\n";
+  const std::string motions[] = {
+      "set_velocity { v = {0.3, -0.2, 0.1} }\n",
+      "set_velocity { fn = function(x, y, z) return -0.4 * (y - 7) + 0.1 * (z - 7), "
+      "0.4 * (x - 7) - 0.2 * (z - 7), 0.2 * (y - 7) - 0.1 * (x - 7) end }\n"};
+  for (const auto& motion : motions) {
+    Loaded s = load_text("rigid", std::string(kBlock) + motion + engines);
+    const auto& L = stress_engine(*s.pipeline).velocity_gradient();
+    REQUIRE(L.size() == 216);
+    double worst = 0;
+    for (const auto& l : L) worst = std::max(worst, (0.5 * (l + l.transpose())).norm());
+    CHECK(worst < 1e-10);
+    // One step of the rigid motion: the deviatoric stress stays zero (dS/dt = 0).
+    s.pipeline->run(*s.scene.scene, 1);
+    double s_max = 0;
+    for (const auto& x : s.scene.scene->particles.get<Sym6>("deviatoric_stress"))
+      s_max = std::max(s_max, x.norm());
+    CHECK(s_max < 1e-12);
+  }
+}
+
+TEST_CASE("SPH: uniaxial strain reproduces K + 4G/3") {
+  // Periodic in x and z, open in y; every particle moves with v_y = rate (y - yc) (prescribed),
+  // so the strain is homogeneous. Compare interior particles at strain 1e-3.
+  const std::string text =
+      "box { lo = {0, -20, 0}, hi = {10, 60, 10}, periodic = {true, false, true} }\n"
+      "block { lo = {0, 0, 0}, hi = {10, 40, 10}, spacing = 2.5, density = 1.6, group = "
+      "\"all_sph\" }\n"
+      "sph { spacing = 2.5, h_factor = 1.3, rho0 = 1.6 }\n"
+      "simulation { dt = 0.001, steps = 100 }\n"
+      "set_velocity { fn = function(x, y, z) return 0, 0.01 * (y - 20), 0 end }\n"
+      "engines { ForceReset {}, CellBinner {}, SPHDensity {},\n"
+      "  SPHStress(with(materials.saitoh2010, { hardening = \"none\", correction = true })),\n"
+      "  Integrator { moving = {\"all_sph\"} } }\n";
+  Loaded s = load_text("uniaxial", text);
+  s.pipeline->run(*s.scene.scene, 100);  // rate 0.01/ps for 0.1 ps: strain 1e-3
+  const auto& ps = s.scene.scene->particles;
+  const auto& m = stress_engine(*s.pipeline).material();
+  // Strain 1e-3 (the stretch of the prescribed field is exp(rate t) - 1 = 1.0005e-3).
+  const double expected = (m.K() + 4.0 * m.G() / 3.0) * 1e-3;
+  int checked = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const double y = ps.x()[i][1];
+    if (y < 10 || y > 30) continue;  // interior: at least 2h from the open ends
+    const double syy = ps.get<Sym6>("stress")[i][1];
+    CHECK(syy == doctest::Approx(expected).epsilon(0.005));
+    ++checked;
+  }
+  CHECK(checked > 10);
+}
+
+TEST_CASE("SPH: artificial viscosity acts only on approaching pairs and removes energy") {
+  const Vec3 x(1.0, 0.5, 0.0);
+  const double r2 = x.squaredNorm();
+  // approaching: v_ij . x_ij < 0
+  const double pi_in = sph::monaghan_viscosity(Vec3(-0.3, 0, 0), x, r2, 3.0, 100.0, 1.6, 1.0, 1.0);
+  CHECK(pi_in > 0);
+  CHECK(sph::monaghan_viscosity(Vec3(0.3, 0, 0), x, r2, 3.0, 100.0, 1.6, 1.0, 1.0) == 0.0);
+  CHECK(sph::monaghan_viscosity(Vec3(0, 0.0, 0.7), x, r2, 3.0, 100.0, 1.6, 1.0, 1.0) == 0.0);
+  // With zero stress the viscous force on i opposes the approach: power F_ij . v_ij < 0.
+  const sph::Kernel k{sph::KernelType::CubicSpline, 3.0};
+  const Vec3 g = k.grad(x, std::sqrt(r2));
+  const Vec3 f =
+      sph::momentum_pair_force(27, 27, Mat3::Zero(), Mat3::Zero(), Mat3::Zero(), pi_in, g);
+  CHECK(f.dot(Vec3(-0.3, 0, 0)) < 0);
+}
+
+TEST_CASE("SPH: artificial stress acts on tensile principal stresses only") {
+  Mat3 s = Mat3::Zero();
+  s(0, 0) = 0.02;   // tension
+  s(1, 1) = -0.05;  // compression
+  const Mat3 r = sph::artificial_stress(s, 1.6, 0.3);
+  CHECK(r(0, 0) == doctest::Approx(-0.3 * 0.02 / (1.6 * 1.6)));
+  CHECK(std::abs(r(1, 1)) < 1e-15);
+  CHECK(std::abs(r(0, 1)) < 1e-15);
+  CHECK(sph::artificial_stress(-s.cwiseAbs(), 1.6, 0.3).norm() < 1e-15);
+}
+
+TEST_CASE("SPH: pair forces conserve linear momentum exactly") {
+  std::string text = std::string(kBlock) +
+                     "set_velocity { fn = function(x, y, z) return 0.1 * math.sin(x), "
+                     "0.05 * math.cos(y * z), 0.02 * x * y end }\n"
+                     "engines { ForceReset {}, CellBinner {}, SPHDensity {},\n"
+                     "  SPHStress(materials.saitoh2010), SPHForce {}, Integrator {} }\n";
+  Loaded s = load_text("momentum", text);
+  s.pipeline->run(*s.scene.scene, 20);
+  Vec3 total = Vec3::Zero(), p = Vec3::Zero();
+  double scale = 0;
+  const auto& ps = s.scene.scene->particles;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    total += ps.f()[i];
+    scale += ps.f()[i].norm();
+    p += ps.m()[i] * ps.v()[i];
+  }
+  CHECK(scale > 0);
+  CHECK(total.norm() < 1e-12 * scale);
+}
+
+TEST_CASE("SPH: a time step above the CFL limit stops with status 3 naming the limit") {
+  const auto dir = test::temp_dir("sph_cfl");
+  const auto path = (dir / "cfl.lua").string();
+  std::ofstream(path)
+      << "box { lo = {-20, -20, -20}, hi = {40, 40, 40}, periodic = {false, false, false} }\n"
+         "block { lo = {0, 0, 0}, hi = {15, 15, 15}, spacing = 2.5, density = 1.6 }\n"
+         "sph { spacing = 2.5, h_factor = 1.3, rho0 = 1.6 }\n"
+         "simulation { dt = 0.02, steps = 10 }\n"
+         "engines { ForceReset {}, CellBinner {}, SPHDensity {},\n"
+         "  SPHStress(materials.saitoh2010), SPHForce {}, Integrator {} }\n";
+  std::ostringstream out, err;
+  CHECK(run_cli({"run", path, "--out", (dir / "o").string()}, out, err) == kExitNumerical);
+  CHECK(err.str().find("engine SPHForce: time step 0.02 ps exceeds the SPH limit") !=
+        std::string::npos);
+}
+
+TEST_CASE("SPH scene: the P-wave front in the column travels at c_L within 3%") {
+  auto h = run_scene("scenes/wave.lua", {"duration=1.4"});
+  const auto& t = h.at("time[ps]");
+  auto arrival = [&](const std::string& col) {
+    const auto& v = h.at(col);
+    for (std::size_t k = 1; k < v.size(); ++k)
+      if (v[k] >= 0.05 && v[k - 1] < 0.05)  // half the piston speed 0.1 Å/ps
+        return t[k - 1] + (t[k] - t[k - 1]) * (0.05 - v[k - 1]) / (v[k] - v[k - 1]);
+    return -1.0;
+  };
+  const double t1 = arrival("probe_lo_y[A/ps]"), t2 = arrival("probe_hi_y[A/ps]");
+  REQUIRE(t1 > 0);
+  REQUIRE(t2 > t1);
+  const double spacing = std::cbrt(4.05996 * 4.05996 * 4.05996 / 4.0);
+  const double distance = (std::floor(150 / spacing) - std::floor(50 / spacing)) * spacing;
+  const double speed = distance / (t2 - t1);
+  MESSAGE("front speed " << speed << " Å/ps (c_L = 140.07)");
+  CHECK(speed == doctest::Approx(140.07).epsilon(0.03));
+}
+
+TEST_CASE("SPH scene: cantilever plate period within 10% of Euler-Bernoulli at coarse resolution") {
+  // spacing 4 Å: 5 particles across t = 20 Å. T1 = 107.1 ps (plane strain, saitoh2010).
+  auto h = run_scene("scenes/plate.lua", {"periods=1.1"});
+  const auto c = zero_crossings(h.at("time[ps]"), h.at("tip_y[A]"));
+  REQUIRE(c.size() >= 2);
+  const double period = c[1];  // starts at y0 moving up: back through y0 at T/2 and T
+  MESSAGE("plate period " << period << " ps (Euler-Bernoulli 107.1 ps), half period " << c[0]);
+  CHECK(period == doctest::Approx(107.1).epsilon(0.10));
+  CHECK(2 * c[0] == doctest::Approx(107.1).epsilon(0.10));
+}
+
+TEST_CASE(
+    "SPH scene: uniaxial-strain tension has slope K + 4G/3, yields at sigma_y, then hardens") {
+  auto h = run_scene("scenes/tension_sph.lua", {"strain=0.045", "history_every=5"});
+  const auto& top = h.at("gauge_top_y[A]");
+  const auto& bottom = h.at("gauge_bottom_y[A]");
+  const auto& syy = h.at("mid_yy[GPa]");
+  const auto& sxx = h.at("mid_xx[GPa]");
+  const auto& epsp = h.at("mid_eps_p[1]");
+  const double g0 = top[0] - bottom[0];
+  // saitoh2010: K + 4G/3 = 525.4 GPa; yield when sigma_yy - sigma_xx = sigma_y = 7.002 GPa.
+  const double modulus = (2.32822 + 4.0 / 3.0 * 0.713348) * units::kEvPerA3ToGPa;
+  bool slope_checked = false, yield_checked = false, plastic_checked = false;
+  for (std::size_t k = 1; k < syy.size(); ++k) {
+    const double eps = (top[k] - bottom[k]) / g0 - 1.0;
+    if (!slope_checked && eps > 0.01) {
+      MESSAGE("elastic slope " << syy[k] / eps << " GPa (K + 4G/3 = " << modulus << ")");
+      CHECK(syy[k] / eps == doctest::Approx(modulus).epsilon(0.03));
+      slope_checked = true;
+    }
+    // The first particle yields when its own von Mises stress reaches sigma_y; the mean over
+    // the middle third is then a little lower (the field is not perfectly homogeneous).
+    if (!yield_checked && epsp[k] > 0) {
+      MESSAGE("first yield at strain " << eps << ", mean sigma_yy - sigma_xx = " << syy[k] - sxx[k]
+                                       << " GPa (sigma_y = 7.002)");
+      CHECK(syy[k] - sxx[k] > 0.9 * 7.002);
+      CHECK(syy[k] - sxx[k] <= 7.002 * 1.001);
+      yield_checked = true;
+    }
+    // On the plastic branch the mean stress follows the Swift flow stress of the mean plastic
+    // strain: F (eps0 + eps_p)^n with the saitoh2010 constants.
+    if (!plastic_checked && epsp[k] > 4e-4) {
+      const double flow = 56.47 * std::pow(std::pow(7.002 / 56.47, 1 / 0.3605) + epsp[k], 0.3605);
+      MESSAGE("plastic strain " << epsp[k] << ": sigma_yy - sigma_xx = " << syy[k] - sxx[k]
+                                << " GPa, Swift flow stress " << flow << " GPa");
+      CHECK(syy[k] - sxx[k] == doctest::Approx(flow).epsilon(0.05));
+      plastic_checked = true;
+    }
+  }
+  CHECK(slope_checked);
+  CHECK(yield_checked);
+  CHECK(plastic_checked);
+}
