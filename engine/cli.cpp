@@ -267,6 +267,10 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
         << " ns per particle-step (steps 1.." << loaded.steps
         << "; setup and step 0: " << std::setprecision(3) << setup << " s), "
         << scene.neighbors.builds() << " neighbour-list builds\n";
+    if (scene.neighbors.cutoff > 0)
+      out << "neighbours per particle within the cutoff " << std::setprecision(3)
+          << scene.neighbors.cutoff << " Å: " << std::setprecision(1)
+          << scene.neighbors.mean_neighbors(scene.particles.x(), scene.neighbors.cutoff) << "\n";
     out.unsetf(std::ios::floatfield);
     return kExitOk;
   } catch (const ConfigError& e) {

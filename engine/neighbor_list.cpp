@@ -170,6 +170,16 @@ void NeighborList::build(const Box& box, std::vector<Vec3>& x, int threads) {
   ++builds_;
 }
 
+double NeighborList::mean_neighbors(const std::vector<Vec3>& x, double r) const {
+  if (rows() == 0 || x.size() != rows()) return 0.0;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < rows(); ++i)
+    for (std::size_t k = row[i]; k < row[i + 1]; ++k)
+      if ((x[i] - x[std::size_t(partner[k])] - shift[std::size_t(image[k])]).squaredNorm() < r * r)
+        ++count;
+  return 2.0 * double(count) / double(rows());
+}
+
 bool NeighborList::needs_rebuild(const std::vector<Vec3>& x) const {
   if (builds_ == 0 || x.size() != x_at_build_.size()) return true;
   const double limit2 = 0.25 * skin * skin;

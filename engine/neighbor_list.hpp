@@ -30,6 +30,9 @@ class NeighborList {
   // more than skin/2 since the last build.
   bool needs_rebuild(const std::vector<Vec3>& x) const;
 
+  // Mean number of neighbours per particle closer than r (each pair counted for both partners).
+  double mean_neighbors(const std::vector<Vec3>& x, double r) const;
+
   std::size_t rows() const { return row.empty() ? 0 : row.size() - 1; }
   std::size_t pairs() const { return partner.size(); }
   long builds() const { return builds_; }

@@ -47,7 +47,7 @@ void SPHDensity::step(Scene& scene) {
   const int* kind = ps.kind().data();
   const int threads = omp_get_max_threads();
   const double rc2 = kernel_.support() * kernel_.support();
-  const sph::Kernel k = kernel_;
+  const sph::KernelTable k(kernel_);
   std::vector<double> acc(ps.size(), 0.0);
   ScatterBuffer<double> buf(acc, threads);
   if (summation_) {

@@ -107,6 +107,7 @@ void SPHForce::step(Scene& scene) {
   const int* kind = ps.kind().data();
   a_.resize(n);
   r_.resize(n);
+  tensile_.assign(n, 0);
   const bool as = artificial_stress_ && eps_as_ > 0;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -114,9 +115,10 @@ void SPHForce::step(Scene& scene) {
     const Mat3 s = to_mat3(sigma[i]);
     a_[i] = s / (rho[i] * rho[i]);
     r_[i] = as ? sph::artificial_stress(s, rho[i], eps_as_) : Mat3::Zero();
+    tensile_[i] = r_[i].squaredNorm() > 0;  // the artificial stress term is zero otherwise
   }
   const int threads = omp_get_max_threads();
-  const sph::Kernel k = kernel_;
+  const sph::KernelTable k(kernel_);
   const double rc2 = k.support() * k.support();
   const double c0 = scene.sph.c0, alpha = alpha_, beta = beta_, n_as = n_as_, w_dp = w_dp_;
   const bool viscous = alpha > 0 || beta > 0;

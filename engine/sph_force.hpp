@@ -34,7 +34,8 @@ class SPHForce : public Engine {
   long check_every_;
   sph::Kernel kernel_;
   double w_dp_ = 1.0;        // W(Δp)
-  std::vector<Mat3> a_, r_;  // per particle sigma/rho^2 and R
+  std::vector<Mat3> a_, r_;     // per particle sigma/rho^2 and R
+  std::vector<char> tensile_;   // per particle: R != 0
 };
 
 }  // namespace mdsph

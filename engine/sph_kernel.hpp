@@ -83,4 +83,42 @@ struct Kernel {
   }
 };
 
+// The same kernel with its constants precomputed (1/h, α3, α3/h): what the pair loops use.
+// Identical values to Kernel (tests/test_sph_kernel.cpp checks both).
+struct KernelTable {
+  explicit KernelTable(const Kernel& k)
+      : cubic(k.type == KernelType::CubicSpline), h(k.h), inv_h(1.0 / k.h), a3(k.alpha3()),
+        a3_h(k.alpha3() / k.h) {}
+  bool cubic;
+  double h, inv_h, a3, a3_h;
+
+  double support() const { return 2.0 * h; }
+  double w(double r) const {
+    const double q = r * inv_h;
+    if (q >= 2.0) return 0.0;
+    if (cubic) {
+      if (q < 1.0) return a3 * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+      const double t = 2.0 - q;
+      return a3 * 0.25 * t * t * t;
+    }
+    const double t = 1.0 - 0.5 * q, t2 = t * t;
+    return a3 * t2 * t2 * (2.0 * q + 1.0);
+  }
+  double dw_dr(double r) const {
+    const double q = r * inv_h;
+    if (q >= 2.0) return 0.0;
+    if (cubic) {
+      if (q < 1.0) return a3_h * (-3.0 * q + 2.25 * q * q);
+      const double t = 2.0 - q;
+      return a3_h * (-0.75 * t * t);
+    }
+    const double t = 1.0 - 0.5 * q;
+    return a3_h * (-5.0 * q * t * t * t);
+  }
+  Vec3 grad(const Vec3& xij, double r) const {
+    if (r < 1e-12) return Vec3::Zero();
+    return (dw_dr(r) / r) * xij;
+  }
+};
+
 }  // namespace mdsph::sph

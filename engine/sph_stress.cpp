@@ -1,6 +1,7 @@
 #include "engine/sph_stress.hpp"
 
 #include <cmath>
+#include <type_traits>
 
 #include <omp.h>
 
@@ -87,32 +88,38 @@ void SPHStress::step(Scene& scene) {
   const auto& rho = ps.get<double>("density");
   const int* kind = ps.kind().data();
   const int threads = omp_get_max_threads();
-  const sph::Kernel k = kernel_;
+  const sph::KernelTable k(kernel_);
   const double rc2 = k.support() * k.support();
 
-  // Pass 1: for each pair, grad_i W_ij = g; both partners get -(x_ij g^T) V_partner in the moment
-  // matrix and -(v_ij g^T) V_partner in the raw velocity gradient.
-  moment_.assign(n, Mat3::Zero());
+  // Pass 1: for each pair, grad_i W_ij = g; both partners get -(v_ij g^T) V_partner in the raw
+  // velocity gradient and, with the correction, -(x_ij g^T) V_partner in the moment matrix.
   grad_.assign(n, Mat3::Zero());
-  {
-    ScatterBuffer<Mat3> mom(moment_, threads), grd(grad_, threads);
+  if (correction_) moment_.assign(n, Mat3::Zero());
+  auto pass1 = [&](auto with_moment) {
+    constexpr bool kMoment = decltype(with_moment)::value;
+    ScatterBuffer<Mat3> grd(grad_, threads);
+    ScatterBuffer<Mat3> mom(kMoment ? moment_ : grad_, kMoment ? threads : 1);
     for_each_pair(scene.neighbors, ps.x(), rc2, threads,
                   [&](int t, std::size_t i, std::size_t j, const Vec3& dx, double r2) {
                     if (kind[i] != 1 || kind[j] != 1) return;
                     const Vec3 g = k.grad(dx, std::sqrt(r2));
-                    const Mat3 xg = dx * g.transpose();
-                    const Mat3 vg = (v[i] - v[j]) * g.transpose();
                     const double vi = m[i] / rho[i], vj = m[j] / rho[j];
-                    Mat3* mo = mom.for_thread(t);
+                    const Mat3 vg = (v[i] - v[j]) * g.transpose();
                     Mat3* gr = grd.for_thread(t);
-                    mo[i] -= vj * xg;
-                    mo[j] -= vi * xg;
                     gr[i] -= vj * vg;
                     gr[j] -= vi * vg;
+                    if constexpr (kMoment) {
+                      const Mat3 xg = dx * g.transpose();
+                      Mat3* mo = mom.for_thread(t);
+                      mo[i] -= vj * xg;
+                      mo[j] -= vi * xg;
+                    }
                   });
-    mom.reduce();
     grd.reduce();
-  }
+    if constexpr (kMoment) mom.reduce();
+  };
+  if (correction_) pass1(std::true_type{});
+  else pass1(std::false_type{});
 
   // Pass 2: per particle, corrected gradient, constitutive update, stress.
   auto& S6 = ps.get<Sym6>("deviatoric_stress");

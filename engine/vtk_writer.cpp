@@ -27,7 +27,8 @@ namespace mdsph {
 namespace {
 
 const std::vector<std::string> kArrays = {
-    "id", "kind", "group", "velocity", "force", "mass", "potential_energy", "stress", "von_mises"};
+    "id",     "kind",      "group",    "velocity",       "force",  "mass", "potential_energy",
+    "stress", "von_mises", "density",  "pressure",       "plastic_strain"};
 
 }  // namespace
 
@@ -124,12 +125,14 @@ void VTKWriter::step(Scene& scene) {
       vec3("velocity", ps.v());
     } else if (a == "force") {
       vec3("force", ps.f());
-    } else if (a == "mass" || a == "potential_energy") {
+    } else if (a == "mass" || a == "potential_energy" || a == "density" || a == "pressure" ||
+               a == "plastic_strain") {
       const auto& data = ps.get<double>(a);
+      const double scale = a == "pressure" ? units::kEvPerA3ToGPa : 1.0;
       vtkNew<vtkDoubleArray> arr;
       arr->SetName(a.c_str());
       arr->SetNumberOfTuples(static_cast<vtkIdType>(n));
-      for (std::size_t i = 0; i < n; ++i) arr->SetValue(static_cast<vtkIdType>(i), data[i]);
+      for (std::size_t i = 0; i < n; ++i) arr->SetValue(static_cast<vtkIdType>(i), scale * data[i]);
       pd->AddArray(arr);
     } else if (a == "stress") {
       const auto& s = ps.get<Sym6>("stress");

@@ -16,6 +16,7 @@ class VTKWriter : public Engine {
   static constexpr const char* kDoc =
       "Writes PREFIX_NNNNNN.vtu (binary, zlib) every `every` steps and PREFIX.pvd listing them "
       "with their simulated times (ps). Arrays: id, kind, group, velocity (Å/ps), force (eV/Å), "
+      "density (amu/Å³), pressure (GPa), plastic_strain, "
       "mass (amu), potential_energy (eV), stress (GPa, xx yy zz xy yz xz, tension positive), "
       "von_mises (GPa), as the scene's engines provide them.";
   static ParamSchema schema();
