@@ -24,6 +24,7 @@ bool contains(const std::vector<std::string>& v, const std::string& s) {
 
 Pipeline::Pipeline(std::vector<std::unique_ptr<Engine>> engines) : engines_(std::move(engines)) {
   access_.resize(engines_.size());
+  resolved_optional_.resize(engines_.size());
   timing_.resize(engines_.size());
   for (std::size_t k = 0; k < engines_.size(); ++k) engines_[k]->declare(access_[k]);
 }
@@ -57,8 +58,12 @@ void Pipeline::setup(Scene& scene) {
                         e.origin());
     }
     std::vector<std::string> reads = acc.reads();
+    resolved_optional_[k].clear();
     for (const auto& f : acc.optional_reads())
-      if (available.count(f) || provided.count(f)) reads.push_back(f);
+      if (available.count(f) || provided.count(f)) {
+        reads.push_back(f);
+        resolved_optional_[k].push_back(f);
+      }
     for (const auto& f : reads) {
       used.insert(f);
       if (provided.count(f) && !available.count(f)) readers[f].push_back(k);
@@ -153,7 +158,7 @@ void Pipeline::print_plan(std::ostream& os, const Scene& scene) const {
       os << "\n";
     };
     list("reads", a.reads());
-    list("reads if available", a.optional_reads());
+    list("reads (optional, present in this scene)", resolved_optional_[k]);
     list("writes", a.writes());
     list("provides on demand", a.provides());
     if (a.neighbor_cutoff() > 0) os << "     neighbour cutoff: " << a.neighbor_cutoff() << " Å\n";
