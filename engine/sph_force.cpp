@@ -23,6 +23,9 @@ ParamSchema SPHForce::schema() {
       p_real("n_as", 4.0, 1.0, 10.0, "", "artificial stress exponent n of f_ij = W(r)/W(dp)"),
       p_real("cfl", 0.3, 0.01, 1.0, "", "Courant factor of the time-step guard"),
       p_int("check_every", 10, 0, {}, "steps", "time-step guard period (0 = only at setup)"),
+      p_bool("correction", false,
+             "corrected gradients in the momentum equation too (sigma_i B_i / rho_i^2; needs "
+             "SPHStress{correction = true}): consistent with the corrected velocity gradient"),
   };
 }
 
@@ -34,7 +37,8 @@ SPHForce::SPHForce(const ParamTable& p)
       n_as_(p.get_real("n_as")),
       cfl_(p.get_real("cfl")),
       artificial_stress_(p.get_bool("artificial_stress")),
-      check_every_(p.get_int("check_every")) {}
+      check_every_(p.get_int("check_every")),
+      correction_(p.get_bool("correction")) {}
 
 void SPHForce::declare(FieldAccess& access) const {
   access.reads("position");
@@ -46,6 +50,7 @@ void SPHForce::declare(FieldAccess& access) const {
   access.reads("neighbors");
   access.reads("force");
   access.writes("force");
+  if (correction_) access.reads("kernel_correction");
 }
 
 void SPHForce::setup(Scene& scene) {
@@ -109,11 +114,14 @@ void SPHForce::step(Scene& scene) {
   r_.resize(n);
   tensile_.assign(n, 0);
   const bool as = artificial_stress_ && eps_as_ > 0;
+  const std::vector<Sym6>* correction =
+      correction_ ? &ps.get<Sym6>("kernel_correction") : nullptr;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (kind[i] != 1) continue;
     const Mat3 s = to_mat3(sigma[i]);
-    a_[i] = s / (rho[i] * rho[i]);
+    a_[i] = correction_ ? Mat3(s * to_mat3((*correction)[i]) / (rho[i] * rho[i]))
+                        : Mat3(s / (rho[i] * rho[i]));
     r_[i] = as ? sph::artificial_stress(s, rho[i], eps_as_) : Mat3::Zero();
     tensile_[i] = r_[i].squaredNorm() > 0;  // the artificial stress term is zero otherwise
   }

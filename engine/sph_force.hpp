@@ -32,6 +32,7 @@ class SPHForce : public Engine {
   double alpha_, beta_, eps_as_, n_as_, cfl_;
   bool artificial_stress_;
   long check_every_;
+  bool correction_;
   sph::Kernel kernel_;
   double w_dp_ = 1.0;        // W(Δp)
   std::vector<Mat3> a_, r_;     // per particle sigma/rho^2 and R

@@ -67,6 +67,7 @@ void SPHStress::declare(FieldAccess& access) const {
   access.writes("yielded");
   access.writes("pressure");
   access.writes("stress");
+  if (correction_) access.writes("kernel_correction");
 }
 
 void SPHStress::setup(Scene& scene) {
@@ -129,6 +130,7 @@ void SPHStress::step(Scene& scene) {
   auto& sigma = ps.get<Sym6>("stress");
   const double rho0 = scene.sph.rho0, K = mat_.K(), dt = scene.dt;
   const bool advance = !scene.initial_pass;
+  std::vector<Sym6>* correction = correction_ ? &ps.get<Sym6>("kernel_correction") : nullptr;
   L_.assign(n, Mat3::Zero());
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -137,7 +139,10 @@ void SPHStress::step(Scene& scene) {
     if (correction_) {
       // Fall back to the uncorrected gradient where the neighbourhood is too incomplete.
       const double det = moment_[i].determinant();
-      if (std::abs(det) > 1e-3) L = L * moment_[i].inverse();
+      Mat3 B = Mat3::Identity();
+      if (std::abs(det) > 1e-3) B = moment_[i].inverse();
+      L = L * B;
+      (*correction)[i] = to_sym6(B);
     }
     L_[i] = L;
     Mat3 S = to_mat3(S6[i]);
