@@ -4,6 +4,7 @@
 #include "engine/errors.hpp"
 #include "engine/force_reset.hpp"
 #include "engine/history.hpp"
+#include "engine/indenter.hpp"
 #include "engine/integrator.hpp"
 #include "engine/lj_force.hpp"
 #include "engine/probe.hpp"
@@ -23,6 +24,7 @@ const Registry& Registry::instance() {
     r.add<SPHDensity>("SPHDensity");
     r.add<SPHStress>("SPHStress");
     r.add<SPHForce>("SPHForce");
+    r.add<Indenter>("Indenter");
     r.add<Integrator>("Integrator");
     r.add<VTKWriter>("VTKWriter");
     r.add<History>("History");

@@ -114,8 +114,7 @@ void SPHForce::step(Scene& scene) {
   r_.resize(n);
   tensile_.assign(n, 0);
   const bool as = artificial_stress_ && eps_as_ > 0;
-  const std::vector<Sym6>* correction =
-      correction_ ? &ps.get<Sym6>("kernel_correction") : nullptr;
+  const std::vector<Sym6>* correction = correction_ ? &ps.get<Sym6>("kernel_correction") : nullptr;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (kind[i] != 1) continue;

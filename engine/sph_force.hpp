@@ -34,9 +34,9 @@ class SPHForce : public Engine {
   long check_every_;
   bool correction_;
   sph::Kernel kernel_;
-  double w_dp_ = 1.0;        // W(Δp)
-  std::vector<Mat3> a_, r_;     // per particle sigma/rho^2 and R
-  std::vector<char> tensile_;   // per particle: R != 0
+  double w_dp_ = 1.0;          // W(Δp)
+  std::vector<Mat3> a_, r_;    // per particle sigma/rho^2 and R
+  std::vector<char> tensile_;  // per particle: R != 0
 };
 
 }  // namespace mdsph

@@ -87,7 +87,10 @@ struct Kernel {
 // Identical values to Kernel (tests/test_sph_kernel.cpp checks both).
 struct KernelTable {
   explicit KernelTable(const Kernel& k)
-      : cubic(k.type == KernelType::CubicSpline), h(k.h), inv_h(1.0 / k.h), a3(k.alpha3()),
+      : cubic(k.type == KernelType::CubicSpline),
+        h(k.h),
+        inv_h(1.0 / k.h),
+        a3(k.alpha3()),
         a3_h(k.alpha3() / k.h) {}
   bool cubic;
   double h, inv_h, a3, a3_h;

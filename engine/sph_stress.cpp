@@ -119,8 +119,10 @@ void SPHStress::step(Scene& scene) {
     grd.reduce();
     if constexpr (kMoment) mom.reduce();
   };
-  if (correction_) pass1(std::true_type{});
-  else pass1(std::false_type{});
+  if (correction_)
+    pass1(std::true_type{});
+  else
+    pass1(std::false_type{});
 
   // Pass 2: per particle, corrected gradient, constitutive update, stress.
   auto& S6 = ps.get<Sym6>("deviatoric_stress");

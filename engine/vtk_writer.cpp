@@ -27,8 +27,8 @@ namespace mdsph {
 namespace {
 
 const std::vector<std::string> kArrays = {
-    "id",     "kind",      "group",    "velocity",       "force",  "mass", "potential_energy",
-    "stress", "von_mises", "density",  "pressure",       "plastic_strain"};
+    "id",     "kind",      "group",   "velocity", "force",         "mass", "potential_energy",
+    "stress", "von_mises", "density", "pressure", "plastic_strain"};
 
 }  // namespace
 

@@ -269,3 +269,21 @@ TEST_CASE(
   CHECK(yield_checked);
   CHECK(plastic_checked);
 }
+
+TEST_CASE("Indenter: force K (R - r)^2 on a single particle and the reaction balance") {
+  const std::string text =
+      "box { lo = {-50, -50, -50}, hi = {50, 50, 50}, periodic = {false, false, false} }\n"
+      "block { lo = {0, 0, 0}, hi = {2, 2, 2}, spacing = 2, density = 1.0, kind = \"md\" }\n"
+      "simulation { dt = 0.001, steps = 1 }\n"
+      "engines { ForceReset {}, Indenter { radius = 5, K = 10, x = 1, y = 5, z = 1, vy = -0.05 } "
+      "}\n";
+  Loaded s = load_text("indenter", text);  // one particle at (1, 1, 1); centre 4 Å above it
+  const auto& f = s.scene.scene->particles.f()[0];
+  CHECK(f[1] == doctest::Approx(-10.0 * (5.0 - 4.0) * (5.0 - 4.0)));  // pushed down, K (R-r)^2
+  CHECK(std::abs(f[0]) < 1e-15);
+  const auto& obs = s.scene.scene->observables;
+  REQUIRE(obs.size() == 3);
+  CHECK(obs[2].name == "indenter_force[eV/A]");
+  CHECK(obs[2].value == doctest::Approx(-f[1]));              // reaction = minus the particle force
+  CHECK(obs[1].value == doctest::Approx(1.0 - (5.0 - 5.0)));  // depth: surface 1, tip at y = 0
+}
