@@ -5,6 +5,7 @@
 #include "engine/errors.hpp"
 #include "engine/pair_loop.hpp"
 #include "engine/scene.hpp"
+#include "engine/sph_setup.hpp"
 
 namespace mdsph {
 
@@ -26,12 +27,7 @@ void SPHDensity::declare(FieldAccess& access) const {
 }
 
 void SPHDensity::setup(Scene& scene) {
-  if (!scene.sph.defined)
-    throw ConfigError("SPHDensity needs the SPH settings: call sph{ spacing = ..., rho0 = ... }");
-  sph::KernelType type{};
-  sph::kernel_from_name(scene.sph.kernel, type);
-  kernel_ = sph::Kernel{type, scene.sph.h};
-  scene.neighbors.cutoff = std::max(scene.neighbors.cutoff, kernel_.support());
+  kernel_ = sph::scene_kernel(scene, name());
   auto& rho = scene.particles.get<double>("density");
   const auto& kind = scene.particles.kind();
   for (std::size_t i = 0; i < rho.size(); ++i)

@@ -9,6 +9,7 @@
 #include "engine/pair_loop.hpp"
 #include "engine/scene.hpp"
 #include "engine/sph_pair.hpp"
+#include "engine/sph_setup.hpp"
 #include "engine/units.hpp"
 
 namespace mdsph {
@@ -54,15 +55,10 @@ void SPHForce::declare(FieldAccess& access) const {
 }
 
 void SPHForce::setup(Scene& scene) {
-  if (!scene.sph.defined)
-    throw ConfigError("SPHForce needs the SPH settings: call sph{ spacing = ..., rho0 = ... }");
+  kernel_ = sph::scene_kernel(scene, name());
   if (!(scene.sph.c0 > 0))
     throw ConfigError(
         "SPHForce needs SPHStress earlier in the engine list (it sets the sound speed)");
-  sph::KernelType type{};
-  sph::kernel_from_name(scene.sph.kernel, type);
-  kernel_ = sph::Kernel{type, scene.sph.h};
-  scene.neighbors.cutoff = std::max(scene.neighbors.cutoff, kernel_.support());
   w_dp_ = kernel_.w(scene.sph.spacing);
   check_time_step(scene, false);
 }

@@ -48,33 +48,9 @@ struct Kernel {
     return c * std::numbers::inv_pi / (h * h * h);
   }
 
-  // W(r, h), 1/Å³. Exactly 0 for q = r/h ≥ 2.
-  double w(double r) const {
-    const double q = r / h;
-    if (q >= 2.0) return 0.0;
-    if (type == KernelType::CubicSpline) {
-      if (q < 1.0) return alpha3() * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-      const double t = 2.0 - q;
-      return alpha3() * 0.25 * t * t * t;
-    }
-    const double t = 1.0 - 0.5 * q;
-    const double t2 = t * t;
-    return alpha3() * t2 * t2 * (2.0 * q + 1.0);
-  }
-
-  // dW/dr, 1/Å⁴. Exactly 0 for q ≥ 2.
-  double dw_dr(double r) const {
-    const double q = r / h;
-    if (q >= 2.0) return 0.0;
-    const double a = alpha3() / h;
-    if (type == KernelType::CubicSpline) {
-      if (q < 1.0) return a * (-3.0 * q + 2.25 * q * q);
-      const double t = 2.0 - q;
-      return a * (-0.75 * t * t);
-    }
-    const double t = 1.0 - 0.5 * q;
-    return a * (-5.0 * q * t * t * t);
-  }
+  // W(r, h), 1/Å³, and dW/dr, 1/Å⁴; exactly 0 for q = r/h ≥ 2 (formulas in KernelTable).
+  double w(double r) const;
+  double dw_dr(double r) const;
 
   // ∇_i W_ij for x_ij = x_i − x_j with r = |x_ij|: dW/dr · x_ij / r; zero when r < 1e-12 Å.
   Vec3 grad(const Vec3& xij, double r) const {
@@ -123,5 +99,12 @@ struct KernelTable {
     return (dw_dr(r) / r) * xij;
   }
 };
+
+inline double Kernel::w(double r) const {
+  return KernelTable(*this).w(r);
+}
+inline double Kernel::dw_dr(double r) const {
+  return KernelTable(*this).dw_dr(r);
+}
 
 }  // namespace mdsph::sph

@@ -8,6 +8,7 @@
 #include "engine/errors.hpp"
 #include "engine/pair_loop.hpp"
 #include "engine/scene.hpp"
+#include "engine/sph_setup.hpp"
 #include "engine/units.hpp"
 
 namespace mdsph {
@@ -71,12 +72,7 @@ void SPHStress::declare(FieldAccess& access) const {
 }
 
 void SPHStress::setup(Scene& scene) {
-  if (!scene.sph.defined)
-    throw ConfigError("SPHStress needs the SPH settings: call sph{ spacing = ..., rho0 = ... }");
-  sph::KernelType type{};
-  sph::kernel_from_name(scene.sph.kernel, type);
-  kernel_ = sph::Kernel{type, scene.sph.h};
-  scene.neighbors.cutoff = std::max(scene.neighbors.cutoff, kernel_.support());
+  kernel_ = sph::scene_kernel(scene, name());
   scene.sph.c0 = std::sqrt(units::kFtm2v * mat_.K() / scene.sph.rho0);
   scene.sph.cL = std::sqrt(units::kFtm2v * (mat_.K() + 4.0 * mat_.G() / 3.0) / scene.sph.rho0);
 }
