@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Plate-period convergence (docs/PHYSICS.md §11.2): run scenes/plate.lua at several resolutions
 # and print the period of the tip oscillation against Euler-Bernoulli (107.1 ps), with the cost.
-# usage: [FORMULATION=corrected|standard] [THREADS=2] bash tests/validation/plate_convergence.sh [BUILD_DIR] [OUT_DIR]
+# usage: [FORMULATION=corrected|standard] [ALPHA=0.2] [THREADS=2] bash tests/validation/plate_convergence.sh [BUILD_DIR] [OUT_DIR]
 # Writes OUT_DIR/plate_convergence.csv and one run folder per resolution. Takes ~10 minutes.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -17,14 +17,15 @@ cases=("4.0 0.01" "2.857142857142857 0.007" "2.0 0.005" "1.4285714285714286 0.00
 # the consistent pair) or "standard" (seed eq. 3, uncorrected).
 formulation=${FORMULATION:-corrected}
 corr=$([[ $formulation == corrected ]] && echo true || echo false)
-echo "# formulation: $formulation; Euler-Bernoulli T1 = 107.1 ps" >"$out/plate_convergence.csv"
+alpha=${ALPHA:-0.2}  # artificial viscosity of the plate scene
+echo "# formulation: $formulation, alpha $alpha; Euler-Bernoulli T1 = 107.1 ps" >"$out/plate_convergence.csv"
 echo "spacing_A,particles_across,particles,dt_ps,period_ps,error_pct,wall_s" >>"$out/plate_convergence.csv"
 for c in "${cases[@]}"; do
   read -r dx dt <<<"$c"
   dir="$out/dx_$dx"
   start=$(date +%s.%N)
   "$mdsph" run "$root/scenes/plate.lua" --out "$dir" --threads "${THREADS:-2}" \
-    --set spacing="$dx" --set dt="$dt" --set periods=1.35 --set correction="$corr" >"$dir.log" 2>&1
+    --set spacing="$dx" --set dt="$dt" --set periods=1.35 --set correction="$corr" --set alpha="$alpha" >"$dir.log" 2>&1
   end=$(date +%s.%N)
   /usr/bin/python3 - "$dir" "$dx" "$dt" "$start" "$end" "$out/plate_convergence.csv" <<'PY'
 import csv, re, sys
