@@ -67,23 +67,34 @@ void Probe::step(Scene& scene) {
   const std::size_t n = ps.size();
   std::vector<double> acc(slots_.size(), 0.0);
   std::size_t count = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (mask_ != 0 && !(g[i] & mask_)) continue;
-    ++count;
-    if (field_ == "position" || field_ == "velocity" || field_ == "force") {
-      const Vec3& v = ps.get<Vec3>(field_)[i];
-      for (int c = 0; c < 3; ++c) acc[c] += v[c];
-    } else if (field_ == "stress") {
-      const Sym6& s = ps.get<Sym6>("stress")[i];
-      for (int c = 0; c < 6; ++c) acc[c] += s[c] * units::kEvPerA3ToGPa;
-    } else {
-      const double v = ps.get<double>(field_)[i];
-      acc[0] += field_ == "pressure" ? v * units::kEvPerA3ToGPa : v;
-    }
+  auto selected = [&](std::size_t i) { return mask_ == 0 || (g[i] & mask_); };
+  // The field is resolved once per call, not per particle.
+  if (field_ == "position" || field_ == "velocity" || field_ == "force") {
+    const auto& v = ps.get<Vec3>(field_);
+    for (std::size_t i = 0; i < n; ++i)
+      if (selected(i)) {
+        ++count;
+        for (int c = 0; c < 3; ++c) acc[c] += v[i][c];
+      }
+  } else if (field_ == "stress") {
+    const auto& s = ps.get<Sym6>("stress");
+    for (std::size_t i = 0; i < n; ++i)
+      if (selected(i)) {
+        ++count;
+        for (int c = 0; c < 6; ++c) acc[c] += s[i][c] * units::kEvPerA3ToGPa;
+      }
+  } else {
+    const auto& v = ps.get<double>(field_);
+    const double scale = field_ == "pressure" ? units::kEvPerA3ToGPa : 1.0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (selected(i)) {
+        ++count;
+        acc[0] += scale * v[i];
+      }
   }
-  const double scale = sum_ || count == 0 ? 1.0 : 1.0 / double(count);
+  const double norm = sum_ || count == 0 ? 1.0 : 1.0 / double(count);
   for (std::size_t k = 0; k < slots_.size(); ++k)
-    scene.observables[slots_[k]].value = acc[k] * scale;
+    scene.observables[slots_[k]].value = acc[k] * norm;
 }
 
 }  // namespace mdsph
