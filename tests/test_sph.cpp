@@ -287,3 +287,17 @@ TEST_CASE("Indenter: force K (R - r)^2 on a single particle and the reaction bal
   CHECK(obs[2].value == doctest::Approx(-f[1]));              // reaction = minus the particle force
   CHECK(obs[1].value == doctest::Approx(1.0 - (5.0 - 5.0)));  // depth: surface 1, tip at y = 0
 }
+
+TEST_CASE("SPH scene: uniaxial-stress tension (free lateral surfaces) has slope E") {
+  auto h = run_scene("scenes/tension_sph.lua",
+                     {"mode=uniaxial_stress", "strain=0.02", "history_every=10"});
+  const auto& top = h.at("gauge_top_y[A]");
+  const auto& bottom = h.at("gauge_bottom_y[A]");
+  const auto& syy = h.at("mid_yy[GPa]");
+  const auto& sxx = h.at("mid_xx[GPa]");
+  const std::size_t k = syy.size() - 1;
+  const double eps = (top[k] - bottom[k]) / (top[0] - bottom[0]) - 1.0;
+  MESSAGE("uniaxial stress: slope " << syy[k] / eps << " GPa (E = 311.1), sigma_xx " << sxx[k]);
+  CHECK(syy[k] / eps == doctest::Approx(311.1).epsilon(0.03));
+  CHECK(std::abs(sxx[k]) < 0.02 * syy[k]);  // lateral surfaces are free
+}
