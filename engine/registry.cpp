@@ -11,6 +11,7 @@
 #include "engine/sph_density.hpp"
 #include "engine/sph_force.hpp"
 #include "engine/sph_stress.hpp"
+#include "engine/tlsph.hpp"
 #include "engine/vtk_writer.hpp"
 
 namespace mdsph {
@@ -24,6 +25,7 @@ const Registry& Registry::instance() {
     r.add<SPHDensity>("SPHDensity");
     r.add<SPHStress>("SPHStress");
     r.add<SPHForce>("SPHForce");
+    r.add<TLSPH>("TLSPH");
     r.add<Indenter>("Indenter");
     r.add<Integrator>("Integrator");
     r.add<VTKWriter>("VTKWriter");

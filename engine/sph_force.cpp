@@ -60,42 +60,7 @@ void SPHForce::setup(Scene& scene) {
     throw ConfigError(
         "SPHForce needs SPHStress earlier in the engine list (it sets the sound speed)");
   w_dp_ = kernel_.w(scene.sph.spacing);
-  check_time_step(scene, false);
-}
-
-void SPHForce::check_time_step(const Scene& scene, bool with_forces) const {
-  const auto& ps = scene.particles;
-  const double h = kernel_.h, cL = scene.sph.cL;
-  double limit = 1e300;
-  std::size_t who = 0;
-  std::string why;
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    if (ps.kind()[i] != 1) continue;
-    const double v = ps.v()[i].norm();
-    const double dt_c = cfl_ * h / (cL + v);
-    if (dt_c < limit) {
-      limit = dt_c, who = i;
-      std::ostringstream os;
-      os << "cfl h/(c_L + |v|) with h = " << h << " Å, c_L = " << cL << " Å/ps, |v| = " << v
-         << " Å/ps";
-      why = os.str();
-    }
-    if (with_forces) {
-      const double a = units::kFtm2v * ps.f()[i].norm() / ps.m()[i];
-      const double dt_a = a > 0 ? 0.25 * std::sqrt(h / a) : 1e300;
-      if (dt_a < limit) {
-        limit = dt_a, who = i;
-        std::ostringstream os;
-        os << "0.25 sqrt(h/|a|) with h = " << h << " Å, |a| = " << a << " Å/ps²";
-        why = os.str();
-      }
-    }
-  }
-  if (scene.dt <= limit) return;
-  std::ostringstream os;
-  os << "time step " << scene.dt << " ps exceeds the SPH limit " << limit << " ps = " << why
-     << "; use dt <= " << limit << " ps";
-  throw NumericalError(name(), scene.step, ps.id()[who], os.str());
+  sph::check_time_step(scene, kernel_.h, cfl_, false, name());
 }
 
 void SPHForce::step(Scene& scene) {
@@ -150,7 +115,7 @@ void SPHForce::step(Scene& scene) {
       });
   force.reduce();
   if (check_every_ > 0 && !scene.initial_pass && scene.step % check_every_ == 0)
-    check_time_step(scene, true);
+    sph::check_time_step(scene, kernel_.h, cfl_, true, name());
 }
 
 }  // namespace mdsph

@@ -27,8 +27,6 @@ class SPHForce : public Engine {
   void step(Scene& scene) override;
 
  private:
-  void check_time_step(const Scene& scene, bool with_forces) const;
-
   double alpha_, beta_, eps_as_, n_as_, cfl_;
   bool artificial_stress_;
   long check_every_;

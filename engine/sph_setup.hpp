@@ -1,5 +1,5 @@
 // Set-up shared by the SPH engines: the scene's SPH settings must exist; the kernel they define;
-// the neighbour cutoff raised to the kernel support.
+// the neighbour cutoff raised to the kernel support; the time-step guard.
 #pragma once
 
 #include <algorithm>
@@ -21,5 +21,11 @@ inline Kernel scene_kernel(Scene& scene, const std::string& engine) {
   scene.neighbors.cutoff = std::max(scene.neighbors.cutoff, k.support());
   return k;
 }
+
+// The SPH time-step guard (docs/PHYSICS.md §9.2): throws NumericalError (exit 3) naming `engine`,
+// the step and the particle when dt > cfl h/(c_L + |v_i|) for some SPH particle or, with
+// `with_forces`, dt > 0.25 sqrt(h/|a_i|). The message gives the limit and what set it.
+void check_time_step(const Scene& scene, double h, double cfl, bool with_forces,
+                     const std::string& engine);
 
 }  // namespace mdsph::sph

@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include "engine/errors.hpp"
+#include "engine/material_params.hpp"
 #include "engine/pair_loop.hpp"
 #include "engine/scene.hpp"
 #include "engine/sph_setup.hpp"
@@ -14,47 +15,19 @@
 namespace mdsph {
 
 ParamSchema SPHStress::schema() {
-  return {
-      p_real("E", std::nullopt, 1e-9, {}, "eV/Å³", "Young's modulus (GPa: multiply by units.GPa)"),
-      p_real("nu", std::nullopt, -0.99, 0.4999, "", "Poisson ratio"),
-      p_choice("hardening", "swift", {"swift", "ludwik", "linear", "none"},
-               "hardening law; none = elastic (no yield)"),
-      p_real("sigma_y", 0.0, 0.0, {}, "eV/Å³", "initial yield stress (required unless none)"),
-      p_real("n", 0.0, 0.0, 1.0, "", "hardening exponent (swift, ludwik)"),
-      p_real("F", 0.0, 0.0, {}, "eV/Å³", "strength coefficient (swift, ludwik)"),
-      p_real("H", 0.0, 0.0, {}, "eV/Å³", "hardening modulus (linear)"),
-      p_real("sigma_max", 0.0, 0.0, {}, "eV/Å³", "cap on the flow stress (0 = none)"),
-      p_choice("eos", "linear", {"linear", "tait"}, "equation of state"),
-      p_real("tait_n", 7.0, 1e-3, 20.0, "", "exponent of the Tait/Murnaghan EOS"),
+  ParamSchema s = material::j2_schema();
+  s.push_back(
       p_bool("correction", false,
-             "first-order kernel gradient correction (Randles-Libersky) of the velocity gradient"),
-  };
+             "first-order kernel gradient correction (Randles-Libersky) of the velocity gradient"));
+  return s;
 }
 
 SPHStress::SPHStress(const ParamTable& p)
     : Engine(p),
+      mat_(material::j2_from_params(p, "SPHStress")),
       tait_(p.get_string("eos") == "tait"),
       correction_(p.get_bool("correction")),
-      tait_n_(p.get_real("tait_n")) {
-  mat_.E = p.get_real("E");
-  mat_.nu = p.get_real("nu");
-  material::hardening_from_name(p.get_string("hardening"), mat_.hardening);
-  mat_.sigma_y = p.get_real("sigma_y");
-  mat_.n = p.get_real("n");
-  mat_.F = p.get_real("F");
-  mat_.H = p.get_real("H");
-  mat_.sigma_max = p.get_real("sigma_max");
-  using material::Hardening;
-  if (mat_.hardening != Hardening::None && !(mat_.sigma_y > 0))
-    throw ConfigError("SPHStress: hardening " + p.get_string("hardening") +
-                      " needs sigma_y > 0 (or hardening = \"none\" for an elastic solid)");
-  if ((mat_.hardening == Hardening::Swift || mat_.hardening == Hardening::Ludwik) &&
-      !(mat_.n > 0 && mat_.F > 0))
-    throw ConfigError("SPHStress: hardening " + p.get_string("hardening") +
-                      " needs n > 0 and F > 0");
-  if (mat_.hardening == Hardening::Swift && mat_.F <= mat_.sigma_y)
-    throw ConfigError("SPHStress: swift hardening needs F > sigma_y");
-}
+      tait_n_(p.get_real("tait_n")) {}
 
 void SPHStress::declare(FieldAccess& access) const {
   access.reads("position");

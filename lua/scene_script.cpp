@@ -698,19 +698,31 @@ int l_engines(lua_State* L) {
     if (ld.engines_set) throw ConfigError("engines{...} may be called only once");
     if (lua_gettop(L) != 1 || lua_type(L, 1) != LUA_TTABLE)
       throw ConfigError("engines expects a list: engines{ ForceReset{}, CellBinner{...}, ... }");
-    const lua_Integer n = lua_Integer(lua_rawlen(L, 1));
-    for (lua_Integer k = 1; k <= n; ++k) {
-      lua_rawgeti(L, 1, k);
-      auto* idx = static_cast<int*>(luaL_testudata(L, -1, kEngineMeta));
-      lua_pop(L, 1);
-      if (!idx)
-        throw ConfigError("engines: entry " + std::to_string(k) +
-                          " is not an engine (write Name{...}, e.g. LJForce{})");
-      if (!ld.created[*idx])
-        throw ConfigError("engines: entry " + std::to_string(k) + " (" + ld.created_at[*idx] +
-                          ") is listed twice; create one engine per entry");
-      ld.out->engines.push_back(std::move(ld.created[*idx]));
-    }
+    // Entries are engines or plain lists of engines (a scene may build part of its list in a
+    // variable and splice it in), nested to any depth.
+    auto add_list = [&](auto& self, int t, const std::string& prefix) -> void {
+      const lua_Integer n = lua_Integer(lua_rawlen(L, t));
+      for (lua_Integer k = 1; k <= n; ++k) {
+        lua_rawgeti(L, t, k);
+        const std::string here = prefix + std::to_string(k);
+        if (lua_type(L, -1) == LUA_TTABLE && !lua_getmetatable(L, -1)) {
+          self(self, lua_gettop(L), here + ".");
+          lua_pop(L, 1);
+          continue;
+        }
+        if (lua_type(L, -1) == LUA_TTABLE) lua_pop(L, 1);  // the metatable pushed by the test
+        auto* idx = static_cast<int*>(luaL_testudata(L, -1, kEngineMeta));
+        lua_pop(L, 1);
+        if (!idx)
+          throw ConfigError("engines: entry " + here +
+                            " is not an engine (write Name{...}, e.g. LJForce{})");
+        if (!ld.created[*idx])
+          throw ConfigError("engines: entry " + here + " (" + ld.created_at[*idx] +
+                            ") is listed twice; create one engine per entry");
+        ld.out->engines.push_back(std::move(ld.created[*idx]));
+      }
+    };
+    add_list(add_list, 1, "");
     lua_pushnil(L);
     if (lua_next(L, 1) != 0 && !(lua_type(L, -2) == LUA_TNUMBER)) {
       lua_pop(L, 2);

@@ -16,6 +16,8 @@ local p = params {
   dt = { 0.01, unit = "ps", doc = "time step (SPH limit 0.3 h/c_L = 0.011 ps at spacing 4)" },
   material = { "saitoh2010", doc = "material preset (run elastic)" },
   alpha = { 0.2, doc = "artificial viscosity alpha" },
+  formulation = { "updated", doc = "updated (SPHDensity + SPHStress + SPHForce) or total (TLSPH, total-Lagrangian)" },
+  hourglass = { 10.0, doc = "hourglass-control coefficient of TLSPH (formulation = total)" },
   correction = { false, doc = "kernel gradient correction of the velocity gradient" },
   artificial_stress = { false, doc = "Gray-Monaghan artificial stress (it softens the tensile side; see docs/results.md)" },
   layers_z = { 2, doc = "particles across the periodic z direction" },
@@ -51,13 +53,24 @@ local period = 2 * math.pi / omega
 sph { kernel = p.kernel, spacing = dx, h_factor = p.h_factor, rho0 = al.rho0 }
 simulation { dt = p.dt, steps = math.floor(p.periods * period / p.dt + 0.5) }
 
+local solid
+if p.formulation == "total" then
+  solid = { TLSPH(with(m, { hardening = "none", hourglass = p.hourglass, alpha = p.alpha, beta = 0.0 })) }
+elseif p.formulation == "updated" then
+  solid = {
+    CellBinner { skin = 0.1 * dx },
+    SPHDensity {},
+    SPHStress(with(m, { hardening = "none", correction = p.correction })),
+    SPHForce { alpha = p.alpha, beta = 0.0, artificial_stress = p.artificial_stress,
+               correction = p.correction },
+  }
+else
+  error("unknown formulation '" .. p.formulation .. "'; valid: updated, total")
+end
+
 engines {
   ForceReset {},
-  CellBinner { skin = 0.1 * dx },
-  SPHDensity {},
-  SPHStress(with(m, { hardening = "none", correction = p.correction })),
-  SPHForce { alpha = p.alpha, beta = 0.0, artificial_stress = p.artificial_stress,
-             correction = p.correction },
+  solid,
   Integrator { fixed = { "clamp" } },
   Probe { name = "tip", group = "tip", field = "position", every = p.history_every },
   VTKWriter { every = p.vtk_every },

@@ -28,7 +28,7 @@ TEST_CASE("every registered engine constructs from its default parameters") {
         else
           required[p.name] = p.min ? *p.min : 1.0;
       }
-    if (name == "SPHStress") {  // a material needs consistent values: the saitoh2010 preset
+    if (name == "SPHStress" || name == "TLSPH") {  // a material: the saitoh2010 preset
       required = {
           {"E", 1.94173}, {"nu", 0.361}, {"sigma_y", 0.043703}, {"F", 0.352458}, {"n", 0.3605}};
     }

@@ -13,35 +13,19 @@
 #include "engine/sph_stress.hpp"
 #include "engine/units.hpp"
 #include "lua/scene_script.hpp"
+#include "scene_util.hpp"
 #include "test_util.hpp"
 
 using namespace mdsph;
+using test::load_text;
+using test::Loaded;
+using test::run_scene;
+using test::zero_crossings;
 
 namespace {
 
-// Build a scene from Lua text; return it with its pipeline set up and the step-0 pass done.
-struct Loaded {
-  LoadedScene scene;
-  std::unique_ptr<Pipeline> pipeline;
-};
-
-Loaded load_text(const std::string& name, const std::string& text, bool initialize = true) {
-  const auto dir = test::temp_dir("sph_" + name);
-  const auto path = (dir / (name + ".lua")).string();
-  std::ofstream(path) << text;
-  Loaded out{load_scene(path, {}), nullptr};
-  out.pipeline = std::make_unique<Pipeline>(std::move(out.scene.engines));
-  out.scene.scene->dry_run = true;
-  out.scene.scene->output_dir = dir;
-  out.pipeline->setup(*out.scene.scene);
-  if (initialize) out.pipeline->initialize(*out.scene.scene);
-  return out;
-}
-
 const SPHStress& stress_engine(const Pipeline& p) {
-  for (const auto& e : p.engines())
-    if (e->name() == "SPHStress") return static_cast<const SPHStress&>(*e);
-  throw std::logic_error("no SPHStress");
+  return test::engine<SPHStress>(p, "SPHStress");
 }
 
 const char* kBlock =
@@ -49,30 +33,6 @@ const char* kBlock =
     "block { lo = {0, 0, 0}, hi = {15, 15, 15}, spacing = 2.5, density = 1.6 }\n"
     "sph { spacing = 2.5, h_factor = 1.3, rho0 = 1.6 }\n"
     "simulation { dt = 0.001, steps = 1 }\n";
-
-std::map<std::string, std::vector<double>> run_scene(const std::string& scene,
-                                                     std::vector<std::string> sets) {
-  const auto dir = test::temp_dir("sphscene_" + std::filesystem::path(scene).stem().string());
-  std::vector<std::string> args = {
-      "run", test::source_path(scene), "--out", dir.string(), "--threads", "1"};
-  for (const auto& s : sets) args.insert(args.end(), {"--set", s});
-  std::ostringstream out, err;
-  const int rc = run_cli(args, out, err);
-  REQUIRE_MESSAGE(rc == 0, err.str());
-  auto cols = test::read_csv(dir / "history.csv");
-  std::filesystem::remove_all(dir);
-  return cols;
-}
-
-// Times at which `y - y[0]` changes sign (linear interpolation).
-std::vector<double> zero_crossings(const std::vector<double>& t, const std::vector<double>& y) {
-  std::vector<double> c;
-  for (std::size_t k = 1; k < y.size(); ++k) {
-    const double a = y[k - 1] - y[0], b = y[k] - y[0];
-    if (a * b < 0) c.push_back(t[k - 1] + (t[k] - t[k - 1]) * a / (a - b));
-  }
-  return c;
-}
 
 }  // namespace
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Plate-period convergence (docs/PHYSICS.md §11.2): run scenes/plate.lua at several resolutions
 # and print the period of the tip oscillation against Euler-Bernoulli (107.1 ps), with the cost.
-# usage: [FORMULATION=corrected|standard] [ALPHA=0.2] [THREADS=2] bash tests/validation/plate_convergence.sh [BUILD_DIR] [OUT_DIR]
+# usage: [FORMULATION=total|corrected|standard] [ALPHA=0.2] [HOURGLASS=10] [THREADS=2] [CASES="4 5 ..."] bash tests/validation/plate_convergence.sh [BUILD_DIR] [OUT_DIR]
 # Writes OUT_DIR/plate_convergence.csv and one run folder per resolution. Takes ~10 minutes.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -12,20 +12,29 @@ mdsph="$build/mdsph"
 [[ -x $mdsph ]] || { echo "no mdsph in $build: build it first (bash .ci/build.sh)" >&2; exit 1; }
 mkdir -p "$out"
 # spacing (Å) -> particles across t = 20 Å; dt from the SPH limit 0.3 h/c_L (h = 1.3 spacing).
-cases=("4.0 0.01" "2.857142857142857 0.007" "2.0 0.005" "1.4285714285714286 0.0035")
-# FORMULATION: "corrected" (kernel correction in the velocity gradient and the momentum equation,
-# the consistent pair) or "standard" (seed eq. 3, uncorrected).
-formulation=${FORMULATION:-corrected}
-corr=$([[ $formulation == corrected ]] && echo true || echo false)
+cases=("4.0 0.01" "2.857142857142857 0.007" "2.0 0.005" "1.4285714285714286 0.0035" "1.0 0.0025")
+# FORMULATION: "total" (TLSPH, total-Lagrangian with hourglass control), "corrected" (updated
+# Lagrangian, kernel correction in the velocity gradient and the momentum equation, the
+# consistent pair) or "standard" (updated Lagrangian, seed eq. 3, uncorrected).
+formulation=${FORMULATION:-total}
+case $formulation in
+  total) sets=(--set formulation=total --set hourglass="${HOURGLASS:-10}") ;;
+  corrected) sets=(--set formulation=updated --set correction=true) ;;
+  standard) sets=(--set formulation=updated --set correction=false) ;;
+  *) echo "FORMULATION must be total, corrected or standard" >&2; exit 2 ;;
+esac
 alpha=${ALPHA:-0.2}  # artificial viscosity of the plate scene
-echo "# formulation: $formulation, alpha $alpha; Euler-Bernoulli T1 = 107.1 ps" >"$out/plate_convergence.csv"
+# CASES: which of the resolutions to run (indices 0..4 into `cases`), all by default.
+read -r -a pick <<<"${CASES:-0 1 2 3 4}"
+echo "# formulation: $formulation, alpha $alpha, hourglass ${HOURGLASS:-10}; Euler-Bernoulli T1 = 107.1 ps" >"$out/plate_convergence.csv"
 echo "spacing_A,particles_across,particles,dt_ps,period_ps,error_pct,wall_s" >>"$out/plate_convergence.csv"
-for c in "${cases[@]}"; do
+for ci in "${pick[@]}"; do
+  c=${cases[$ci]}
   read -r dx dt <<<"$c"
   dir="$out/dx_$dx"
   start=$(date +%s.%N)
   "$mdsph" run "$root/scenes/plate.lua" --out "$dir" --threads "${THREADS:-2}" \
-    --set spacing="$dx" --set dt="$dt" --set periods=1.35 --set correction="$corr" --set alpha="$alpha" >"$dir.log" 2>&1
+    --set spacing="$dx" --set dt="$dt" --set periods=1.35 "${sets[@]}" --set alpha="$alpha" >"$dir.log" 2>&1
   end=$(date +%s.%N)
   /usr/bin/python3 - "$dir" "$dx" "$dt" "$start" "$end" "$out/plate_convergence.csv" <<'PY'
 import csv, re, sys
