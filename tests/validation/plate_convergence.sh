@@ -26,7 +26,8 @@ esac
 alpha=${ALPHA:-0.2}  # artificial viscosity of the plate scene
 # CASES: which of the resolutions to run (indices 0..4 into `cases`), all by default.
 read -r -a pick <<<"${CASES:-0 1 2 3 4}"
-echo "# formulation: $formulation, alpha $alpha, hourglass ${HOURGLASS:-10}; Euler-Bernoulli T1 = 107.1 ps" >"$out/plate_convergence.csv"
+hg=$([[ $formulation == total ]] && echo ", hourglass ${HOURGLASS:-10}" || true)
+echo "# formulation: $formulation, alpha $alpha$hg; Euler-Bernoulli T1 = 107.1 ps" >"$out/plate_convergence.csv"
 echo "spacing_A,particles_across,particles,dt_ps,period_ps,error_pct,wall_s" >>"$out/plate_convergence.csv"
 for ci in "${pick[@]}"; do
   c=${cases[$ci]}
