@@ -28,6 +28,13 @@ class FieldAccess {
   void reads(std::string_view field) { reads_.emplace_back(field); }
   // Read if some earlier engine provides it; otherwise the engine works without it.
   void reads_if_available(std::string_view field) { optional_reads_.emplace_back(field); }
+  // Read on the engine's own steps, and every earlier engine that provides the field on demand
+  // computes its part then, even when other engines write the rest (e.g. atom stresses from
+  // LJForce next to SPH stresses from SPHStress). Outputs (Probe, ControlVolume) sample.
+  void samples(std::string_view field) {
+    reads_.emplace_back(field);
+    samples_.emplace_back(field);
+  }
   void writes(std::string_view field) { writes_.emplace_back(field); }
   // An optional output, computed only on steps where an engine that reads it runs.
   void provides(std::string_view field) { provides_.emplace_back(field); }
@@ -35,12 +42,13 @@ class FieldAccess {
 
   const std::vector<std::string>& reads() const { return reads_; }
   const std::vector<std::string>& optional_reads() const { return optional_reads_; }
+  const std::vector<std::string>& sampled() const { return samples_; }
   const std::vector<std::string>& writes() const { return writes_; }
   const std::vector<std::string>& provides() const { return provides_; }
   double neighbor_cutoff() const { return cutoff_; }
 
  private:
-  std::vector<std::string> reads_, optional_reads_, writes_, provides_;
+  std::vector<std::string> reads_, optional_reads_, samples_, writes_, provides_;
   double cutoff_ = 0.0;
 };
 

@@ -81,8 +81,12 @@ void LJForce::compute(Scene& scene) {
   std::vector<Sym6> dummy_w;
   auto& pe = kEnergy ? ps.get<double>("potential_energy") : dummy_e;
   auto& st = kVirial ? ps.get<Sym6>("stress") : dummy_w;
-  if constexpr (kEnergy) std::fill(pe.begin(), pe.end(), 0.0);
-  if constexpr (kVirial) std::fill(st.begin(), st.end(), Sym6::Zero());
+  // Reset only the atoms' entries: SPH particles' stress belongs to the SPH engines.
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (kFilter && kind[i] != 0) continue;
+    if constexpr (kEnergy) pe[i] = 0.0;
+    if constexpr (kVirial) st[i] = Sym6::Zero();
+  }
   ScatterBuffer<double> energy(pe, kEnergy ? threads : 1);
   ScatterBuffer<Sym6> stress(st, kVirial ? threads : 1);
   const double rc2 = pair_.rc2;

@@ -64,9 +64,12 @@ void Pipeline::setup(Scene& scene) {
         reads.push_back(f);
         resolved_optional_[k].push_back(f);
       }
+    // A provided field is demanded by readers that have no other source for it, and by
+    // samplers and optional readers (outputs), which want every provider's part.
     for (const auto& f : reads) {
       used.insert(f);
-      if (provided.count(f) && !available.count(f)) readers[f].push_back(k);
+      const bool output = contains(acc.sampled(), f) || contains(resolved_optional_[k], f);
+      if (provided.count(f) && (!available.count(f) || output)) readers[f].push_back(k);
     }
     for (const auto& f : acc.writes()) available.insert(f), used.insert(f);
     for (const auto& f : acc.provides()) provided.insert(f);

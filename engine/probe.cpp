@@ -2,15 +2,16 @@
 
 #include "engine/errors.hpp"
 #include "engine/scene.hpp"
+#include "engine/tensor.hpp"
 #include "engine/units.hpp"
 
 namespace mdsph {
 
 namespace {
 
-const std::vector<std::string> kFields = {"position",       "velocity",        "force",
-                                          "stress",         "density",         "pressure",
-                                          "plastic_strain", "potential_energy"};
+const std::vector<std::string> kFields = {"position",       "velocity",         "force",
+                                          "stress",         "density",          "pressure",
+                                          "plastic_strain", "potential_energy", "von_mises"};
 
 }  // namespace
 
@@ -20,7 +21,10 @@ ParamSchema Probe::schema() {
       p_choice("field", "position", kFields, "the particle field to reduce"),
       p_string("group", std::string("all"), "the particles to reduce over"),
       p_choice("reduce", "mean", {"mean", "sum"}, "mean or sum over the group"),
-      p_int("every", 1, 1, {}, "steps", "evaluate every N steps (match History's every)"),
+      p_int("every", 1, 1, {}, "steps", "report every N steps (match History's every)"),
+      p_int("window", 1, 1, {}, "steps",
+            "average over the last `window` steps up to each report (<= every; 1 = "
+            "instantaneous). MD stresses in Fig. 6 use 1000 steps = 1 ps"),
   };
 }
 
@@ -31,13 +35,17 @@ Probe::Probe(const ParamTable& p)
       group_(p.get_string("group")),
       sum_(p.get_string("reduce") == "sum") {
   trigger_.every = p.get_int("every");
+  trigger_.window = p.get_int("window");
+  if (trigger_.window > trigger_.every)
+    throw ConfigError("Probe: window (" + std::to_string(trigger_.window) +
+                      " steps) must not exceed every (" + std::to_string(trigger_.every) + ")");
   if (name_.empty() || name_.find_first_of(",\n\"") != std::string::npos)
     throw ConfigError("Probe: name must be non-empty and contain no comma or quote");
 }
 
 void Probe::declare(FieldAccess& access) const {
   access.reads("group");
-  access.reads(field_);
+  access.samples(field_ == "von_mises" ? std::string("stress") : field_);
 }
 
 void Probe::setup(Scene& scene) {
@@ -52,6 +60,8 @@ void Probe::setup(Scene& scene) {
     for (const char* c : {"x", "y", "z"}) add(c, unit);
   } else if (field_ == "stress") {
     for (const char* c : {"xx", "yy", "zz", "xy", "yz", "xz"}) add(c, "GPa");
+  } else if (field_ == "von_mises") {
+    add("", "GPa");
   } else {
     const std::string unit = field_ == "density"            ? "amu/A^3"
                              : field_ == "pressure"         ? "GPa"
@@ -83,6 +93,13 @@ void Probe::step(Scene& scene) {
         ++count;
         for (int c = 0; c < 6; ++c) acc[c] += s[i][c] * units::kEvPerA3ToGPa;
       }
+  } else if (field_ == "von_mises") {
+    const auto& s = ps.get<Sym6>("stress");
+    for (std::size_t i = 0; i < n; ++i)
+      if (selected(i)) {
+        ++count;
+        acc[0] += von_mises(s[i]) * units::kEvPerA3ToGPa;
+      }
   } else {
     const auto& v = ps.get<double>(field_);
     const double scale = field_ == "pressure" ? units::kEvPerA3ToGPa : 1.0;
@@ -93,8 +110,15 @@ void Probe::step(Scene& scene) {
       }
   }
   const double norm = sum_ || count == 0 ? 1.0 : 1.0 / double(count);
-  for (std::size_t k = 0; k < slots_.size(); ++k)
-    scene.observables[slots_[k]].value = acc[k] * norm;
+  if (running_.size() != slots_.size()) running_.assign(slots_.size(), 0.0);
+  for (std::size_t k = 0; k < slots_.size(); ++k) running_[k] += acc[k] * norm;
+  ++samples_;
+  if (!trigger_.reports(scene.step)) return;
+  for (std::size_t k = 0; k < slots_.size(); ++k) {
+    scene.observables[slots_[k]].value = running_[k] / double(samples_);
+    running_[k] = 0.0;
+  }
+  samples_ = 0;
 }
 
 }  // namespace mdsph

@@ -13,7 +13,8 @@ class Probe : public Engine {
   static constexpr const char* kDoc =
       "Averages (or sums) a particle field over a group every `every` steps and reports it as "
       "history columns NAME_<component>[unit]: position, velocity, force (3 components), stress "
-      "(6, GPa), density, pressure (GPa), plastic_strain, potential_energy (1).";
+      "(6, GPa), von_mises (GPa), density, pressure (GPa), plastic_strain, potential_energy (1). "
+      "With window > 1 each report is the mean over the last `window` steps (control volumes).";
   static ParamSchema schema();
   explicit Probe(const ParamTable& p);
 
@@ -26,6 +27,8 @@ class Probe : public Engine {
   bool sum_ = false;
   std::uint32_t mask_ = 0;
   std::vector<std::size_t> slots_;  // observable indices
+  std::vector<double> running_;     // sums over the current window
+  long samples_ = 0;
 };
 
 }  // namespace mdsph

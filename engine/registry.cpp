@@ -1,5 +1,6 @@
 #include "engine/registry.hpp"
 
+#include "engine/bridge_force.hpp"
 #include "engine/cell_binner.hpp"
 #include "engine/errors.hpp"
 #include "engine/force_reset.hpp"
@@ -26,6 +27,7 @@ const Registry& Registry::instance() {
     r.add<SPHStress>("SPHStress");
     r.add<SPHForce>("SPHForce");
     r.add<TLSPH>("TLSPH");
+    r.add<BridgeForce>("BridgeForce");
     r.add<Indenter>("Indenter");
     r.add<Integrator>("Integrator");
     r.add<VTKWriter>("VTKWriter");

@@ -19,6 +19,10 @@ ParamSchema SPHStress::schema() {
   s.push_back(
       p_bool("correction", false,
              "first-order kernel gradient correction (Randles-Libersky) of the velocity gradient"));
+  s.push_back(
+      p_bool("atoms", true,
+             "MD-SPH coupling (PHYSICS §7.2): MD atoms count as neighbours in the velocity "
+             "gradient (volume m/rho from SPHDensity). Only acts when the scene has atoms"));
   return s;
 }
 
@@ -27,6 +31,7 @@ SPHStress::SPHStress(const ParamTable& p)
       mat_(material::j2_from_params(p, "SPHStress")),
       tait_(p.get_string("eos") == "tait"),
       correction_(p.get_bool("correction")),
+      couple_atoms_(p.get_bool("atoms")),
       tait_n_(p.get_real("tait_n")) {}
 
 void SPHStress::declare(FieldAccess& access) const {
@@ -48,6 +53,8 @@ void SPHStress::setup(Scene& scene) {
   kernel_ = sph::scene_kernel(scene, name());
   scene.sph.c0 = std::sqrt(units::kFtm2v * mat_.K() / scene.sph.rho0);
   scene.sph.cL = std::sqrt(units::kFtm2v * (mat_.K() + 4.0 * mat_.G() / 3.0) / scene.sph.rho0);
+  atoms_ = false;
+  for (int k : scene.particles.kind()) atoms_ = atoms_ || (couple_atoms_ && k == int(Kind::MD));
 }
 
 void SPHStress::step(Scene& scene) {
@@ -60,6 +67,7 @@ void SPHStress::step(Scene& scene) {
   const int threads = omp_get_max_threads();
   const sph::KernelTable k(kernel_);
   const double rc2 = k.support() * k.support();
+  const bool atoms = atoms_;
 
   // Pass 1: for each pair, grad_i W_ij = g; both partners get -(v_ij g^T) V_partner in the raw
   // velocity gradient and, with the correction, -(x_ij g^T) V_partner in the moment matrix.
@@ -71,18 +79,20 @@ void SPHStress::step(Scene& scene) {
     ScatterBuffer<Mat3> mom(kMoment ? moment_ : grad_, kMoment ? threads : 1);
     for_each_pair(scene.neighbors, ps.x(), rc2, threads,
                   [&](int t, std::size_t i, std::size_t j, const Vec3& dx, double r2) {
-                    if (kind[i] != 1 || kind[j] != 1) return;
+                    // SPH particles sum over SPH neighbours, and over atoms when coupled.
+                    const bool si = kind[i] == 1, sj = kind[j] == 1;
+                    if (!(si && sj) && !(atoms && (si || sj))) return;
                     const Vec3 g = k.grad(dx, std::sqrt(r2));
                     const double vi = m[i] / rho[i], vj = m[j] / rho[j];
                     const Mat3 vg = (v[i] - v[j]) * g.transpose();
                     Mat3* gr = grd.for_thread(t);
-                    gr[i] -= vj * vg;
-                    gr[j] -= vi * vg;
+                    if (si) gr[i] -= vj * vg;
+                    if (sj) gr[j] -= vi * vg;
                     if constexpr (kMoment) {
                       const Mat3 xg = dx * g.transpose();
                       Mat3* mo = mom.for_thread(t);
-                      mo[i] -= vj * xg;
-                      mo[j] -= vi * xg;
+                      if (si) mo[i] -= vj * xg;
+                      if (sj) mo[j] -= vi * xg;
                     }
                   });
     grd.reduce();

@@ -32,7 +32,8 @@ class SPHStress : public Engine {
 
  private:
   material::J2Material mat_;
-  bool tait_ = false, correction_ = false;
+  bool tait_ = false, correction_ = false, couple_atoms_ = true;
+  bool atoms_ = false;  // coupling on and the scene has MD atoms
   double tait_n_ = 7.0;
   sph::Kernel kernel_;
   // Per particle: sum V (x_j - x_i) (x) gradW, sum V (v_j - v_i) (x) gradW, and the result L.

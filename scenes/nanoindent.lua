@@ -1,0 +1,112 @@
+-- Nanoindentation of an fcc Al slab, MD over SPH (the seed paper's §4.2; docs/PHYSICS.md §7, §10,
+-- §13). The (010) surface faces +y; counted from the bottom, sph_layers (010) atomic layers of SPH
+-- particles (the same fcc lattice, one particle per atom: mass 26.9815 amu, volume a0³/4) carry
+-- md_layers layers of LJ atoms; the bottom fixed_layers are fixed; periodic in x and z. A rigid
+-- sphere (Indenter, K (R - r)²) descends along -y at constant speed. MD-SPH pairs interact
+-- through BridgeForce (option `bridge`). sph_layers = 0 with md_layers = 26 is the same slab in
+-- full MD.
+--
+-- run = "demo" (default) is sized for a few minutes on 2 cores: 10 x 10 cells, 0.5 Å/ps (50 m/s),
+-- 2 Å gap, 22 ps (the tip reaches ~9 Å, past the middle of the 16 Å MD region). run = "paper" is
+-- the paper's run: 20 x 20 cells, 5 m/s, 10 Å gap, 600 ps (hours). Any parameter given with
+-- --set overrides the preset; 0 means "from the preset".
+--
+-- History: indenter_y, indenter_depth [A], indenter_force [eV/A]; control volumes under the
+-- axis, 3 layers thick, just above (MD) and just below (SPH) the interface: cv_md_*, cv_sph_*
+-- [GPa] (stress components and von Mises; MD averaged over `cv_window` steps).
+local al = lj_aluminium
+local p = params {
+  run = { "demo", doc = "demo (minutes) or paper (the full paper-length run, hours)" },
+  cells_x = { 0, doc = "fcc cells along x (0: demo 10, paper 20)" },
+  cells_z = { 0, doc = "fcc cells along z (0: demo 10, paper 20)" },
+  md_layers = { 8, doc = "(010) atomic layers of MD atoms on top" },
+  sph_layers = { 18, doc = "(010) layers of SPH particles below (0 = full MD)" },
+  fixed_layers = { 4, doc = "bottom layers held fixed" },
+  radius = { 20.0, unit = "Å", doc = "indenter radius R" },
+  speed = { 0.0, unit = "Å/ps", doc = "indenter speed (0: demo 0.5, paper 0.05 = 5 m/s)" },
+  gap = { 0.0, unit = "Å", doc = "initial gap between sphere and surface (0: demo 2, paper 10)" },
+  K = { 10.0, unit = "eV/Å³", doc = "indenter force constant" },
+  duration = { 0.0, unit = "ps", doc = "simulated time (0: demo 22, paper 600)" },
+  dt = { 0.001, unit = "ps", doc = "time step" },
+  bridge = { "B", doc = "MD-SPH bridging option: A (LJ across), B (SPH form), C (mean)" },
+  material = { "saitoh2010", doc = "SPH material preset: saitoh2010 or lj_consistent" },
+  cv_halfwidth = { 6.0, unit = "Å", doc = "half width in x and z of the control volumes" },
+  cv_window = { 0, doc = "steps of the MD stress time average (0: history_every)" },
+  vtk_every = { 0, doc = "steps between VTU files (0: demo 2000, paper 20000)" },
+  history_every = { 0, doc = "steps between history rows (0: demo 100, paper 1000)" },
+}
+local presets = {
+  demo = { cells_x = 10, cells_z = 10, speed = 0.5, gap = 2.0, duration = 22.0, vtk_every = 2000,
+           history_every = 100 },
+  paper = { cells_x = 20, cells_z = 20, speed = 0.05, gap = 10.0, duration = 600.0,
+            vtk_every = 20000, history_every = 1000 },
+}
+local preset = presets[p.run]
+if preset == nil then error("run must be demo or paper, got '" .. p.run .. "'") end
+for k, v in pairs(preset) do
+  if p[k] == 0 then p[k] = v end
+end
+if p.cv_window == 0 then p.cv_window = p.history_every end
+local m = materials[p.material]
+if m == nil then error("unknown material '" .. p.material .. "'; valid: saitoh2010, lj_consistent") end
+if p.bridge ~= "A" and p.bridge ~= "B" and p.bridge ~= "C" then
+  error("bridge must be A, B or C, got '" .. p.bridge .. "'")
+end
+local layers = p.md_layers + p.sph_layers
+if layers % 2 ~= 0 or p.md_layers < 0 or p.sph_layers < 0 or layers < 4 then
+  error("md_layers + sph_layers must be even and >= 4 (whole fcc cells), got " .. layers)
+end
+if p.fixed_layers < 0 or p.fixed_layers >= layers then
+  error("fixed_layers must be in 0 .. " .. layers - 1 .. ", got " .. p.fixed_layers)
+end
+
+local a = al.a0
+local dl = a / 2                    -- (010) layer spacing
+local W, D = p.cells_x * a, p.cells_z * a
+local top = (layers - 1) * dl       -- y of the surface layer (the lowest layer is at y = 0)
+local yc = top + p.radius + p.gap   -- initial indenter centre
+box { lo = { 0, -a, 0 }, hi = { W, yc + p.radius + a, D }, periodic = { true, false, true } }
+fcc { a = a, cells = { p.cells_x, layers / 2, p.cells_z }, mass = al.mass }
+if p.sph_layers > 0 then
+  select { layers = { 0, p.sph_layers - 1 }, kind = "sph" }
+end
+if p.fixed_layers > 0 then
+  select { layers = { 0, p.fixed_layers - 1 }, group = "fixed" }
+end
+-- Control volumes on the indenter axis: 3 layers above and 3 below the MD/SPH interface (in full
+-- MD, the same layers, so the two runs compare like for like).
+local s = p.sph_layers > 0 and p.sph_layers or 18
+local cx, cz, hw = W / 2, D / 2, p.cv_halfwidth
+select { region = { lo = { cx - hw, (s - 0.5) * dl, cz - hw }, hi = { cx + hw, (s + 2.5) * dl, cz + hw } },
+         group = "cv_md" }
+select { region = { lo = { cx - hw, (s - 3.5) * dl, cz - hw }, hi = { cx + hw, (s - 0.5) * dl, cz + hw } },
+         group = "cv_sph" }
+if p.sph_layers > 0 then
+  sph { spacing = al.spacing, h_factor = 1.3, rho0 = al.rho0 }
+end
+simulation { dt = p.dt, steps = math.floor(p.duration / p.dt + 0.5) }
+
+local coupled = {}
+if p.sph_layers > 0 then
+  coupled = {
+    SPHDensity {},
+    SPHStress(m),
+    BridgeForce { option = p.bridge },
+    SPHForce {},
+  }
+end
+local every, window = p.history_every, math.min(p.cv_window, p.history_every)
+engines {
+  ForceReset {},
+  CellBinner { skin = 1.0 },
+  LJForce { epsilon = al.epsilon, sigma = al.sigma, cutoff = al.cutoff, shift = true },
+  coupled,
+  Indenter { radius = p.radius, K = p.K, x = cx, y = yc, z = cz, vy = -p.speed },
+  Integrator { fixed = { "fixed" } },
+  Probe { name = "cv_md", group = "cv_md", field = "stress", every = every, window = window },
+  Probe { name = "cv_md_vm", group = "cv_md", field = "von_mises", every = every, window = window },
+  Probe { name = "cv_sph", group = "cv_sph", field = "stress", every = every },
+  Probe { name = "cv_sph_vm", group = "cv_sph", field = "von_mises", every = every },
+  VTKWriter { every = p.vtk_every },
+  History { every = every },
+}

@@ -1,0 +1,211 @@
+// MD-SPH force bridging (engine/bridge_force.hpp, docs/PHYSICS.md §7) and the nanoindentation
+// scene: exact linear momentum of an isolated coupled slab, the interface patch test under
+// uniform uniaxial strain, option A/C consistency, and a short indentation run.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <random>
+
+#include "engine/bridge_force.hpp"
+#include "engine/units.hpp"
+#include "scene_util.hpp"
+
+using namespace mdsph;
+using test::load_text;
+using test::Loaded;
+
+namespace {
+
+// An fcc column of LJ atoms (top `md` (010) layers) over SPH particles (bottom `sph` layers),
+// lattice a0, 2 x 2 cells across; `periodic` in x and z or an isolated block.
+std::string column(int md, int sph, bool periodic, const std::string& material,
+                   const std::string& bridge = "B") {
+  const int cells_y = (md + sph) / 2;
+  const std::string per = periodic ? "true" : "false";
+  const std::string pad = periodic ? "0" : "20";
+  return "local al = lj_aluminium\n"
+         "local a = al.a0\n"
+         "box { lo = {-" +
+         pad + ", -20, -" + pad + "}, hi = {2 * a + " + pad + ", " + std::to_string(cells_y) +
+         " * a + 20, 2 * a + " + pad + "}, periodic = {" + per + ", false, " + per + "} }\n" +
+         "fcc { a = a, cells = {2, " + std::to_string(cells_y) + ", 2}, mass = al.mass }\n" +
+         "select { layers = {0, " + std::to_string(sph - 1) + "}, kind = \"sph\" }\n" +
+         "sph { spacing = al.spacing, h_factor = 1.3, rho0 = al.rho0 }\n"
+         "simulation { dt = 0.001, steps = 1 }\n" +
+         "local engines_list = { ForceReset {}, CellBinner { skin = 1.0 },\n"
+         "  LJForce { epsilon = al.epsilon, sigma = al.sigma, cutoff = al.cutoff },\n"
+         "  SPHDensity {}, SPHStress(materials." +
+         material + "), BridgeForce { option = \"" + bridge +
+         "\" },\n"
+         "  SPHForce {} }\n";
+}
+
+Vec3 total_momentum(const ParticleStore& ps, double* scale = nullptr) {
+  Vec3 p = Vec3::Zero();
+  double s = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    p += ps.m()[i] * ps.v()[i];
+    s += ps.m()[i] * ps.v()[i].norm();
+  }
+  if (scale) *scale = s;
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("Bridge: an isolated coupled slab keeps its linear momentum over 10^4 steps") {
+  for (const std::string option : {"B", "C"}) {
+    INFO("option " << option);
+    Loaded s = load_text("bridge_momentum_" + option,
+                         column(8, 8, false, "saitoh2010", option) +
+                             "set_velocity { fn = function(x, y, z) return 0.05 * math.sin(x), "
+                             "0.04 * math.cos(y + z), 0.03 * math.sin(x * z) end }\n"
+                             "engines { engines_list, Integrator {} }\n");
+    auto& ps = s.scene.scene->particles;
+    double scale = 0;
+    const Vec3 p0 = total_momentum(ps, &scale);
+    const auto& bridge = test::engine<BridgeForce>(*s.pipeline, "BridgeForce");
+    REQUIRE(bridge.pairs() > 0);
+    // The 3 lowest MD layers (8 atoms each) lie within 2h = 6.65 Å of the top SPH layer (6.09 Å).
+    REQUIRE(bridge.transition_atoms() == 24);
+    double worst = 0;
+    for (int block = 0; block < 10; ++block) {
+      s.pipeline->run(*s.scene.scene, 1000);
+      worst = std::max(worst, (total_momentum(ps) - p0).norm() / scale);
+    }
+    MESSAGE("option " << option << ": max |P(t) - P(0)| / sum m|v| = " << worst);
+    CHECK(worst < 1e-12);
+    for (const auto& v : ps.v()) REQUIRE(std::isfinite(v.norm()));
+  }
+}
+
+TEST_CASE("Bridge patch test: uniform uniaxial strain across the interface (lj_consistent)") {
+  // 12 MD over 12 SPH (010) layers, periodic in x and z, strained 0.5 % along y by a prescribed
+  // homogeneous motion (every particle moves kinematically; lj_consistent makes the SPH C11 equal
+  // the LJ crystal's). Then each force contribution is evaluated on its own. For every transition
+  // atom and SPH particle, r = |net| / |one-sided force|: net = LJ + bridge (atom), SPH + bridge
+  // (particle); one-sided = LJ (atom), SPH (particle). PHYSICS §7 test (b) asks r < 5 %.
+  // Measured, option B (the paper's): SPH side r = 1.6 %; atom side r ~ 1: interface atoms keep
+  // the unbalanced LJ forces of a free surface (-0.36, +0.34, +0.03 eV/Å on the three layers at
+  // zero strain; they sum to zero), which the SPH-form bridge (zero at zero stress) cannot cancel.
+  // Option A (LJ across) balances atoms exactly, not SPH particles. See docs/results.md.
+  for (const std::string option : {"A", "B", "C"}) {
+    INFO("option " << option);
+    const std::string text = column(12, 12, true, "lj_consistent", option) +
+                             "select { layers = {0, 23}, group = \"col\" }\n"
+                             "set_velocity { fn = function(x, y, z) return 0, 0.05 * (y - 23.35), "
+                             "0 end }\n"
+                             "engines { engines_list, Integrator { moving = {\"col\"} } }\n";
+    Loaded s = load_text("bridge_patch_" + option, text);
+    Scene& sc = *s.scene.scene;
+    auto& ps = sc.particles;
+    s.pipeline->run(sc, 100);  // 0.05/ps for 0.1 ps: strain 0.5 %
+    auto only = [&](const std::string& name) {
+      for (auto& f : ps.f()) f = Vec3::Zero();
+      for (auto& e : s.pipeline->engines())
+        if (e->name() == name) e->step(sc);
+      return ps.f();
+    };
+    sc.demand["stress"] = true;  // atom virial stresses from LJForce
+    const std::vector<Vec3> f_lj = only("LJForce");
+    const std::vector<Sym6> s_lj = ps.get<Sym6>("stress");
+    const std::vector<Vec3> f_b = only("BridgeForce");
+    const std::vector<Vec3> f_sph = only("SPHForce");
+    const double interface = 23.35 + 1.005 * (11.5 * 4.05996 / 2 - 23.35);
+    double worst[2] = {0, 0}, syy[2] = {0, 0};
+    int n[2] = {0, 0}, c[2] = {0, 0};
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      const double d = ps.x()[i][1] - interface;
+      const int k = ps.kind()[i];
+      if (std::abs(d) < 6.65) {  // transition layers: within 2h of the other side
+        const Vec3 one = k == 0 ? f_lj[i] : f_sph[i];
+        worst[k] = std::max(worst[k], (one + f_b[i]).norm() / one.norm());
+        ++n[k];
+      }
+      // bulk stress, more than one cutoff from the interface and from the free ends
+      if (std::abs(d) > 7 && std::abs(d) < 17) {
+        syy[k] += (k == 0 ? s_lj[i][1] : ps.get<Sym6>("stress")[i][1]), ++c[k];
+      }
+    }
+    REQUIRE(n[0] == 24);  // 3 layers of 8 atoms
+    REQUIRE(n[1] == 24);
+    MESSAGE("option " << option << ": r_atoms " << worst[0] << ", r_sph " << worst[1]);
+    if (option == "B") CHECK(worst[1] < 0.05);
+    if (option == "A") CHECK(worst[0] < 0.05);
+    REQUIRE(c[0] > 0);
+    REQUIRE(c[1] > 0);
+    // Bulk sigma_yy of the two sides agree (the LJ virial uses the unstrained atomic volume,
+    // 0.5 % high): C11 eps = 1.71 GPa.
+    const double md = syy[0] / c[0] * units::kEvPerA3ToGPa,
+                 sph = syy[1] / c[1] * units::kEvPerA3ToGPa;
+    MESSAGE("bulk sigma_yy: MD " << md << " GPa, SPH " << sph << " GPa");
+    CHECK(md == doctest::Approx(sph).epsilon(0.05));
+  }
+}
+
+TEST_CASE("nanoindent scene: a short run makes contact, the force rises, both kinds carry stress") {
+  const auto dir = test::temp_dir("nanoindent_short");
+  std::ostringstream out, err;
+  const int rc = run_cli({"run",       test::source_path("scenes/nanoindent.lua"),
+                          "--out",     dir.string(),
+                          "--threads", "1",
+                          "--set",     "cells_x=4",
+                          "--set",     "cells_z=4",
+                          "--set",     "md_layers=6",
+                          "--set",     "sph_layers=6",
+                          "--set",     "fixed_layers=2",
+                          "--set",     "radius=8",
+                          "--set",     "gap=0.3",
+                          "--set",     "speed=1.0",
+                          "--set",     "duration=1.5",
+                          "--set",     "vtk_every=1500",
+                          "--set",     "history_every=50",
+                          "--set",     "cv_halfwidth=4"},
+                         out, err);
+  REQUIRE_MESSAGE(rc == 0, err.str());
+  auto h = test::read_csv(dir / "history.csv");
+  const auto& d = h.at("indenter_depth[A]");
+  const auto& f = h.at("indenter_force[eV/A]");
+  REQUIRE(d.size() == 31);
+  for (const char* col : {"total[eV]", "indenter_force[eV/A]", "cv_md_yy[GPa]", "cv_sph_yy[GPa]",
+                          "cv_md_vm[GPa]", "cv_sph_vm[GPa]"})
+    for (double v : h.at(col)) REQUIRE(std::isfinite(v));
+  // Contact when the sphere (R = 8 Å) reaches the nearest surface atoms, a0/2 off its axis: at
+  // depth R - sqrt(R^2 - (a0/2)^2) = 0.26 Å (rows are 0.05 Å apart). The reaction then grows.
+  std::size_t first = 0;
+  while (first < f.size() && f[first] == 0.0) ++first;
+  REQUIRE(first < f.size());
+  const double touch = 8.0 - std::sqrt(64.0 - 2.02998 * 2.02998);
+  CHECK(d[first] > touch - 0.1);  // surface relaxation moves the top layer by < 0.1 Å
+  CHECK(d[first] < touch + 0.1);
+  CHECK(f.back() > 0);
+  CHECK(f.back() > f[(first + f.size()) / 2]);
+  CHECK(f[(first + f.size()) / 2] > 0);
+  // Under the indenter both control volumes are in compression at the end.
+  CHECK(h.at("cv_md_yy[GPa]").back() < 0);
+  CHECK(h.at("cv_sph_yy[GPa]").back() < 0);
+  CHECK(h.at("cv_md_vm[GPa]").back() > 0);
+  CHECK(h.at("cv_sph_vm[GPa]").back() > 0);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("nanoindent scene: sph_layers = 0, md_layers = 26 is the hybrid slab in full MD") {
+  SceneOptions hybrid, md;
+  md.sets = {{"sph_layers", "0"}, {"md_layers", "26"}};
+  LoadedScene a = load_scene(test::source_path("scenes/nanoindent.lua"), hybrid);
+  LoadedScene b = load_scene(test::source_path("scenes/nanoindent.lua"), md);
+  const auto& pa = a.scene->particles;
+  const auto& pb = b.scene->particles;
+  REQUIRE(pa.size() == pb.size());
+  int sph = 0, fixed_a = 0, fixed_b = 0;
+  const std::uint32_t fa = a.scene->find_group("fixed"), fb = b.scene->find_group("fixed");
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    REQUIRE((pa.x()[i] - pb.x()[i]).norm() == 0.0);
+    CHECK(pb.kind()[i] == 0);
+    sph += pa.kind()[i];
+    fixed_a += (pa.group()[i] & fa) != 0, fixed_b += (pb.group()[i] & fb) != 0;
+  }
+  CHECK(sph == 18 * 200);  // 18 layers of 10 x 10 x 2 particles
+  CHECK(fixed_a == fixed_b);
+  CHECK(fixed_a == 4 * 200);
+}
