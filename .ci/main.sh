@@ -1,9 +1,13 @@
 #!/usr/bin/env bash
-# The main job: install what is missing, build, and run the headline scene.
-# Writes out/lj_crystal/: particles.pvd, particles_NNNNNN.vtu, history.csv.
+# The main job: install what is missing, build, run the headline scene (the paper's
+# nanoindentation, demo size) and draw its figures.
+# Writes out/nanoindent/: particles.pvd, particles_NNNNNN.vtu, history.csv, von_mises.png,
+# figures_stress.png, figures_force.png.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash .ci/deps.sh
 bash .ci/build.sh
-./build/mdsph run scenes/lj_crystal.lua --out out/lj_crystal
-/usr/bin/python3 viz/check_vtu.py out/lj_crystal/particles.pvd
+./build/mdsph run scenes/nanoindent.lua --out out/nanoindent
+/usr/bin/python3 viz/check_vtu.py out/nanoindent/particles.pvd
+/usr/bin/python3 viz/plot_von_mises_map.py out/nanoindent out/nanoindent/von_mises.png
+/usr/bin/python3 viz/plot_indent_history.py out/nanoindent out/nanoindent/figures

@@ -12,8 +12,8 @@
 -- --set overrides the preset; 0 means "from the preset".
 --
 -- History: indenter_y, indenter_depth [A], indenter_force [eV/A]; control volumes under the
--- axis, 3 layers thick, just above (MD) and just below (SPH) the interface: cv_md_*, cv_sph_*
--- [GPa] (stress components and von Mises; MD averaged over `cv_window` steps).
+-- axis, 3 layers thick, above (MD) and below (SPH) the interface: cv_md_*, cv_sph_* [GPa]
+-- (stress components and von Mises; MD averaged over `cv_window` steps).
 local al = lj_aluminium
 local p = params {
   run = { "demo", doc = "demo (minutes) or paper (the full paper-length run, hours)" },
@@ -73,11 +73,13 @@ end
 if p.fixed_layers > 0 then
   select { layers = { 0, p.fixed_layers - 1 }, group = "fixed" }
 end
--- Control volumes on the indenter axis: 3 layers above and 3 below the MD/SPH interface (in full
--- MD, the same layers, so the two runs compare like for like).
+-- Control volumes on the indenter axis, 3 layers thick: the SPH layers just below the MD/SPH
+-- interface, and the first 3 MD layers above the transition region (the 3 MD layers nearest the
+-- interface are bridged: their virial stress carries the interface relaxation, see
+-- docs/results.md). In full MD the same layers, so the two runs compare like for like.
 local s = p.sph_layers > 0 and p.sph_layers or 18
 local cx, cz, hw = W / 2, D / 2, p.cv_halfwidth
-select { region = { lo = { cx - hw, (s - 0.5) * dl, cz - hw }, hi = { cx + hw, (s + 2.5) * dl, cz + hw } },
+select { region = { lo = { cx - hw, (s + 2.5) * dl, cz - hw }, hi = { cx + hw, (s + 5.5) * dl, cz + hw } },
          group = "cv_md" }
 select { region = { lo = { cx - hw, (s - 3.5) * dl, cz - hw }, hi = { cx + hw, (s - 0.5) * dl, cz + hw } },
          group = "cv_sph" }

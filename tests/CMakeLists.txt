@@ -20,3 +20,11 @@ $<TARGET_FILE:mdsph> run ${CMAKE_SOURCE_DIR}/scenes/lj_crystal.lua --out $d --se
 --set steps=20 --set vtk_every=10 >/dev/null 2>&1; \
 ${SYSTEM_PYTHON3} ${CMAKE_SOURCE_DIR}/viz/check_vtu.py $d/particles.pvd")
 endif()
+
+# The nanoindentation figures (viz/plot_von_mises_map.py, plot_indent_history.py) draw from a
+# tiny run; the pvbatch script is only byte-compiled (ParaView is not installed beside VTK 9).
+if(SYSTEM_PYTHON3)
+  add_test(NAME viz_scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viz_scripts.sh
+                                    $<TARGET_FILE:mdsph> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(viz_scripts PROPERTIES TIMEOUT 300)
+endif()

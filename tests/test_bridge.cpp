@@ -19,7 +19,8 @@ namespace {
 // An fcc column of LJ atoms (top `md` (010) layers) over SPH particles (bottom `sph` layers),
 // lattice a0, 2 x 2 cells across; `periodic` in x and z or an isolated block.
 std::string column(int md, int sph, bool periodic, const std::string& material,
-                   const std::string& bridge = "B") {
+                   const std::string& bridge = "B", const std::string& viscosity = "") {
+  const std::string visc = viscosity.empty() ? "" : ", " + viscosity;
   const int cells_y = (md + sph) / 2;
   const std::string per = periodic ? "true" : "false";
   const std::string pad = periodic ? "0" : "20";
@@ -35,9 +36,10 @@ std::string column(int md, int sph, bool periodic, const std::string& material,
          "local engines_list = { ForceReset {}, CellBinner { skin = 1.0 },\n"
          "  LJForce { epsilon = al.epsilon, sigma = al.sigma, cutoff = al.cutoff },\n"
          "  SPHDensity {}, SPHStress(materials." +
-         material + "), BridgeForce { option = \"" + bridge +
-         "\" },\n"
-         "  SPHForce {} }\n";
+         material + "), BridgeForce { option = \"" + bridge + "\"" + visc +
+         " },\n"
+         "  SPHForce { " +
+         viscosity + " } }\n";
 }
 
 Vec3 total_momentum(const ParticleStore& ps, double* scale = nullptr) {
@@ -208,4 +210,55 @@ TEST_CASE("nanoindent scene: sph_layers = 0, md_layers = 26 is the hybrid slab i
   CHECK(sph == 18 * 200);  // 18 layers of 10 x 10 x 2 particles
   CHECK(fixed_a == fixed_b);
   CHECK(fixed_a == 4 * 200);
+}
+
+TEST_CASE("Bridge: a compressive pulse crosses the interface with the impedance transmission") {
+  // PHYSICS §7 test (c). Column periodic in x, z: 80 MD layers over 40 SPH layers (saitoh2010).
+  // A band of atoms 40 layers above the interface starts with v_y = -v0 (Gaussian, 1/e half width
+  // 12 layers = 24 Å); it splits into two pulses of amplitude v0/2, the downward one crosses the
+  // interface. The interface and the free ends also move on their own from t = 0 (unbalanced LJ
+  // forces of the missing bonds, see the patch test), so the pulse is the difference between
+  // this run and the same column without the band. Peak particle velocity at a probe layer 8.5
+  // layers above (incident) and 8.5 below (transmitted) the interface; for velocity
+  // T = 2 Z_MD / (Z_MD + Z_SPH), Z = rho c, c_MD = sqrt(C11/rho0) = 112.9 Å/ps along [010]
+  // (PHYSICS §7.4), c_SPH = c_L = 140.07 Å/ps: T = 0.8925. Measured 0.861 (-3.5 %); shorter
+  // pulses transmit less (half width 4 / 8 layers: 0.796 / 0.835): the bridged interface acts
+  // as a thin compliant layer (docs/results.md).
+  auto run = [&](double v0) {
+    const std::string text =
+        column(80, 40, true, "saitoh2010") + "local yi = 39.5 * a / 2\n" +
+        "set_velocity { fn = function(x, y, z) local u = (y - yi - 40 * a / 2) / (12 * a / 2)\n"
+        "  return 0, -" +
+        std::to_string(v0) +
+        " * math.exp(-u * u), 0 end }\n"
+        "select { layers = {48, 48}, group = \"probe_md\" }\n"
+        "select { layers = {31, 31}, group = \"probe_sph\" }\n"
+        "engines { engines_list, Integrator {},\n"
+        "  Probe { name = \"md\", group = \"probe_md\", field = \"velocity\" },\n"
+        "  Probe { name = \"sph\", group = \"probe_sph\", field = \"velocity\" } }\n";
+    Loaded s = load_text("bridge_pulse", text);
+    Scene& sc = *s.scene.scene;
+    std::vector<double> md, sph;
+    // Until 1.1 ps: the incident pulse has passed the MD probe and the transmitted one the SPH
+    // probe; the pulse reflected from the free top is not back yet.
+    for (int k = 0; k < 1100; ++k) {
+      s.pipeline->run(sc, 1);
+      md.push_back(sc.observables[1].value), sph.push_back(sc.observables[4].value);
+    }
+    REQUIRE(sc.observables[1].name == "md_y[A/ps]");
+    REQUIRE(sc.observables[4].name == "sph_y[A/ps]");
+    return std::make_pair(md, sph);
+  };
+  const auto [md0, sph0] = run(0.0);
+  const auto [md1, sph1] = run(0.5);
+  double peak_md = 0, peak_sph = 0;
+  for (std::size_t k = 0; k < md0.size(); ++k) {
+    peak_md = std::min(peak_md, md1[k] - md0[k]);
+    peak_sph = std::min(peak_sph, sph1[k] - sph0[k]);
+  }
+  const double T = 2 * 112.9 / (112.9 + 140.07);
+  MESSAGE("incident peak " << peak_md << " Å/ps, transmitted " << peak_sph << " Å/ps, ratio "
+                           << peak_sph / peak_md << " (impedance ratio " << T << ")");
+  CHECK(peak_md == doctest::Approx(-0.25).epsilon(0.1));
+  CHECK(peak_sph / peak_md == doctest::Approx(T).epsilon(0.05));
 }
