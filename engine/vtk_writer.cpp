@@ -41,12 +41,19 @@ ParamSchema VTKWriter::schema() {
       p_int("every", 100, 0, {}, "steps", "write every N steps (0 = never); step 0 included"),
       p_string("prefix", std::string("particles"), "file name prefix inside the output folder"),
       p_list("fields", {}, "arrays to write (default: all the scene provides)"),
+      p_int("average", 1, 1, {}, "steps",
+            "stress and von_mises are the mean stress over the last `average` steps up to each "
+            "file (<= every; 1 = instantaneous; PHYSICS §12 maps use 1000 steps = 1 ps)"),
   };
 }
 
 VTKWriter::VTKWriter(const ParamTable& p)
     : Engine(p), prefix_(p.get_string("prefix")), requested_(p.get_list("fields")) {
   trigger_.every = p.get_int("every");
+  trigger_.window = p.get_int("average");
+  if (trigger_.every > 0 && trigger_.window > trigger_.every)
+    throw ConfigError("VTKWriter: average (" + std::to_string(trigger_.window) +
+                      " steps) must not exceed every (" + std::to_string(trigger_.every) + ")");
   for (const auto& f : requested_) {
     bool ok = false;
     for (const auto& a : kArrays) ok = ok || a == f;
@@ -84,6 +91,21 @@ void VTKWriter::setup(Scene& scene) {
 void VTKWriter::step(Scene& scene) {
   const auto& ps = scene.particles;
   const std::size_t n = ps.size();
+  // Time average of the stress over the window ending at this file (or the instantaneous one).
+  const std::vector<Sym6>* stress = ps.has("stress") ? &ps.get<Sym6>("stress") : nullptr;
+  if (trigger_.window > 1 && stress) {
+    if (sum_.size() != n) sum_.assign(n, Sym6::Zero()), samples_ = 0;
+    for (std::size_t i = 0; i < n; ++i) sum_[i] += (*stress)[i];
+    ++samples_;
+    if (!trigger_.reports(scene.step)) return;
+    for (auto& x : sum_) x /= double(samples_);
+    mean_.swap(sum_);
+    sum_.assign(n, Sym6::Zero());
+    samples_ = 0;
+    stress = &mean_;
+  } else if (!trigger_.reports(scene.step)) {
+    return;
+  }
   vtkNew<vtkUnstructuredGrid> grid;
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -135,7 +157,7 @@ void VTKWriter::step(Scene& scene) {
       for (std::size_t i = 0; i < n; ++i) arr->SetValue(static_cast<vtkIdType>(i), scale * data[i]);
       pd->AddArray(arr);
     } else if (a == "stress") {
-      const auto& s = ps.get<Sym6>("stress");
+      const auto& s = *stress;
       vtkNew<vtkDoubleArray> arr;
       arr->SetName("stress");
       arr->SetNumberOfComponents(6);
@@ -148,7 +170,7 @@ void VTKWriter::step(Scene& scene) {
       }
       pd->AddArray(arr);
     } else if (a == "von_mises") {
-      const auto& s = ps.get<Sym6>("stress");
+      const auto& s = *stress;
       vtkNew<vtkDoubleArray> arr;
       arr->SetName("von_mises");
       arr->SetNumberOfTuples(static_cast<vtkIdType>(n));

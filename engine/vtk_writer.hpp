@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/engine.hpp"
+#include "engine/tensor.hpp"
 
 namespace mdsph {
 
@@ -34,6 +35,8 @@ class VTKWriter : public Engine {
   std::vector<std::string> requested_;                   // empty = everything available
   std::vector<std::string> arrays_;                      // resolved at setup
   std::vector<std::pair<double, std::string>> written_;  // (time, file name)
+  std::vector<Sym6> sum_, mean_;                         // stress window sum and mean
+  long samples_ = 0;
 };
 
 }  // namespace mdsph

@@ -33,13 +33,14 @@ local p = params {
   cv_halfwidth = { 6.0, unit = "Å", doc = "half width in x and z of the control volumes" },
   cv_window = { 0, doc = "steps of the MD stress time average (0: history_every)" },
   vtk_every = { 0, doc = "steps between VTU files (0: demo 2000, paper 20000)" },
+  map_average = { 0, doc = "steps of the stress time average in each VTU file (0: demo 200, paper 1000)" },
   history_every = { 0, doc = "steps between history rows (0: demo 100, paper 1000)" },
 }
 local presets = {
   demo = { cells_x = 10, cells_z = 10, speed = 0.5, gap = 2.0, duration = 22.0, vtk_every = 2000,
-           history_every = 100 },
+           history_every = 100, map_average = 200 },
   paper = { cells_x = 20, cells_z = 20, speed = 0.05, gap = 10.0, duration = 600.0,
-            vtk_every = 20000, history_every = 1000 },
+            vtk_every = 20000, history_every = 1000, map_average = 1000 },
 }
 local preset = presets[p.run]
 if preset == nil then error("run must be demo or paper, got '" .. p.run .. "'") end
@@ -109,6 +110,6 @@ engines {
   Probe { name = "cv_md_vm", group = "cv_md", field = "von_mises", every = every, window = window },
   Probe { name = "cv_sph", group = "cv_sph", field = "stress", every = every },
   Probe { name = "cv_sph_vm", group = "cv_sph", field = "von_mises", every = every },
-  VTKWriter { every = p.vtk_every },
+  VTKWriter { every = p.vtk_every, average = math.min(p.map_average, math.max(p.vtk_every, 1)) },
   History { every = every },
 }

@@ -142,6 +142,38 @@ TEST_CASE("VTKWriter writes a valid file for an empty particle set") {
   std::filesystem::remove_all(dir);
 }
 
+TEST_CASE("VTKWriter average = N writes the mean stress of the last N steps") {
+  // A TLSPH column under a prescribed uniaxial strain rate: sigma_yy grows linearly with the
+  // step, sigma(k) = C k (C = (K + 4G/3) rate dt). The file at step 20 with average = 10 holds
+  // the mean over steps 11..20, C * 15.5; with average = 1 it holds C * 20.
+  auto run = [&](int average) {
+    const auto dir = test::temp_dir("vtk_average_" + std::to_string(average));
+    const auto scene = dir / "avg.lua";
+    std::ofstream(scene)
+        << "box { lo = {0, -20, 0}, hi = {10, 60, 10}, periodic = {true, false, true} }\n"
+           "block { lo = {0, 0, 0}, hi = {10, 40, 10}, spacing = 2.5, density = 1.6, group = "
+           "\"col\" }\n"
+           "sph { spacing = 2.5, h_factor = 1.3, rho0 = 1.6 }\n"
+           "simulation { dt = 0.001, steps = 20 }\n"
+           "set_velocity { fn = function(x, y, z) return 0, 0.01 * (y - 20), 0 end }\n"
+           "engines { ForceReset {}, TLSPH(with(materials.saitoh2010, { hardening = \"none\" "
+           "})),\n"
+           "  Integrator { moving = {\"col\"} }, VTKWriter { every = 20, average = "
+        << average << " } }\n";
+    std::ostringstream out, err;
+    const int rc = run_cli({"run", scene.string(), "--out", (dir / "out").string()}, out, err);
+    REQUIRE_MESSAGE(rc == 0, err.str());
+    auto grid = read_vtu(dir / "out" / "particles_000020.vtu");
+    const double syy = grid->GetPointData()->GetArray("stress")->GetComponent(0, 1);
+    std::filesystem::remove_all(dir);
+    return syy;
+  };
+  const double now = run(1), mean = run(10);
+  // Tension: (K + 4G/3) rate t = 525.4 GPa * 0.01/ps * 0.020 ps = 0.1051 GPa at step 20.
+  CHECK(now == doctest::Approx(0.1051).epsilon(0.01));
+  CHECK(mean / now == doctest::Approx(15.5 / 20.0).epsilon(0.01));
+}
+
 TEST_CASE("every run prints the per-engine timing table") {
   const auto dir = test::temp_dir("timing");
   std::ostringstream out, err;
