@@ -12,10 +12,19 @@ ParamSchema Integrator::schema() {
   return {p_list("fixed", {}, "groups whose particles keep position and velocity"),
           p_list("moving", {},
                  "groups whose particles keep their velocity and move with it "
-                 "(prescribed motion, e.g. driven grips)")};
+                 "(prescribed motion, e.g. driven grips)"),
+          p_real("damping", 0.0, 0.0, {}, "1/ps",
+                 "viscous damping gamma: free particles' velocities are scaled by exp(-gamma dt) "
+                 "each step while time < damping_until (relaxing a structure before loading)"),
+          p_real("damping_until", 0.0, 0.0, {}, "ps", "time at which damping stops")};
 }
 
-Integrator::Integrator(const ParamTable& p) : Engine(p) {}
+Integrator::Integrator(const ParamTable& p)
+    : Engine(p), damping_(p.get_real("damping")), damping_until_(p.get_real("damping_until")) {
+  if (damping_ > 0 && !(damping_until_ > 0))
+    throw ConfigError(
+        "Integrator: damping needs damping_until > 0 (ps), the end of the relaxation");
+}
 
 void Integrator::declare(FieldAccess& access) const {
   access.reads("position");
@@ -58,10 +67,14 @@ double Integrator::kick(Scene& scene) {
   const double half = 0.5 * scene.dt * units::kFtm2v;
   const std::size_t n = v.size();
   const std::uint32_t mask = fixed_mask_ | moving_mask_;
+  // Viscous damping during the relaxation phase (scene.time is already the end of this step).
+  const double scale = damping_ > 0 && scene.time <= damping_until_ + 0.5 * scene.dt
+                           ? std::exp(-damping_ * scene.dt)
+                           : 1.0;
   double sum = 0.0;
 #pragma omp parallel for reduction(+ : sum) schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (!(g[i] & mask)) v[i] += (half / m[i]) * f[i];
+    if (!(g[i] & mask)) v[i] = scale * (v[i] + (half / m[i]) * f[i]);
     sum += v[i].squaredNorm();
   }
   return sum;

@@ -28,7 +28,8 @@ class Integrator : public Engine {
  private:
   double kick(Scene& scene);  // returns sum |v|^2 (non-finite if any velocity is)
   std::uint32_t fixed_mask_ = 0, moving_mask_ = 0;
-  bool kicked_ = false;  // the first half kick of this step has been applied
+  bool kicked_ = false;                         // the first half kick of this step has been applied
+  double damping_ = 0.0, damping_until_ = 0.0;  // 1/ps, ps
 };
 
 }  // namespace mdsph

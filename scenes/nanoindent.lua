@@ -7,7 +7,9 @@
 -- full MD.
 --
 -- run = "demo" (default) is sized for a few minutes on 2 cores: 10 x 10 cells, 0.5 Å/ps (50 m/s),
--- 2 Å gap, 22 ps (the tip reaches ~9 Å, past the middle of the 16 Å MD region). run = "paper" is
+-- 2 Å gap, 22 ps (the tip reaches ~9 Å, past the middle of the 16 Å MD region). The first
+-- `relax` ps (before contact) are damped, so the free surface and the MD/SPH interface settle
+-- before the load arrives. run = "paper" is
 -- the paper's run: 20 x 20 cells, 5 m/s, 10 Å gap, 600 ps (hours). Any parameter given with
 -- --set overrides the preset; 0 means "from the preset".
 --
@@ -28,6 +30,8 @@ local p = params {
   K = { 10.0, unit = "eV/Å³", doc = "indenter force constant" },
   duration = { 0.0, unit = "ps", doc = "simulated time (0: demo 22, paper 600)" },
   dt = { 0.001, unit = "ps", doc = "time step" },
+  relax = { 0.0, unit = "ps", doc = "damped relaxation of the free surface and the interface before contact (0: demo 3, paper 150)" },
+  damping = { 2.0, unit = "1/ps", doc = "viscous damping during the relaxation (0 = no relaxation)" },
   bridge = { "B", doc = "MD-SPH bridging option: A (LJ across), B (SPH form), C (mean)" },
   material = { "saitoh2010", doc = "SPH material preset: saitoh2010 or lj_consistent" },
   cv_halfwidth = { 6.0, unit = "Å", doc = "half width in x and z of the control volumes" },
@@ -38,9 +42,9 @@ local p = params {
 }
 local presets = {
   demo = { cells_x = 10, cells_z = 10, speed = 0.5, gap = 2.0, duration = 22.0, vtk_every = 2000,
-           history_every = 100, map_average = 200 },
+           history_every = 100, map_average = 200, relax = 3.0 },
   paper = { cells_x = 20, cells_z = 20, speed = 0.05, gap = 10.0, duration = 600.0,
-            vtk_every = 20000, history_every = 1000, map_average = 1000 },
+            vtk_every = 20000, history_every = 1000, map_average = 1000, relax = 150.0 },
 }
 local preset = presets[p.run]
 if preset == nil then error("run must be demo or paper, got '" .. p.run .. "'") end
@@ -48,6 +52,9 @@ for k, v in pairs(preset) do
   if p[k] == 0 then p[k] = v end
 end
 if p.cv_window == 0 then p.cv_window = p.history_every end
+if p.relax * p.speed >= p.gap then
+  error(string.format("relax = %g ps must end before contact (gap / speed = %g ps)", p.relax, p.gap / p.speed))
+end
 local m = materials[p.material]
 if m == nil then error("unknown material '" .. p.material .. "'; valid: saitoh2010, lj_consistent") end
 if p.bridge ~= "A" and p.bridge ~= "B" and p.bridge ~= "C" then
@@ -105,7 +112,7 @@ engines {
   LJForce { epsilon = al.epsilon, sigma = al.sigma, cutoff = al.cutoff, shift = true },
   coupled,
   Indenter { radius = p.radius, K = p.K, x = cx, y = yc, z = cz, vy = -p.speed },
-  Integrator { fixed = { "fixed" } },
+  Integrator { fixed = { "fixed" }, damping = p.damping, damping_until = p.relax },
   Probe { name = "cv_md", group = "cv_md", field = "stress", every = every, window = window },
   Probe { name = "cv_md_vm", group = "cv_md", field = "von_mises", every = every, window = window },
   Probe { name = "cv_sph", group = "cv_sph", field = "stress", every = every },

@@ -162,7 +162,8 @@ TEST_CASE("nanoindent scene: a short run makes contact, the force rises, both ki
                           "--set",     "duration=1.5",
                           "--set",     "vtk_every=1500",
                           "--set",     "history_every=50",
-                          "--set",     "cv_halfwidth=4"},
+                          "--set",     "cv_halfwidth=4",
+                          "--set",     "relax=0.2"},
                          out, err);
   REQUIRE_MESSAGE(rc == 0, err.str());
   auto h = test::read_csv(dir / "history.csv");

@@ -63,3 +63,28 @@ TEST_CASE("NVE: energy fluctuation scales as dt^2") {
   CHECK(ratio > 3.0);
   CHECK(ratio < 5.0);
 }
+
+TEST_CASE("Integrator damping: a free atom slows as exp(-gamma t) until damping_until") {
+  // One atom, no forces: v(t) = v0 exp(-gamma t) for t <= 0.5 ps, then constant.
+  const auto dir = test::temp_dir("damping");
+  const auto scene = dir / "damp.lua";
+  std::ofstream(scene) << "box { lo = {0, 0, 0}, hi = {100, 100, 100}, periodic = {false, false, "
+                          "false} }\n"
+                          "block { lo = {50, 50, 50}, hi = {51, 51, 51}, spacing = 1, density = "
+                          "26.98 }\n"
+                          "set_velocity { v = {1.0, 0, 0} }\n"
+                          "simulation { dt = 0.001, steps = 800 }\n"
+                          "engines { ForceReset {}, Integrator { damping = 2.0, damping_until = "
+                          "0.5 }, History { every = 100 } }\n";
+  std::ostringstream out, err;
+  REQUIRE_MESSAGE(run_cli({"run", scene.string(), "--out", (dir / "o").string()}, out, err) == 0,
+                  err.str());
+  const auto h = test::read_csv(dir / "o" / "history.csv");
+  const auto& t = h.at("time[ps]");
+  const auto& px = h.at("px[amu*A/ps]");
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    const double expected = px[0] * std::exp(-2.0 * std::min(t[k], 0.5));
+    CHECK(px[k] == doctest::Approx(expected).epsilon(1e-9));
+  }
+  std::filesystem::remove_all(dir);
+}

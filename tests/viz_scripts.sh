@@ -41,7 +41,7 @@ check_png() {
 run="$d/run"
 # Output (stdout and stderr) kept only to show it if the run fails.
 if ! out=$("$mdsph" run "$src/scenes/nanoindent.lua" --out "$run" --threads 1 --set cells_x=3 --set cells_z=3 \
-  --set md_layers=4 --set sph_layers=4 --set fixed_layers=2 --set radius=6 --set gap=0.2 --set speed=1.0 \
+  --set md_layers=4 --set sph_layers=4 --set fixed_layers=2 --set radius=6 --set gap=0.2 --set speed=1.0 --set relax=0.1 \
   --set duration=0.6 --set vtk_every=200 --set history_every=50 2>&1); then
   echo "FAIL: the tiny nanoindentation run ($mdsph run .../scenes/nanoindent.lua) failed; its output:"
   echo "$out"
