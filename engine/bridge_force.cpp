@@ -176,9 +176,12 @@ void BridgeForce::step(Scene& scene) {
     a_over[i] = s / (rho_i * rho_i);
     if (as) R[i] = sph::artificial_stress(s, rho_i, eps_as_);
   }
-  for (std::size_t p = 0; p < np; ++p) {
-    const std::size_t s = std::size_t(ps_[p]);
-    if (r2_[p] >= support2) continue;
+  // SPH partners within 2h: once each (an SPH particle has tens of atom partners).
+  std::vector<char> partner(n, 0);
+  for (std::size_t p = 0; p < np; ++p)
+    if (r2_[p] < support2) partner[std::size_t(ps_[p])] = 1;
+  for (std::size_t s = 0; s < n; ++s) {
+    if (!partner[s]) continue;
     const Mat3 sj = to_mat3(sigma[s]);
     a_over[s] = sj / (rho[s] * rho[s]);
     if (as) R[s] = sph::artificial_stress(sj, rho[s], eps_as_);
