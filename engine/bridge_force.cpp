@@ -33,6 +33,10 @@ ParamSchema BridgeForce::schema() {
       p_real("epsilon", 0.392, 1e-9, {}, "eV", "LJ well depth (virtual sites, option A/C)"),
       p_real("sigma", 2.620, 1e-9, {}, "Å", "LJ length (virtual sites, option A/C)"),
       p_real("cutoff", 6.55, 1e-9, {}, "Å", "LJ cutoff (virtual sites, option A/C)"),
+      p_real("core", 0.0, 0.0, {}, "Å",
+             "hard core for MD-SPH pairs (0 = off, the paper's option B): the LJ force minus its "
+             "value at r = core, repulsive, for r < core (keep core below the nearest-neighbour "
+             "distance, 2.87 Å in Al, so it acts only on overlapping pairs)"),
   };
 }
 
@@ -46,7 +50,11 @@ BridgeForce::BridgeForce(const ParamTable& p)
       eps_as_(p.get_real("eps_as")),
       n_as_(p.get_real("n_as")),
       cutoff_(p.get_real("cutoff")),
+      core_(p.get_real("core")),
       lj_(p.get_real("epsilon"), p.get_real("sigma"), p.get_real("cutoff"), false) {
+  if (core_ > 0 && !(core_ < std::pow(2.0, 1.0 / 6.0) * p.get_real("sigma")))
+    throw ConfigError("BridgeForce: core (" + std::to_string(core_) +
+                      " Å) must be below the LJ minimum 2^(1/6) sigma, where LJ is repulsive");
   const std::string o = p.get_string("option");
   option_ = o == "A" ? Option::A : o == "C" ? Option::C : Option::B;
 }
@@ -192,6 +200,8 @@ void BridgeForce::step(Scene& scene) {
   const bool viscous = alpha_ > 0 || beta_ > 0;
   const bool use_b = option_ != Option::A, use_a = option_ != Option::B;
   const double wa = option_ == Option::C ? 0.5 : 1.0;
+  // Hard core: |F| = F_LJ(r) - F_LJ(core) for r < core (continuous at the core radius).
+  const double core2 = core_ * core_, fcore = core_ > 0 ? lj_.fpair(core2) * core_ : 0.0;
   ScatterBuffer<Vec3> force(ps.f(), threads);
 #pragma omp parallel num_threads(threads)
   {
@@ -216,6 +226,7 @@ void BridgeForce::step(Scene& scene) {
         fij += wa * sph::momentum_pair_force(m[i], m[j], a_over[i], a_over[j], r_fn, pi, g);
       }
       if (use_a && r2 < rc2) fij += wa * lj_.fpair(r2) * dx;
+      if (r2 < core2) fij += (lj_.fpair(r2) - fcore / std::sqrt(r2)) * dx;
       f[i] += fij;
       f[j] -= fij;
     }

@@ -50,7 +50,7 @@ class BridgeForce : public Engine {
   enum class Option { A, B, C };
   Option option_ = Option::B;
   bool virtual_sites_ = true, density_volume_ = true, artificial_stress_ = true;
-  double alpha_, beta_, eps_as_, n_as_, cutoff_;
+  double alpha_, beta_, eps_as_, n_as_, cutoff_, core_;
   LJPair lj_;
   sph::Kernel kernel_;
   double w_dp_ = 1.0;

@@ -263,3 +263,31 @@ TEST_CASE("Bridge: a compressive pulse crosses the interface with the impedance 
   CHECK(peak_md == doctest::Approx(-0.25).epsilon(0.1));
   CHECK(peak_sph / peak_md == doctest::Approx(T).epsilon(0.05));
 }
+
+TEST_CASE("BridgeForce core: an overlapping atom-SPH pair gets F_LJ(r) - F_LJ(core) more") {
+  // One atom 2.2 Å above one SPH particle. The difference between core = 2.5 Å and no core is
+  // the repulsive core force alone, along the pair, equal and opposite.
+  auto forces = [](double core) {
+    Loaded s = load_text(
+        "bridge_core",
+        "box { lo = {-20, -20, -20}, hi = {20, 20, 20}, periodic = {false, false, false} }\n"
+        "block { lo = {0, 0, 0}, hi = {1, 1, 1}, spacing = 1, density = 26.98 }\n"
+        "block { lo = {0, 2.2, 0}, hi = {1, 3.2, 1}, spacing = 1, density = 26.98 }\n"
+        "select { region = { lo = {-1, 1.5, -1}, hi = {2, 4, 2} }, kind = \"md\" }\n"
+        "sph { spacing = lj_aluminium.spacing, h_factor = 1.3, rho0 = lj_aluminium.rho0 }\n"
+        "simulation { dt = 0.001, steps = 1 }\n"
+        "engines { ForceReset {}, CellBinner {}, SPHDensity {}, SPHStress(materials.saitoh2010),\n"
+        "  BridgeForce { core = " +
+            std::to_string(core) + ", artificial_stress = false } }\n");
+    return s.scene.scene->particles.f();
+  };
+  const auto with = forces(2.5), without = forces(0.0);
+  REQUIRE(with.size() == 2);
+  const LJPair lj(0.392, 2.620, 6.55, false);
+  const double expected = lj.fpair(2.2 * 2.2) * 2.2 - lj.fpair(2.5 * 2.5) * 2.5;  // eV/Å
+  CHECK(expected > 0);
+  const std::size_t atom = 1, sph = 0;  // the upper particle is the atom
+  CHECK((with[atom] - without[atom])[1] == doctest::Approx(expected).epsilon(1e-10));
+  CHECK((with[sph] - without[sph])[1] == doctest::Approx(-expected).epsilon(1e-10));
+  CHECK(std::abs((with[atom] - without[atom])[0]) < 1e-12);
+}
