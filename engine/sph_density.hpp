@@ -25,8 +25,6 @@ class SPHDensity : public Engine {
   void step(Scene& scene) override;
 
  private:
-  void step_coupled(Scene& scene);
-
   bool summation_, couple_atoms_;
   bool atoms_ = false;             // coupling on and the scene has atoms and SPH particles
   std::vector<double> atom_norm_;  // c_i of each atom (1 for SPH particles)
