@@ -15,19 +15,19 @@
 namespace mdsph {
 
 ParamSchema SPHForce::schema() {
-  return {
+  ParamSchema s = {
       p_real("alpha", 1.0, 0.0, 10.0, "", "artificial viscosity, linear term (0 = off)"),
       p_real("beta", 1.0, 0.0, 10.0, "", "artificial viscosity, quadratic term (0 = off)"),
       p_bool("artificial_stress", true,
              "Gray-Monaghan artificial stress against tensile instability"),
       p_real("eps_as", 0.3, 0.0, 1.0, "", "artificial stress factor epsilon"),
       p_real("n_as", 4.0, 1.0, 10.0, "", "artificial stress exponent n of f_ij = W(r)/W(dp)"),
-      p_real("cfl", 0.3, 0.01, 1.0, "", "Courant factor of the time-step guard"),
-      p_int("check_every", 10, 0, {}, "steps", "time-step guard period (0 = only at setup)"),
       p_bool("correction", false,
              "corrected gradients in the momentum equation too (sigma_i B_i / rho_i^2; needs "
              "SPHStress{correction = true}): consistent with the corrected velocity gradient"),
   };
+  sph::TimeStepGuard::add_params(s);
+  return s;
 }
 
 SPHForce::SPHForce(const ParamTable& p)
@@ -36,10 +36,9 @@ SPHForce::SPHForce(const ParamTable& p)
       beta_(p.get_real("beta")),
       eps_as_(p.get_real("eps_as")),
       n_as_(p.get_real("n_as")),
-      cfl_(p.get_real("cfl")),
       artificial_stress_(p.get_bool("artificial_stress")),
-      check_every_(p.get_int("check_every")),
-      correction_(p.get_bool("correction")) {}
+      correction_(p.get_bool("correction")),
+      guard_(p) {}
 
 void SPHForce::declare(FieldAccess& access) const {
   access.reads("position");
@@ -60,7 +59,7 @@ void SPHForce::setup(Scene& scene) {
     throw ConfigError(
         "SPHForce needs SPHStress earlier in the engine list (it sets the sound speed)");
   w_dp_ = kernel_.w(scene.sph.spacing);
-  sph::check_time_step(scene, kernel_.h, cfl_, false, name());
+  guard_.at_setup(scene, kernel_.h, name());
 }
 
 void SPHForce::step(Scene& scene) {
@@ -114,8 +113,7 @@ void SPHForce::step(Scene& scene) {
         f[j] -= fij;
       });
   force.reduce();
-  if (check_every_ > 0 && !scene.initial_pass && scene.step % check_every_ == 0)
-    sph::check_time_step(scene, kernel_.h, cfl_, true, name());
+  guard_.after_forces(scene, kernel_.h, name());
 }
 
 }  // namespace mdsph

@@ -6,6 +6,7 @@
 
 #include "engine/engine.hpp"
 #include "engine/sph_kernel.hpp"
+#include "engine/sph_setup.hpp"
 #include "engine/tensor.hpp"
 
 namespace mdsph {
@@ -27,10 +28,10 @@ class SPHForce : public Engine {
   void step(Scene& scene) override;
 
  private:
-  double alpha_, beta_, eps_as_, n_as_, cfl_;
+  double alpha_, beta_, eps_as_, n_as_;
   bool artificial_stress_;
-  long check_every_;
   bool correction_;
+  sph::TimeStepGuard guard_;
   sph::Kernel kernel_;
   double w_dp_ = 1.0;          // W(Δp)
   std::vector<Mat3> a_, r_;    // per particle sigma/rho^2 and R

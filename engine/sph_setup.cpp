@@ -42,4 +42,22 @@ void check_time_step(const Scene& scene, double h, double cfl, bool with_forces,
   throw NumericalError(engine, scene.step, ps.id()[who], os.str());
 }
 
+void TimeStepGuard::add_params(ParamSchema& schema) {
+  schema.push_back(p_real("cfl", 0.3, 0.01, 1.0, "", "Courant factor of the time-step guard"));
+  schema.push_back(
+      p_int("check_every", 10, 0, {}, "steps", "time-step guard period (0 = only at setup)"));
+}
+
+TimeStepGuard::TimeStepGuard(const ParamTable& p)
+    : cfl(p.get_real("cfl")), every(p.get_int("check_every")) {}
+
+void TimeStepGuard::at_setup(const Scene& scene, double h, const std::string& engine) const {
+  check_time_step(scene, h, cfl, false, engine);
+}
+
+void TimeStepGuard::after_forces(const Scene& scene, double h, const std::string& engine) const {
+  if (every > 0 && !scene.initial_pass && scene.step % every == 0)
+    check_time_step(scene, h, cfl, true, engine);
+}
+
 }  // namespace mdsph::sph

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "engine/errors.hpp"
+#include "engine/params.hpp"
 #include "engine/scene.hpp"
 #include "engine/sph_kernel.hpp"
 
@@ -27,5 +28,17 @@ inline Kernel scene_kernel(Scene& scene, const std::string& engine) {
 // `with_forces`, dt > 0.25 sqrt(h/|a_i|). The message gives the limit and what set it.
 void check_time_step(const Scene& scene, double h, double cfl, bool with_forces,
                      const std::string& engine);
+
+// The guard's parameters (cfl, check_every) and schedule, shared by SPHForce and TLSPH: check at
+// setup, then every `every` steps after the forces (not on the initial pass).
+struct TimeStepGuard {
+  double cfl = 0.3;
+  long every = 10;
+
+  static void add_params(ParamSchema& schema);
+  explicit TimeStepGuard(const ParamTable& p);
+  void at_setup(const Scene& scene, double h, const std::string& engine) const;
+  void after_forces(const Scene& scene, double h, const std::string& engine) const;
+};
 
 }  // namespace mdsph::sph

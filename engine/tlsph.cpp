@@ -22,9 +22,7 @@ ParamSchema TLSPH::schema() {
                      "hourglass-control coefficient gamma (Ganzenmueller 2015; 0 = off)"));
   s.push_back(p_real("alpha", 0.0, 0.0, 10.0, "", "artificial viscosity, linear term (0 = off)"));
   s.push_back(p_real("beta", 0.0, 0.0, 10.0, "", "artificial viscosity, quadratic term (0 = off)"));
-  s.push_back(p_real("cfl", 0.3, 0.01, 1.0, "", "Courant factor of the time-step guard"));
-  s.push_back(
-      p_int("check_every", 10, 0, {}, "steps", "time-step guard period (0 = only at setup)"));
+  sph::TimeStepGuard::add_params(s);
   return s;
 }
 
@@ -36,8 +34,7 @@ TLSPH::TLSPH(const ParamTable& p)
       hourglass_(p.get_real("hourglass")),
       alpha_(p.get_real("alpha")),
       beta_(p.get_real("beta")),
-      cfl_(p.get_real("cfl")),
-      check_every_(p.get_int("check_every")) {}
+      guard_(p) {}
 
 void TLSPH::declare(FieldAccess& access) const {
   access.reads("position");
@@ -63,7 +60,7 @@ void TLSPH::setup(Scene& scene) {
   const auto& kind = scene.particles.kind();
   for (std::size_t i = 0; i < rho.size(); ++i)
     if (kind[i] == int(Kind::SPH)) rho[i] = scene.sph.rho0;
-  sph::check_time_step(scene, kernel_.h, cfl_, false, name());
+  guard_.at_setup(scene, kernel_.h, name());
 }
 
 // Reference pairs from a one-off neighbour list of the initial positions (periodic images
@@ -246,8 +243,7 @@ void TLSPH::step(Scene& scene) {
     }
   }
   force.reduce();
-  if (check_every_ > 0 && !scene.initial_pass && scene.step % check_every_ == 0)
-    sph::check_time_step(scene, kernel_.h, cfl_, true, name());
+  guard_.after_forces(scene, kernel_.h, name());
 }
 
 }  // namespace mdsph

@@ -23,6 +23,7 @@
 #include "engine/constitutive.hpp"
 #include "engine/engine.hpp"
 #include "engine/sph_kernel.hpp"
+#include "engine/sph_setup.hpp"
 #include "engine/tensor.hpp"
 
 namespace mdsph {
@@ -55,8 +56,8 @@ class TLSPH : public Engine {
 
   material::J2Material mat_;
   bool tait_ = false;
-  double tait_n_ = 7.0, hourglass_ = 0.0, alpha_ = 0.0, beta_ = 0.0, cfl_ = 0.3;
-  long check_every_ = 10;
+  double tait_n_ = 7.0, hourglass_ = 0.0, alpha_ = 0.0, beta_ = 0.0;
+  sph::TimeStepGuard guard_;
   sph::Kernel kernel_;
   // Reference pairs (i < j or images), each once: X = X_j + image shift - X_i (Å), grad_i W(X)
   // (1/Å⁴), W(X) (1/Å³).
