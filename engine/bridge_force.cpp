@@ -37,6 +37,12 @@ ParamSchema BridgeForce::schema() {
              "hard core for MD-SPH pairs (0 = off, the paper's option B): the LJ force minus its "
              "value at r = core, repulsive, for r < core (keep core below the nearest-neighbour "
              "distance, 2.87 Å in Al, so it acts only on overlapping pairs)"),
+      p_choice("ghost_correction", "none", {"none", "initial"},
+               "none: the paper's bridge; initial: each transition atom's ghost force on the "
+               "first step - its bridge force minus the LJ force of the SPH particles as atoms, "
+               "i.e. the free-surface force the SPH-form bridge leaves - is subtracted as a dead "
+               "load at every step, mean removed so linear momentum stays exact (start from the "
+               "unstressed lattice)"),
   };
 }
 
@@ -51,6 +57,7 @@ BridgeForce::BridgeForce(const ParamTable& p)
       n_as_(p.get_real("n_as")),
       cutoff_(p.get_real("cutoff")),
       core_(p.get_real("core")),
+      ghost_correction_(p.get_string("ghost_correction") == "initial"),
       lj_(p.get_real("epsilon"), p.get_real("sigma"), p.get_real("cutoff"), false) {
   if (core_ > 0 && !(core_ < std::pow(2.0, 1.0 / 6.0) * p.get_real("sigma")))
     throw ConfigError("BridgeForce: core (" + std::to_string(core_) +
@@ -202,6 +209,8 @@ void BridgeForce::step(Scene& scene) {
   const double wa = option_ == Option::C ? 0.5 : 1.0;
   // Hard core: |F| = F_LJ(r) - F_LJ(core) for r < core (continuous at the core radius).
   const double core2 = core_ * core_, fcore = core_ > 0 ? lj_.fpair(core2) * core_ : 0.0;
+  std::vector<Vec3> before;  // forces before the bridge, for the ghost-force residual
+  if (ghost_correction_ && !ghost_recorded_) before = ps.f();
   ScatterBuffer<Vec3> force(ps.f(), threads);
 #pragma omp parallel num_threads(threads)
   {
@@ -232,6 +241,32 @@ void BridgeForce::step(Scene& scene) {
     }
   }
   force.reduce();
+  if (ghost_correction_) correct_ghost_forces(ps.f(), before);
+}
+
+// Dead-load ghost-force correction (after Shenoy et al. 1999, quasicontinuum): the ghost force
+// of a transition atom is what the coupled model gives it beyond the reference full-MD model on
+// the initial configuration, i.e. its bridge force minus the LJ force the SPH particles would
+// exert as atoms (option A). SPH partners get none: their bridge force is what full SPH would
+// give them. Recorded on the first step, mean removed (so linear momentum stays exact),
+// subtracted at every step. `before` holds f before this step's bridge forces (first step).
+void BridgeForce::correct_ghost_forces(std::vector<Vec3>& f, const std::vector<Vec3>& before) {
+  if (!ghost_recorded_) {
+    std::vector<Vec3> r(f.size(), Vec3::Zero());
+    for (std::size_t i = 0; i < f.size(); ++i)
+      if (transition_[i]) r[i] = f[i] - before[i];
+    for (std::size_t p = 0; p < pa_.size(); ++p)
+      if (r2_[p] < lj_.rc2 && transition_[std::size_t(pa_[p])])
+        r[std::size_t(pa_[p])] -= lj_.fpair(r2_[p]) * dx_[p];
+    Vec3 mean = Vec3::Zero();
+    for (std::size_t i = 0; i < f.size(); ++i)
+      if (transition_[i]) ghost_index_.push_back(std::int32_t(i)), mean += r[i];
+    if (!ghost_index_.empty()) mean /= double(ghost_index_.size());
+    for (const std::int32_t i : ghost_index_) ghost_force_.push_back(r[std::size_t(i)] - mean);
+    ghost_recorded_ = true;
+  }
+  for (std::size_t k = 0; k < ghost_index_.size(); ++k)
+    f[std::size_t(ghost_index_[k])] -= ghost_force_[k];
 }
 
 }  // namespace mdsph

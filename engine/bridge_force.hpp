@@ -9,6 +9,8 @@
 //   interpolate: the Shepard average of the SPH neighbours' stresses.
 // Omega_i = m_i/rho_i with rho_i from SPHDensity (atom_volume = "density") or m_i/rho0
 // ("constant"). The atom stress is written to `stress` (read by outputs and control volumes).
+// ghost_correction = "initial" subtracts the first step's ghost forces of the transition atoms
+// (bridge minus LJ across) as dead loads, so the unstrained interface is in equilibrium.
 #pragma once
 
 #include <cstdint>
@@ -43,6 +45,7 @@ class BridgeForce : public Engine {
 
  private:
   void refresh_candidates(const Scene& scene);
+  void correct_ghost_forces(std::vector<Vec3>& f, const std::vector<Vec3>& before);
 
   struct ListedPair {
     std::int32_t i, j, image;  // a neighbour-list entry: x_j + shift[image] is the partner
@@ -51,6 +54,9 @@ class BridgeForce : public Engine {
   Option option_ = Option::B;
   bool virtual_sites_ = true, density_volume_ = true, artificial_stress_ = true;
   double alpha_, beta_, eps_as_, n_as_, cutoff_, core_;
+  bool ghost_correction_ = false, ghost_recorded_ = false;
+  std::vector<std::int32_t> ghost_index_;  // particles corrected, and their dead loads (eV/Å)
+  std::vector<Vec3> ghost_force_;
   LJPair lj_;
   sph::Kernel kernel_;
   double w_dp_ = 1.0;

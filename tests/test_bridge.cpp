@@ -19,7 +19,8 @@ namespace {
 // An fcc column of LJ atoms (top `md` (010) layers) over SPH particles (bottom `sph` layers),
 // lattice a0, 2 x 2 cells across; `periodic` in x and z or an isolated block.
 std::string column(int md, int sph, bool periodic, const std::string& material,
-                   const std::string& bridge = "B", const std::string& viscosity = "") {
+                   const std::string& bridge = "B", const std::string& viscosity = "",
+                   const std::string& ghost = "none") {
   const std::string visc = viscosity.empty() ? "" : ", " + viscosity;
   const int cells_y = (md + sph) / 2;
   const std::string per = periodic ? "true" : "false";
@@ -36,7 +37,8 @@ std::string column(int md, int sph, bool periodic, const std::string& material,
          "local engines_list = { ForceReset {}, CellBinner { skin = 1.0 },\n"
          "  LJForce { epsilon = al.epsilon, sigma = al.sigma, cutoff = al.cutoff },\n"
          "  SPHDensity {}, SPHStress(materials." +
-         material + "), BridgeForce { option = \"" + bridge + "\"" + visc +
+         material + "), BridgeForce { option = \"" + bridge + "\", ghost_correction = \"" + ghost +
+         "\"" + visc +
          " },\n"
          "  SPHForce { " +
          viscosity + " } }\n";
@@ -56,13 +58,15 @@ Vec3 total_momentum(const ParticleStore& ps, double* scale = nullptr) {
 }  // namespace
 
 TEST_CASE("Bridge: an isolated coupled slab keeps its linear momentum over 10^4 steps") {
-  for (const std::string option : {"B", "C"}) {
+  for (const std::string option : {"B", "C", "B+ghost"}) {
     INFO("option " << option);
-    Loaded s = load_text("bridge_momentum_" + option,
-                         column(8, 8, false, "saitoh2010", option) +
-                             "set_velocity { fn = function(x, y, z) return 0.05 * math.sin(x), "
-                             "0.04 * math.cos(y + z), 0.03 * math.sin(x * z) end }\n"
-                             "engines { engines_list, Integrator {} }\n");
+    const bool ghost = option == "B+ghost";
+    Loaded s = load_text(
+        "bridge_momentum_" + option.substr(0, 1) + (ghost ? "g" : ""),
+        column(8, 8, false, "saitoh2010", ghost ? "B" : option, "", ghost ? "initial" : "none") +
+            "set_velocity { fn = function(x, y, z) return 0.05 * math.sin(x), "
+            "0.04 * math.cos(y + z), 0.03 * math.sin(x * z) end }\n"
+            "engines { engines_list, Integrator {} }\n");
     auto& ps = s.scene.scene->particles;
     double scale = 0;
     const Vec3 p0 = total_momentum(ps, &scale);
@@ -90,15 +94,19 @@ TEST_CASE("Bridge patch test: uniform uniaxial strain across the interface (lj_c
   // Measured, option B (the paper's): SPH side r = 1.6 %; atom side r ~ 1: interface atoms keep
   // the unbalanced LJ forces of a free surface (-0.36, +0.34, +0.03 eV/Å on the three layers at
   // zero strain; they sum to zero), which the SPH-form bridge (zero at zero stress) cannot cancel.
-  // Option A (LJ across) balances atoms exactly, not SPH particles. See docs/results.md.
-  for (const std::string option : {"A", "B", "C"}) {
+  // Option A (LJ across) balances atoms exactly, not SPH particles. B with the dead-load
+  // ghost-force correction (ghost_correction = "initial") takes the atoms from 124 % to 11.5 %. See
+  // docs/results.md.
+  for (const std::string option : {"A", "B", "C", "B+ghost"}) {
     INFO("option " << option);
-    const std::string text = column(12, 12, true, "lj_consistent", option) +
+    const bool ghost = option == "B+ghost";
+    const std::string text = column(12, 12, true, "lj_consistent", ghost ? "B" : option, "",
+                                    ghost ? "initial" : "none") +
                              "select { layers = {0, 23}, group = \"col\" }\n"
                              "set_velocity { fn = function(x, y, z) return 0, 0.05 * (y - 23.35), "
                              "0 end }\n"
                              "engines { engines_list, Integrator { moving = {\"col\"} } }\n";
-    Loaded s = load_text("bridge_patch_" + option, text);
+    Loaded s = load_text("bridge_patch_" + option.substr(0, 1) + (ghost ? "g" : ""), text);
     Scene& sc = *s.scene.scene;
     auto& ps = sc.particles;
     s.pipeline->run(sc, 100);  // 0.05/ps for 0.1 ps: strain 0.5 %
@@ -134,6 +142,13 @@ TEST_CASE("Bridge patch test: uniform uniaxial strain across the interface (lj_c
     MESSAGE("option " << option << ": r_atoms " << worst[0] << ", r_sph " << worst[1]);
     if (option == "B") CHECK(worst[1] < 0.05);
     if (option == "A") CHECK(worst[0] < 0.05);
+    // The dead-load ghost-force correction removes the zero-strain residual; what is left is
+    // the strain-dependent mismatch of the one-sided LJ and SPH-form forces (measured 11.5 %
+    // on the layer next to the interface, 8 % and 4 % on the next two; SPH side 1.6 %).
+    if (ghost) {
+      CHECK(worst[0] < 0.15);
+      CHECK(worst[1] < 0.05);
+    }
     REQUIRE(c[0] > 0);
     REQUIRE(c[1] > 0);
     // Bulk sigma_yy of the two sides agree (the LJ virial uses the unstrained atomic volume,
