@@ -1,5 +1,8 @@
 #include "engine/probe.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "engine/errors.hpp"
 #include "engine/scene.hpp"
 #include "engine/tensor.hpp"
@@ -20,7 +23,8 @@ ParamSchema Probe::schema() {
       p_string("name", std::nullopt, "column prefix in history.csv"),
       p_choice("field", "position", kFields, "the particle field to reduce"),
       p_string("group", std::string("all"), "the particles to reduce over"),
-      p_choice("reduce", "mean", {"mean", "sum"}, "mean or sum over the group"),
+      p_choice("reduce", "mean", {"mean", "sum", "max"},
+               "mean, sum or maximum (per component) over the group"),
       p_int("every", 1, 1, {}, "steps", "report every N steps (match History's every)"),
       p_int("window", 1, 1, {}, "steps",
             "average over the last `window` steps up to each report (<= every; 1 = "
@@ -33,7 +37,7 @@ Probe::Probe(const ParamTable& p)
       name_(p.get_string("name")),
       field_(p.get_string("field")),
       group_(p.get_string("group")),
-      sum_(p.get_string("reduce") == "sum") {
+      reduce_(p.get_string("reduce")) {
   trigger_.every = p.get_int("every");
   trigger_.window = p.get_int("window");
   if (trigger_.window > trigger_.every)
@@ -75,8 +79,12 @@ void Probe::step(Scene& scene) {
   const auto& ps = scene.particles;
   const auto& g = ps.group();
   const std::size_t n = ps.size();
-  std::vector<double> acc(slots_.size(), 0.0);
+  const bool max = reduce_ == "max";
+  std::vector<double> acc(slots_.size(), max ? -HUGE_VAL : 0.0);
   std::size_t count = 0;
+  auto add = [&](std::size_t c, double value) {
+    acc[c] = max ? std::max(acc[c], value) : acc[c] + value;
+  };
   auto selected = [&](std::size_t i) { return mask_ == 0 || (g[i] & mask_); };
   // The field is resolved once per call, not per particle.
   if (field_ == "position" || field_ == "velocity" || field_ == "force") {
@@ -84,21 +92,21 @@ void Probe::step(Scene& scene) {
     for (std::size_t i = 0; i < n; ++i)
       if (selected(i)) {
         ++count;
-        for (int c = 0; c < 3; ++c) acc[c] += v[i][c];
+        for (int c = 0; c < 3; ++c) add(std::size_t(c), v[i][c]);
       }
   } else if (field_ == "stress") {
     const auto& s = ps.get<Sym6>("stress");
     for (std::size_t i = 0; i < n; ++i)
       if (selected(i)) {
         ++count;
-        for (int c = 0; c < 6; ++c) acc[c] += s[i][c] * units::kEvPerA3ToGPa;
+        for (int c = 0; c < 6; ++c) add(std::size_t(c), s[i][c] * units::kEvPerA3ToGPa);
       }
   } else if (field_ == "von_mises") {
     const auto& s = ps.get<Sym6>("stress");
     for (std::size_t i = 0; i < n; ++i)
       if (selected(i)) {
         ++count;
-        acc[0] += von_mises(s[i]) * units::kEvPerA3ToGPa;
+        add(0, von_mises(s[i]) * units::kEvPerA3ToGPa);
       }
   } else {
     const auto& v = ps.get<double>(field_);
@@ -106,10 +114,11 @@ void Probe::step(Scene& scene) {
     for (std::size_t i = 0; i < n; ++i)
       if (selected(i)) {
         ++count;
-        acc[0] += scale * v[i];
+        add(0, scale * v[i]);
       }
   }
-  const double norm = sum_ || count == 0 ? 1.0 : 1.0 / double(count);
+  if (count == 0) std::fill(acc.begin(), acc.end(), 0.0);  // an empty group reports 0
+  const double norm = reduce_ != "mean" || count == 0 ? 1.0 : 1.0 / double(count);
   if (running_.size() != slots_.size()) running_.assign(slots_.size(), 0.0);
   for (std::size_t k = 0; k < slots_.size(); ++k) running_[k] += acc[k] * norm;
   ++samples_;

@@ -9,10 +9,12 @@
 #include "engine/integrator.hpp"
 #include "engine/lj_force.hpp"
 #include "engine/probe.hpp"
+#include "engine/rigid_driver.hpp"
 #include "engine/sph_density.hpp"
 #include "engine/sph_force.hpp"
 #include "engine/sph_stress.hpp"
 #include "engine/tlsph.hpp"
+#include "engine/torque_scaling.hpp"
 #include "engine/vtk_writer.hpp"
 
 namespace mdsph {
@@ -27,9 +29,11 @@ const Registry& Registry::instance() {
     r.add<SPHStress>("SPHStress");
     r.add<SPHForce>("SPHForce");
     r.add<TLSPH>("TLSPH");
+    r.add<TorqueScaling>("TorqueScaling");
     r.add<BridgeForce>("BridgeForce");
     r.add<Indenter>("Indenter");
     r.add<Integrator>("Integrator");
+    r.add<RigidDriver>("RigidDriver");
     r.add<VTKWriter>("VTKWriter");
     r.add<History>("History");
     r.add<Probe>("Probe");

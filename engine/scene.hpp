@@ -57,6 +57,14 @@ struct Scene {
   std::uint32_t group_bit(const std::string& name);         // creates the group if new
   std::uint32_t find_group(const std::string& name) const;  // ConfigError if unknown; 0 = all
 
+  // SPH pair forces of the last SPHForce step, per neighbour-list entry (eV/Å, the force on the
+  // row particle; zero for pairs SPHForce did not compute). Kept only while `keep` is set, by
+  // an engine that works on pair forces (TorqueScaling).
+  struct PairForces {
+    bool keep = false;
+    std::vector<Vec3> f;
+  } sph_pair_forces;
+
   // Demand flags for optional ("provided") fields; true on steps where a reader runs.
   std::map<std::string, bool, std::less<>> demand;
   bool demanded(std::string_view field) const {

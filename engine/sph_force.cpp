@@ -23,8 +23,10 @@ ParamSchema SPHForce::schema() {
       p_real("eps_as", 0.3, 0.0, 1.0, "", "artificial stress factor epsilon"),
       p_real("n_as", 4.0, 1.0, 10.0, "", "artificial stress exponent n of f_ij = W(r)/W(dp)"),
       p_bool("correction", false,
-             "corrected gradients in the momentum equation too (sigma_i B_i / rho_i^2; needs "
-             "SPHStress{correction = true}): consistent with the corrected velocity gradient"),
+             "angular-momentum-conserving corrected form (PHYSICS §6.3): F_ij = V_i V_j (sigma_i "
+             "B_i + sigma_j B_j) grad_i W_ij with the kernel correction B of SPHStress{correction "
+             "= true}, so the internal torque vanishes (exactly with artificial_stress = false; "
+             "the artificial stress term keeps the standard form)"),
   };
   sph::TimeStepGuard::add_params(s);
   return s;
@@ -79,8 +81,8 @@ void SPHForce::step(Scene& scene) {
   for (std::size_t i = 0; i < n; ++i) {
     if (kind[i] != 1) continue;
     const Mat3 s = to_mat3(sigma[i]);
-    a_[i] = correction_ ? Mat3(s * to_mat3((*correction)[i]) / (rho[i] * rho[i]))
-                        : Mat3(s / (rho[i] * rho[i]));
+    a_[i] =
+        correction_ ? Mat3(s * to_mat3((*correction)[i]) / rho[i]) : Mat3(s / (rho[i] * rho[i]));
     r_[i] = as ? sph::artificial_stress(s, rho[i], eps_as_) : Mat3::Zero();
     tensile_[i] = r_[i].squaredNorm() > 0;  // the artificial stress term is zero otherwise
   }
@@ -91,23 +93,33 @@ void SPHForce::step(Scene& scene) {
   const bool viscous = alpha > 0 || beta > 0;
   const bool n4 = n_as == 4.0;  // the default exponent: two multiplications instead of pow
   ScatterBuffer<Vec3> force(ps.f(), threads);
-  for_each_pair(
+  const bool corrected = correction_;
+  Vec3* pair_log = nullptr;
+  if (scene.sph_pair_forces.keep) {
+    scene.sph_pair_forces.f.assign(scene.neighbors.pairs(), Vec3::Zero());
+    pair_log = scene.sph_pair_forces.f.data();
+  }
+  for_each_listed_pair(
       scene.neighbors, ps.x(), rc2, threads,
-      [&](int t, std::size_t i, std::size_t j, const Vec3& dx, double r2) {
+      [&](int t, std::size_t e, std::size_t i, std::size_t j, const Vec3& dx, double r2) {
         if (kind[i] != 1 || kind[j] != 1) return;
         const double r = std::sqrt(r2);
         const Vec3 g = k.grad(dx, r);
         const double pi = viscous ? sph::monaghan_viscosity(v[i] - v[j], dx, r2, k.h, c0,
                                                             0.5 * (rho[i] + rho[j]), alpha, beta)
                                   : 0.0;
+        // Corrected (PHYSICS §6.3): V_i V_j (sigma_i B_i + sigma_j B_j) g, a_ = sigma B / rho.
+        const Mat3 ai = corrected ? Mat3(a_[i] / rho[j]) : a_[i];
+        const Mat3 aj = corrected ? Mat3(a_[j] / rho[i]) : a_[j];
         Vec3 fij;
         if (as) {
           const double q = k.w(r) / w_dp;
           const double fn = n4 ? (q * q) * (q * q) : std::pow(q, n_as);
-          fij = sph::momentum_pair_force(m[i], m[j], a_[i], a_[j], fn * (r_[i] + r_[j]), pi, g);
+          fij = sph::momentum_pair_force(m[i], m[j], ai, aj, fn * (r_[i] + r_[j]), pi, g);
         } else {
-          fij = sph::momentum_pair_force(m[i], m[j], a_[i], a_[j], Mat3::Zero(), pi, g);
+          fij = sph::momentum_pair_force(m[i], m[j], ai, aj, Mat3::Zero(), pi, g);
         }
+        if (pair_log) pair_log[e] = fij;
         Vec3* f = force.for_thread(t);
         f[i] += fij;
         f[j] -= fij;

@@ -515,7 +515,37 @@ int l_sph(lua_State* L) {
   });
 }
 
-// A simple cubic block of particles: spacing dx, first particle at lo + dx/2, mass = density dx³.
+// The optional `where = function(x, y, z) return boolean end` of the table at stack index 1:
+// true when absent. Used by block{} (which particles to create) and select{} (which to pick).
+bool where_holds(lua_State* L, const char* owner, const Vec3& x) {
+  lua_pushstring(L, "where");
+  lua_rawget(L, 1);
+  if (lua_isnil(L, -1)) {
+    lua_pop(L, 1);
+    return true;
+  }
+  if (lua_type(L, -1) != LUA_TFUNCTION) {
+    lua_pop(L, 1);
+    throw ConfigError(std::string(owner) +
+                      ": where must be a function(x, y, z) returning a boolean");
+  }
+  for (int k = 0; k < 3; ++k) lua_pushnumber(L, x[k]);
+  if (lua_pcall(L, 3, 1, 0) != LUA_OK) {
+    std::string msg = lua_tostring(L, -1) ? lua_tostring(L, -1) : "error";
+    lua_pop(L, 1);
+    throw ConfigError(std::string(owner) + ": where failed: " + msg);
+  }
+  if (!lua_isboolean(L, -1)) {
+    lua_pop(L, 1);
+    throw ConfigError(std::string(owner) + ": where must return true or false");
+  }
+  const bool keep = lua_toboolean(L, -1) != 0;
+  lua_pop(L, 1);
+  return keep;
+}
+
+// A simple cubic block of particles: spacing dx, first particle at lo + dx/2, mass = density dx³;
+// with `where`, only the lattice sites where it returns true (a cylinder, a ring, ...).
 int l_block(lua_State* L) {
   return guarded(L, [&] {
     Loader& ld = loader(L);
@@ -527,6 +557,7 @@ int l_block(lua_State* L) {
     const double density = a.real("density", {}, "amu/Å³");
     const Kind kind = kind_of(a.choice("kind", "sph", {"md", "sph"}));
     const std::uint32_t groups = group_bits(scene, a.strings("group"));
+    a.get("where");
     a.finish();
     if (!(dx > 0) || !(density > 0))
       throw ConfigError("block: spacing and density must be positive");
@@ -541,12 +572,18 @@ int l_block(lua_State* L) {
     if (double(n[0]) * double(n[1]) * double(n[2]) > 5e7)
       throw ConfigError("block: more than 5e7 particles");
     const double mass = density * dx * dx * dx;
+    lua_Integer added = 0;
     for (long i = 0; i < n[0]; ++i)
       for (long j = 0; j < n[1]; ++j)
-        for (long k = 0; k < n[2]; ++k)
-          scene.particles.add(kind, lo + dx * Vec3(i + 0.5, j + 0.5, k + 0.5), mass, groups);
+        for (long k = 0; k < n[2]; ++k) {
+          const Vec3 x = lo + dx * Vec3(i + 0.5, j + 0.5, k + 0.5);
+          if (!where_holds(L, "block", x)) continue;
+          scene.particles.add(kind, x, mass, groups);
+          ++added;
+        }
+    if (added == 0) throw ConfigError("block: where excluded every lattice site");
     ld.layer_spacing = Vec3::Constant(dx);
-    lua_pushinteger(L, lua_Integer(n[0] * n[1] * n[2]));
+    lua_pushinteger(L, added);
     return 1;
   });
 }
@@ -633,8 +670,11 @@ int l_select(lua_State* L) {
       sel.region_lo = Vec3(lo[0], lo[1], lo[2]);
       sel.region_hi = Vec3(hi[0], hi[1], hi[2]);
     }
-    if (!sel.layers && !sel.region_lo)
-      throw ConfigError("select: give layers = {from, to} or region = {lo=..., hi=...}");
+    const bool has_where = a.get("where") != nullptr;
+    if (!sel.layers && !sel.region_lo && !has_where)
+      throw ConfigError(
+          "select: give layers = {from, to}, region = {lo=..., hi=...} and/or where = "
+          "function(x, y, z)");
     std::optional<Kind> kind;
     if (a.has("kind")) kind = kind_of(a.choice("kind", "md", {"md", "sph"}));
     const auto groups = a.strings("group");
@@ -642,7 +682,13 @@ int l_select(lua_State* L) {
     if (!kind && groups.empty())
       throw ConfigError("select: give kind = \"md\"|\"sph\" and/or group = \"name\"");
     const std::uint32_t bits = group_bits(scene, groups);
-    const auto idx = select_particles(scene, sel);
+    auto idx = select_particles(scene, sel);
+    if (has_where) {
+      std::vector<std::size_t> kept;
+      for (std::size_t i : idx)
+        if (where_holds(L, "select", scene.particles.x()[i])) kept.push_back(i);
+      idx.swap(kept);
+    }
     for (std::size_t i : idx) {
       if (kind) scene.particles.kind()[i] = static_cast<int>(*kind);
       scene.particles.group()[i] |= bits;

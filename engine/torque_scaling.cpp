@@ -1,0 +1,190 @@
+#include "engine/torque_scaling.hpp"
+
+#include <cmath>
+
+#include <Eigen/Dense>
+
+#include "engine/errors.hpp"
+#include "engine/scene.hpp"
+
+namespace mdsph {
+
+ParamSchema TorqueScaling::schema() {
+  return {
+      p_choice("torque_fix", "scale", {"scale", "gauss"},
+               "scale: T1, pairwise scaling of the non-central pair forces; gauss: T2, global "
+               "Gaussian correction"),
+      p_string("group", std::string("all"), "the deformable body (its SPH particles)"),
+      p_list("exclude", {},
+             "groups left out of the body (rigid driver, fixed layers): their pairs keep their "
+             "torque"),
+      p_choice("axis", "all", {"all", "x", "y", "z"},
+               "torque components to remove: all three, or the one about x, y or z (plane "
+               "rotation; use the periodic axis of a periodic body)"),
+  };
+}
+
+TorqueScaling::TorqueScaling(const ParamTable& p)
+    : Engine(p), gauss_(p.get_string("torque_fix") == "gauss") {
+  const std::string& a = p.get_string("axis");
+  axis_ = a == "x" ? 0 : a == "y" ? 1 : a == "z" ? 2 : -1;
+}
+
+void TorqueScaling::declare(FieldAccess& access) const {
+  access.reads("position");
+  access.reads("mass");
+  access.reads("kind");
+  access.reads("group");
+  access.reads("neighbors");
+  access.reads("force");
+  access.writes("force");
+}
+
+void TorqueScaling::setup(Scene& scene) {
+  group_ = scene.find_group(params().get_string("group"));
+  exclude_ = 0;
+  for (const auto& g : params().get_list("exclude")) {
+    const std::uint32_t bit = scene.find_group(g);
+    if (bit == 0) throw ConfigError("TorqueScaling: excluding group 'all' leaves no body");
+    exclude_ |= bit;
+  }
+  scene.sph_pair_forces.keep = true;
+  obs_ = scene.register_observable(name() + "_torque[eV]");
+}
+
+// Internal torque of the body, sum over body pairs of x_ij x F_ij (origin-independent).
+Vec3 TorqueScaling::body_torque(const Scene& scene, const std::vector<Vec3>& pair_f) const {
+  const NeighborList& list = scene.neighbors;
+  const auto& x = scene.particles.x();
+  Vec3 gamma = Vec3::Zero();
+  for (std::size_t i = 0; i < list.rows(); ++i) {
+    if (!in_body_[i]) continue;
+    for (std::size_t k = list.row[i]; k < list.row[i + 1]; ++k) {
+      const std::size_t j = std::size_t(list.partner[k]);
+      if (!in_body_[j] || pair_f[k].isZero(0.0)) continue;
+      gamma += (x[i] - x[j] - list.shift[list.image[k]]).cross(pair_f[k]);
+    }
+  }
+  return gamma;
+}
+
+void TorqueScaling::step(Scene& scene) {
+  auto& ps = scene.particles;
+  const std::size_t n = ps.size();
+  if (scene.sph_pair_forces.f.size() != scene.neighbors.pairs())
+    throw ConfigError(
+        "TorqueScaling needs SPHForce earlier in the engine list (it works on its pair forces)");
+  in_body_.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t g = ps.group()[i];
+    in_body_[i] = ps.kind()[i] == 1 && (group_ == 0 || (g & group_)) && !(g & exclude_);
+  }
+  const Vec3 gamma = body_torque(scene, scene.sph_pair_forces.f);
+  auto measure = [&](const Vec3& g) { return axis_ < 0 ? g.norm() : std::abs(g[axis_]); };
+  before_ = measure(gamma);
+  if (gauss_)
+    gauss(scene);
+  else
+    scale_pairs(scene);
+  // T1 changed the pair forces; T2 added forces of torque gauss_torque_.
+  const Vec3 left = body_torque(scene, scene.sph_pair_forces.f);
+  after_ = measure(gauss_ ? Vec3(left + gauss_torque_) : left);
+  scene.observables[obs_].value = before_;
+}
+
+// T1: F_ij <- F_c + s F_nc on the body pairs, s = s+ where the pair torque is along the net
+// torque e and s- where it is against, s+ = sqrt(|G-|/G+), s- = 1/s+: then s+ G+ + s- G- = 0.
+// About one axis this is exact in one pass; for all three components it is repeated (<= 3).
+void TorqueScaling::scale_pairs(Scene& scene) {
+  const NeighborList& list = scene.neighbors;
+  const auto& x = scene.particles.x();
+  auto& f = scene.particles.f();
+  auto& pf = scene.sph_pair_forces.f;
+  const int passes = axis_ < 0 ? 3 : 1;
+  for (int pass = 0; pass < passes; ++pass) {
+    Vec3 gamma = Vec3::Zero();
+    double g_plus = 0, g_minus = 0, total = 0;
+    Vec3 e = Vec3::Zero();
+    // First sweep: the net torque and its direction; second: the split along it.
+    for (int sweep = 0; sweep < 2; ++sweep) {
+      for (std::size_t i = 0; i < list.rows(); ++i) {
+        if (!in_body_[i]) continue;
+        for (std::size_t k = list.row[i]; k < list.row[i + 1]; ++k) {
+          const std::size_t j = std::size_t(list.partner[k]);
+          if (!in_body_[j] || pf[k].isZero(0.0)) continue;
+          const Vec3 tau = (x[i] - x[j] - list.shift[list.image[k]]).cross(pf[k]);
+          if (sweep == 0) {
+            gamma += tau;
+            total += tau.norm();
+          } else {
+            const double t = tau.dot(e);
+            (t > 0 ? g_plus : g_minus) += t;
+          }
+        }
+      }
+      if (sweep == 0) {
+        if (axis_ >= 0)
+          e[axis_] = gamma[axis_] >= 0 ? 1.0 : -1.0;
+        else if (gamma.norm() > 0)
+          e = gamma / gamma.norm();
+        if (!(std::abs(gamma.dot(e)) > 1e-14 * total)) return;  // nothing left to remove
+      }
+    }
+    // g_plus > 0 here (the net torque along e is positive).
+    const double s_plus = g_minus < 0 ? std::sqrt(-g_minus / g_plus) : 0.0;
+    const double s_minus = g_minus < 0 ? 1.0 / s_plus : 1.0;
+    for (std::size_t i = 0; i < list.rows(); ++i) {
+      if (!in_body_[i]) continue;
+      for (std::size_t k = list.row[i]; k < list.row[i + 1]; ++k) {
+        const std::size_t j = std::size_t(list.partner[k]);
+        if (!in_body_[j] || pf[k].isZero(0.0)) continue;
+        const Vec3 d = x[i] - x[j] - list.shift[list.image[k]];
+        const Vec3 u = d.normalized();
+        const Vec3 nc = pf[k] - pf[k].dot(u) * u;
+        const double s = d.cross(pf[k]).dot(e) > 0 ? s_plus : s_minus;
+        const Vec3 df = (s - 1.0) * nc;
+        pf[k] += df;
+        f[i] += df;
+        f[j] -= df;
+      }
+    }
+  }
+}
+
+// T2: dF_i = m_i alpha x r_i over the body, alpha = -I^-1 Gamma (or its component about the
+// axis), r_i = x_i - x_cm: sum dF_i = 0 and sum r_i x dF_i = I alpha = -Gamma.
+void TorqueScaling::gauss(Scene& scene) {
+  auto& ps = scene.particles;
+  const auto& x = ps.x();
+  const auto& m = ps.m();
+  auto& f = ps.f();
+  const Vec3 gamma = body_torque(scene, scene.sph_pair_forces.f);
+  double mass = 0;
+  Vec3 cm = Vec3::Zero();
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (in_body_[i]) mass += m[i], cm += m[i] * x[i];
+  gauss_torque_ = Vec3::Zero();
+  if (!(mass > 0)) return;
+  cm /= mass;
+  Mat3 inertia = Mat3::Zero();
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (in_body_[i]) {
+      const Vec3 r = x[i] - cm;
+      inertia += m[i] * (r.squaredNorm() * Mat3::Identity() - r * r.transpose());
+    }
+  Vec3 alpha = Vec3::Zero();
+  if (axis_ >= 0) {
+    if (inertia(axis_, axis_) > 0) alpha[axis_] = -gamma[axis_] / inertia(axis_, axis_);
+  } else {
+    alpha = -inertia.ldlt().solve(gamma);
+  }
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (in_body_[i]) {
+      const Vec3 r = x[i] - cm;
+      const Vec3 df = m[i] * alpha.cross(r);
+      f[i] += df;
+      gauss_torque_ += r.cross(df);
+    }
+}
+
+}  // namespace mdsph

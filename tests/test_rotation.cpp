@@ -1,0 +1,213 @@
+// Rotating SPH bodies (docs/PHYSICS.md §6): TorqueScaling (T1 scale, T2 gauss), the corrected
+// (angular-momentum-conserving) pair force, the RigidDriver, and the rotating-cylinder scene.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "engine/errors.hpp"
+#include "engine/rigid_driver.hpp"
+#include "engine/scene.hpp"
+#include "engine/torque_scaling.hpp"
+#include "scene_util.hpp"
+
+using namespace mdsph;
+using test::Loaded;
+
+namespace {
+
+// The rotating-cylinder scene with `sets`, set up and its step-0 pass done (no output files).
+Loaded cylinder(const std::vector<std::pair<std::string, std::string>>& sets) {
+  SceneOptions o;
+  for (const auto& [k, v] : sets) o.sets[k] = v;
+  Loaded out{load_scene(test::source_path("scenes/rotating_cylinder.lua"), o), nullptr};
+  out.pipeline = std::make_unique<Pipeline>(std::move(out.scene.engines));
+  Scene& s = *out.scene.scene;
+  s.dry_run = true;
+  s.output_dir = test::temp_dir("rotating_cylinder");
+  out.pipeline->setup(s);
+  out.pipeline->initialize(s);
+  return out;
+}
+
+// Angular momentum about the z axis (amu Å²/ps), linear momentum and its scale sum m|v|.
+double lz(const ParticleStore& ps) {
+  double l = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    l += ps.m()[i] * (ps.x()[i][0] * ps.v()[i][1] - ps.x()[i][1] * ps.v()[i][0]);
+  return l;
+}
+Vec3 momentum(const ParticleStore& ps, double* scale) {
+  Vec3 p = Vec3::Zero();
+  *scale = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    p += ps.m()[i] * ps.v()[i];
+    *scale += ps.m()[i] * ps.v()[i].norm();
+  }
+  return p;
+}
+
+// A coarse free cylinder: R = 16 Å, spacing 4 Å (about 100 particles), omega R = 0.05 c_s
+// (omega = 0.204 rad/ps, period 30.8 ps), elastic, dt = 0.01 ps.
+std::vector<std::pair<std::string, std::string>> coarse_free(const std::string& torque,
+                                                             const std::string& formulation) {
+  return {{"mode", "free"},       {"radius", "16"},      {"spacing", "4"},
+          {"dt", "0.01"},         {"rim_ratio", "0.05"}, {"elastic", "true"},
+          {"revolutions", "2"},   {"torque", torque},    {"formulation", formulation},
+          {"vtk_every", "100000"}};
+}
+
+}  // namespace
+
+TEST_CASE("TorqueScaling removes the internal torque of one SPH force evaluation") {
+  // The free cylinder after a few steps carries stress, so its SPH pair forces have
+  // non-central parts. One more force evaluation with each variant: the body's internal torque
+  // about z before the fix is large, after it zero to round-off; the forces still sum to zero.
+  for (const std::string fix : {"scale", "gauss"}) {
+    INFO("torque_fix " << fix);
+    Loaded s = cylinder({{"mode", "free"},
+                         {"radius", "16"},
+                         {"spacing", "4"},
+                         {"dt", "0.01"},
+                         {"rim_ratio", "0.05"},
+                         {"torque", fix},
+                         {"l_correction", "false"},
+                         {"vtk_every", "100000"}});
+    s.pipeline->run(*s.scene.scene, 50);
+    const auto& ts = test::engine<TorqueScaling>(*s.pipeline, "TorqueScaling");
+    Vec3 sum = Vec3::Zero();
+    double scale = 0;
+    for (const auto& f : s.scene.scene->particles.f()) sum += f, scale += f.norm();
+    MESSAGE(fix << ": internal torque " << ts.torque_before() << " eV before, " << ts.torque_after()
+                << " eV after");
+    CHECK(ts.torque_before() > 1e-3);
+    CHECK(ts.torque_after() < 1e-12 * ts.torque_before() + 1e-13);
+    CHECK(sum.norm() < 1e-12 * scale);
+  }
+}
+
+TEST_CASE("Free spinning cylinder: angular momentum over two revolutions") {
+  // PHYSICS §6 test, coarse: |Lz(t) - Lz(0)| / |Lz(0)| < 1e-8 over 2 revolutions for T1, T2 and
+  // the corrected formulation; linear momentum exact with TorqueScaling on. The plain scheme's
+  // drift is reported, not asserted. T1 and T2 run with the kernel-corrected velocity gradient
+  // (l_correction, the scene default): with the plain gradient rigid rotation has a spurious
+  // strain rate at the free surface, the stress grows without bound and the run stops
+  // (docs/results.md).
+  struct Case {
+    std::string torque, formulation;
+    bool assert_lz;
+  };
+  for (const Case& c : {Case{"none", "standard", false}, Case{"scale", "standard", true},
+                        Case{"gauss", "standard", true}, Case{"none", "corrected", true}}) {
+    INFO("torque " << c.torque << ", formulation " << c.formulation);
+    Loaded s = cylinder(coarse_free(c.torque, c.formulation));
+    Scene& sc = *s.scene.scene;
+    const double l0 = lz(sc.particles);
+    double p_scale = 0;
+    const Vec3 p0 = momentum(sc.particles, &p_scale);
+    double worst = 0, worst_p = 0;
+    const long steps = s.scene.steps;
+    REQUIRE(steps > 6000);  // two revolutions of 30.8 ps
+    for (long done = 0; done < steps; done += 500) {
+      s.pipeline->run(sc, std::min(500L, steps - done));
+      double ps = 0;
+      worst = std::max(worst, std::abs(lz(sc.particles) - l0) / std::abs(l0));
+      worst_p = std::max(worst_p, (momentum(sc.particles, &ps) - p0).norm() / p_scale);
+    }
+    MESSAGE(c.torque << "/" << c.formulation << ": max |Lz - Lz0|/|Lz0| = " << worst
+                     << ", max |P - P0| / sum m|v| = " << worst_p);
+    if (c.assert_lz) CHECK(worst < 1e-8);
+    if (c.torque != "none") CHECK(worst_p < 1e-12);
+  }
+  // The plain scheme (uncorrected velocity gradient, no fix), reported: the spurious strain
+  // rate of rigid rotation stresses the surface, the internal torque reverses the spin.
+  auto sets = coarse_free("none", "standard");
+  sets.push_back({"l_correction", "false"});
+  Loaded s = cylinder(sets);
+  Scene& sc = *s.scene.scene;
+  const double l0 = lz(sc.particles);
+  double worst = 0;
+  try {
+    for (long done = 0; done < s.scene.steps; done += 500) {
+      s.pipeline->run(sc, std::min(500L, s.scene.steps - done));
+      worst = std::max(worst, std::abs(lz(sc.particles) - l0) / std::abs(l0));
+    }
+    MESSAGE("plain SPH: max |Lz - Lz0|/|Lz0| = " << worst << " over two revolutions");
+  } catch (const NumericalError& e) {
+    MESSAGE("plain SPH: max |Lz - Lz0|/|Lz0| = " << worst << " until it stopped: " << e.what());
+  }
+}
+
+TEST_CASE("RigidDriver: the group turns rigidly, and an unfixed group is an error") {
+  Loaded s = cylinder({{"radius", "24"},
+                       {"core_radius", "8"},
+                       {"spacing", "4"},
+                       {"dt", "0.01"},
+                       {"rim_ratio", "0.05"},
+                       {"vtk_every", "100000"}});
+  Scene& sc = *s.scene.scene;
+  const std::uint32_t core = sc.find_group("core");
+  std::vector<Vec3> x0;
+  std::vector<std::size_t> idx;
+  for (std::size_t i = 0; i < sc.particles.size(); ++i)
+    if (sc.particles.group()[i] & core) idx.push_back(i), x0.push_back(sc.particles.x()[i]);
+  REQUIRE(idx.size() > 10);
+  s.pipeline->run(sc, 300);
+  // After 3 ps each core particle is at R(omega t) x0 (z periodic: compare in the x-y plane).
+  const auto& driver = test::engine<RigidDriver>(*s.pipeline, "RigidDriver");
+  const double omega = driver.params().get_real("omega");
+  CHECK(omega == doctest::Approx(0.05 * 65.3 / 24).epsilon(0.01));  // 0.05 c_s / R
+  const double angle = omega * sc.time;
+  double worst = 0;
+  for (std::size_t k = 0; k < idx.size(); ++k) {
+    const Vec3& x = sc.particles.x()[idx[k]];
+    const double ex = std::cos(angle) * x0[k][0] - std::sin(angle) * x0[k][1];
+    const double ey = std::sin(angle) * x0[k][0] + std::cos(angle) * x0[k][1];
+    worst = std::max(worst, std::hypot(x[0] - ex, x[1] - ey));
+  }
+  CHECK(worst < 1e-9);
+  CHECK(std::isfinite(driver.torque()[2]));
+
+  // Without the group in the Integrator's fixed list another engine moves it: exit-2 error.
+  const std::string text =
+      "box { lo = {-10, -10, -10}, hi = {10, 10, 10}, periodic = {false, false, false} }\n"
+      "block { lo = {-4, -4, -4}, hi = {4, 4, 4}, spacing = 2, density = 1.6, group = \"c\" }\n"
+      "sph { spacing = 2, h_factor = 1.3, rho0 = 1.6 }\n"
+      "simulation { dt = 0.001, steps = 2 }\n"
+      "engines { ForceReset {}, Integrator {}, RigidDriver { group = \"c\", omega = 0.1, x = 0, "
+      "y = 0, z = 0 } }\n";
+  Loaded bad = test::load_text("rigid_unfixed", text);
+  CHECK_THROWS_AS(bad.pipeline->run(*bad.scene.scene, 2), ConfigError);
+}
+
+TEST_CASE("Driven cylinder keeps turning with the driver for three revolutions (fix on)") {
+  // Coarse driven case: R = 24 Å, core 8 Å, spacing 4 Å, omega R = 0.05 c_s, elastic-plastic
+  // saitoh2010, T1 on. After 3 revolutions the ring still turns with the core: its angular
+  // velocity L_ring / I_ring is within 5 % of omega, and no particle has left the cylinder
+  // (r < R + 2 spacing): the body has not torn from the driver.
+  Loaded s = cylinder({{"radius", "24"},
+                       {"core_radius", "8"},
+                       {"spacing", "4"},
+                       {"dt", "0.01"},
+                       {"rim_ratio", "0.05"},
+                       {"revolutions", "3"},
+                       {"torque", "scale"},
+                       {"vtk_every", "100000"}});
+  Scene& sc = *s.scene.scene;
+  s.pipeline->run(sc, s.scene.steps);
+  const auto& ps = sc.particles;
+  const std::uint32_t ring = sc.find_group("ring");
+  double l = 0, inertia = 0, rmax = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const Vec3& x = ps.x()[i];
+    rmax = std::max(rmax, std::hypot(x[0], x[1]));
+    if (!(ps.group()[i] & ring)) continue;
+    l += ps.m()[i] * (x[0] * ps.v()[i][1] - x[1] * ps.v()[i][0]);
+    inertia += ps.m()[i] * (x[0] * x[0] + x[1] * x[1]);
+  }
+  const double omega =
+      test::engine<RigidDriver>(*s.pipeline, "RigidDriver").params().get_real("omega");
+  MESSAGE("ring angular velocity " << l / inertia << " rad/ps, driver " << omega << ", max radius "
+                                   << rmax << " Å");
+  CHECK(l / inertia == doctest::Approx(omega).epsilon(0.05));
+  CHECK(rmax < 24 + 8);
+}
