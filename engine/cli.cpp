@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -11,6 +12,7 @@
 #include <unistd.h>
 #include <boost/program_options.hpp>
 
+#include "engine/calibration.hpp"
 #include "engine/errors.hpp"
 #include "engine/pipeline.hpp"
 #include "engine/registry.hpp"
@@ -25,6 +27,9 @@ namespace {
 const char* kUsage =
     "usage: mdsph run SCENE.lua [--out DIR] [--steps N] [--set NAME=VALUE]... [--threads N]\n"
     "       mdsph plan SCENE.lua [--set NAME=VALUE]...\n"
+    "       mdsph calibrate HISTORY.csv [--mode uniaxial_strain|uniaxial_stress]\n"
+    "                 [--hardening swift|ludwik|linear] [--convention paper|consistent]\n"
+    "                 [--max-strain X] [--material FILE.lua]\n"
     "       mdsph engines [--markdown] | --help | --version\n";
 
 // Progress on stderr: redrawn in place on a terminal, one line every few seconds otherwise.
@@ -138,7 +143,68 @@ void print_engines_markdown(std::ostream& out) {
 
 }  // namespace
 
+// `mdsph calibrate`: fit the J2 material to a tension history (engine/calibration.hpp).
+int calibrate_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  po::options_description opts("calibrate options");
+  opts.add_options()("help,h", "show this help")(
+      "mode", po::value<std::string>()->default_value("uniaxial_strain"),
+      "the test the curve comes from: uniaxial_strain (lateral box fixed) or uniaxial_stress")(
+      "hardening", po::value<std::string>()->default_value("swift"), "swift, ludwik or linear")(
+      "convention", po::value<std::string>()->default_value("paper"),
+      "paper (Table 1's reading: E = secant sigma_yy/eps, sigma_y = sigma_yy at yield) or "
+      "consistent (the 3D J2 material that reproduces a uniaxial-strain curve)")(
+      "max-strain", po::value<double>()->default_value(0.2), "last strain of the hardening fit")(
+      "material", po::value<std::string>(), "write the fitted material as a Lua file")(
+      "prefix", po::value<std::string>()->default_value("box"),
+      "stress columns PREFIX_yy, PREFIX_xx, PREFIX_zz (GPa)");
+  po::options_description hidden;
+  hidden.add_options()("command", po::value<std::string>())("history", po::value<std::string>());
+  po::options_description all;
+  all.add(opts).add(hidden);
+  po::positional_options_description pos;
+  pos.add("command", 1).add("history", 1);
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(args).options(all).positional(pos).run(), vm);
+    po::notify(vm);
+  } catch (const std::exception& e) {
+    err << "mdsph calibrate: " << e.what() << "\n" << kUsage;
+    return kExitBadInput;
+  }
+  if (vm.count("help")) {
+    out << kUsage << "\n" << opts;
+    return kExitOk;
+  }
+  if (!vm.count("history")) {
+    err << "mdsph calibrate: missing HISTORY.csv (e.g. out/tension_md/history.csv)\n" << kUsage;
+    return kExitBadInput;
+  }
+  try {
+    const std::string path = vm["history"].as<std::string>();
+    calibration::Options o;
+    o.mode = vm["mode"].as<std::string>();
+    o.hardening = vm["hardening"].as<std::string>();
+    o.convention = vm["convention"].as<std::string>();
+    o.max_strain = vm["max-strain"].as<double>();
+    const calibration::Fit f =
+        calibration::fit(calibration::read_history(path, vm["prefix"].as<std::string>()), o);
+    out << calibration::table(f);
+    if (vm.count("material")) {
+      const std::string file = vm["material"].as<std::string>();
+      std::ofstream m(file);
+      if (!m) throw ConfigError("calibrate: cannot write '" + file + "'");
+      m << calibration::material_lua(f, path);
+      out << "material written to " << file << "\n";
+    }
+    return kExitOk;
+  } catch (const ConfigError& e) {
+    err << "mdsph: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+}
+
 int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  if (!args.empty() && args[0] == "calibrate") return calibrate_cli(args, out, err);
   po::options_description opts("options");
   opts.add_options()("help,h", "show this help")("version", "show the version")(
       "out,o", po::value<std::string>(), "output folder (default out/<scene name>)")(

@@ -16,8 +16,9 @@ ParamSchema LJForce::schema() {
       p_real("sigma", 2.620, 1e-6, {}, "Å", "zero-crossing distance"),
       p_real("cutoff", 6.55, 1e-6, {}, "Å", "truncation radius rc (default 2.5 sigma)"),
       p_bool("shift", true, "shift the energy by phi(rc) so it is zero at rc (forces unchanged)"),
-      p_real("atomic_volume", 4.05996 * 4.05996 * 4.05996 / 4.0, 1e-6, {}, "Å³",
-             "atomic volume Omega for the per-atom stress (default a0^3/4 of the 0 K crystal)"),
+      p_real("atomic_volume", 4.05996 * 4.05996 * 4.05996 / 4.0, 0.0, {}, "Å³",
+             "atomic volume Omega for the per-atom stress (default a0^3/4 of the 0 K crystal; "
+             "0 = the box volume per atom, for a periodic crystal whose box deforms)"),
   };
 }
 
@@ -44,6 +45,11 @@ void LJForce::setup(Scene& scene) {
   want_energy_ =
       scene.particles.has("potential_energy") ? scene.demand_flag("potential_energy") : nullptr;
   want_stress_ = scene.particles.has("stress") ? scene.demand_flag("stress") : nullptr;
+  atoms_ = 0;
+  for (int k : scene.particles.kind()) atoms_ += k == static_cast<int>(Kind::MD);
+  if (!(volume_ > 0) && !(scene.box.periodic[0] && scene.box.periodic[1] && scene.box.periodic[2]))
+    throw ConfigError(
+        "LJForce: atomic_volume = 0 (box volume per atom) needs a box periodic along x, y and z");
 }
 
 void LJForce::step(Scene& scene) {
@@ -91,7 +97,8 @@ void LJForce::compute(Scene& scene) {
   ScatterBuffer<Sym6> stress(st, kVirial ? threads : 1);
   const double rc2 = pair_.rc2;
   // Per-atom stress: sigma_i = -(1/(2 Omega)) sum_j x_ij (x) f_ij; each pair adds half to both.
-  const double wscale = -0.5 / volume_;
+  const double omega = volume_ > 0 ? volume_ : scene.box.volume() / double(atoms_);
+  const double wscale = -0.5 / omega;
   const LJPair p = pair_;
   auto fpair = [&](std::size_t i, std::size_t j, double r2) {
     if constexpr (kFilter)

@@ -30,7 +30,8 @@ class LJForce : public Engine {
 
   LJPair pair_;
   double cutoff_, volume_;
-  bool filter_ = false;  // some particles are not MD atoms
+  std::size_t atoms_ = 0;  // number of MD atoms (for atomic_volume = 0)
+  bool filter_ = false;    // some particles are not MD atoms
   const bool* want_energy_ = nullptr;
   const bool* want_stress_ = nullptr;
 };

@@ -21,6 +21,12 @@ bool lex_positive(const std::array<int, 3>& w) {
 
 }  // namespace
 
+void NeighborList::rescale(const Box& box) {
+  const Vec3 L = box.length();
+  for (std::size_t k = 0; k < images.size(); ++k)
+    for (int a = 0; a < 3; ++a) shift[k][a] = images[k][a] * L[a];
+}
+
 void NeighborList::build(const Box& box, std::vector<Vec3>& x, int threads) {
   const std::size_t n = x.size();
   const double rl = list_radius();

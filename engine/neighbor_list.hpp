@@ -30,6 +30,10 @@ class NeighborList {
   // more than skin/2 since the last build.
   bool needs_rebuild(const std::vector<Vec3>& x) const;
 
+  // After the box lengths changed (BoxDeform): recompute the image shift vectors. The listed
+  // pairs stay valid while displacements stay within the skin (needs_rebuild checks them).
+  void rescale(const Box& box);
+
   // Mean number of neighbours per particle closer than r (each pair counted for both partners).
   double mean_neighbors(const std::vector<Vec3>& x, double r) const;
 

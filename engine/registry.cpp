@@ -1,5 +1,6 @@
 #include "engine/registry.hpp"
 
+#include "engine/box_deform.hpp"
 #include "engine/bridge_force.hpp"
 #include "engine/cell_binner.hpp"
 #include "engine/errors.hpp"
@@ -32,6 +33,7 @@ const Registry& Registry::instance() {
     r.add<TorqueScaling>("TorqueScaling");
     r.add<BridgeForce>("BridgeForce");
     r.add<Indenter>("Indenter");
+    r.add<BoxDeform>("BoxDeform");
     r.add<Integrator>("Integrator");
     r.add<RigidDriver>("RigidDriver");
     r.add<VTKWriter>("VTKWriter");

@@ -79,17 +79,17 @@ void TorqueScaling::step(Scene& scene) {
     const std::uint32_t g = ps.group()[i];
     in_body_[i] = ps.kind()[i] == 1 && (group_ == 0 || (g & group_)) && !(g & exclude_);
   }
-  const Vec3 gamma = body_torque(scene, scene.sph_pair_forces.f);
-  auto measure = [&](const Vec3& g) { return axis_ < 0 ? g.norm() : std::abs(g[axis_]); };
-  before_ = measure(gamma);
   if (gauss_)
     gauss(scene);
   else
     scale_pairs(scene);
+  scene.observables[obs_].value = before_;
+}
+
+double TorqueScaling::torque_after(const Scene& scene) const {
   // T1 changed the pair forces; T2 added forces of torque gauss_torque_.
   const Vec3 left = body_torque(scene, scene.sph_pair_forces.f);
-  after_ = measure(gauss_ ? Vec3(left + gauss_torque_) : left);
-  scene.observables[obs_].value = before_;
+  return measure(gauss_ ? Vec3(left + gauss_torque_) : left);
 }
 
 // T1: F_ij <- F_c + s F_nc on the body pairs, s = s+ where the pair torque is along the net
@@ -105,28 +105,32 @@ void TorqueScaling::scale_pairs(Scene& scene) {
     Vec3 gamma = Vec3::Zero();
     double g_plus = 0, g_minus = 0, total = 0;
     Vec3 e = Vec3::Zero();
-    // First sweep: the net torque and its direction; second: the split along it.
-    for (int sweep = 0; sweep < 2; ++sweep) {
+    // About an axis one sweep gives the net torque and its split along +axis (flipped below if
+    // the net torque is negative); for all components a second sweep splits along gamma.
+    if (axis_ >= 0) e[axis_] = 1.0;
+    for (int sweep = 0; sweep < (axis_ >= 0 ? 1 : 2); ++sweep) {
       for (std::size_t i = 0; i < list.rows(); ++i) {
         if (!in_body_[i]) continue;
         for (std::size_t k = list.row[i]; k < list.row[i + 1]; ++k) {
           const std::size_t j = std::size_t(list.partner[k]);
           if (!in_body_[j] || pf[k].isZero(0.0)) continue;
           const Vec3 tau = (x[i] - x[j] - list.shift[list.image[k]]).cross(pf[k]);
-          if (sweep == 0) {
-            gamma += tau;
-            total += tau.norm();
-          } else {
+          if (sweep == 0) gamma += tau, total += tau.norm();
+          if (sweep == 1 || axis_ >= 0) {
             const double t = tau.dot(e);
             (t > 0 ? g_plus : g_minus) += t;
           }
         }
       }
       if (sweep == 0) {
-        if (axis_ >= 0)
-          e[axis_] = gamma[axis_] >= 0 ? 1.0 : -1.0;
-        else if (gamma.norm() > 0)
+        if (pass == 0) before_ = measure(gamma);
+        if (axis_ >= 0 && gamma[axis_] < 0) {
+          e = -e;
+          std::swap(g_plus, g_minus);
+          g_plus = -g_plus, g_minus = -g_minus;
+        } else if (axis_ < 0 && gamma.norm() > 0) {
           e = gamma / gamma.norm();
+        }
         if (!(std::abs(gamma.dot(e)) > 1e-14 * total)) return;  // nothing left to remove
       }
     }
@@ -159,6 +163,7 @@ void TorqueScaling::gauss(Scene& scene) {
   const auto& m = ps.m();
   auto& f = ps.f();
   const Vec3 gamma = body_torque(scene, scene.sph_pair_forces.f);
+  before_ = measure(gamma);
   double mass = 0;
   Vec3 cm = Vec3::Zero();
   for (std::size_t i = 0; i < ps.size(); ++i)

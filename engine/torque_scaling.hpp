@@ -35,12 +35,14 @@ class TorqueScaling : public Engine {
   void setup(Scene& scene) override;
   void step(Scene& scene) override;
 
-  // |internal torque| of the body before and after the fix at the last step (eV), for tests.
+  // |internal torque| of the body before the fix at the last step (eV), and what is left after
+  // it (recomputed from the stored pair forces; for tests).
   double torque_before() const { return before_; }
-  double torque_after() const { return after_; }
+  double torque_after(const Scene& scene) const;
 
  private:
   Vec3 body_torque(const Scene& scene, const std::vector<Vec3>& pair_f) const;
+  double measure(const Vec3& g) const { return axis_ < 0 ? g.norm() : std::abs(g[axis_]); }
   void scale_pairs(Scene& scene);
   void gauss(Scene& scene);
 
@@ -48,7 +50,7 @@ class TorqueScaling : public Engine {
   int axis_ = -1;  // -1 = all three components
   std::uint32_t group_ = 0, exclude_ = 0;
   std::vector<char> in_body_;
-  double before_ = 0, after_ = 0;
+  double before_ = 0;
   Vec3 gauss_torque_ = Vec3::Zero();  // torque of the T2 correction forces at the last step
   std::size_t obs_ = 0;
 };

@@ -50,3 +50,23 @@ function with(t, changes)
   for k, v in pairs(changes or {}) do out[k] = v end
   return out
 end
+
+-- A material by preset name (a key of `materials`) or from a Lua file that returns one (as
+-- written by `mdsph calibrate --material FILE.lua`); a scene parameter `material` can then be
+-- either: --set material=saitoh2010 or --set material=out/calibration/material.lua.
+function load_material(name)
+  if materials[name] ~= nil then return materials[name] end
+  if type(name) == "string" and name:match("%.lua$") then
+    local ok, m = pcall(dofile, name)
+    if not ok then error("cannot load material file '" .. name .. "': " .. tostring(m), 2) end
+    if type(m) ~= "table" or m.E == nil or m.nu == nil then
+      error("material file '" .. name .. "' must return a table with E, nu, ... (SPHStress keys)", 2)
+    end
+    return m
+  end
+  local valid = {}
+  for k in pairs(materials) do valid[#valid + 1] = k end
+  table.sort(valid)
+  error("unknown material '" .. tostring(name) .. "'; valid: " .. table.concat(valid, ", ") ..
+        ", or a .lua file written by mdsph calibrate", 2)
+end

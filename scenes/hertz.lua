@@ -20,8 +20,7 @@ local p = params {
   vtk_every = { 0, doc = "steps between VTU files (0 = none)" },
   history_every = { 25, doc = "steps between history rows" },
 }
-local m = materials[p.material]
-if m == nil then error("unknown material '" .. p.material .. "'; valid: saitoh2010, lj_consistent") end
+local m = load_material(p.material)
 local dx = p.spacing
 local W, H = p.width * dx, p.depth_particles * dx
 box { lo = { 0, -dx, 0 }, hi = { W, H + 2 * p.radius, W }, periodic = { true, false, true } }

@@ -57,8 +57,7 @@ if p.cv_window == 0 then p.cv_window = p.history_every end
 if p.relax * p.speed >= p.gap then
   error(string.format("relax = %g ps must end before contact (gap / speed = %g ps)", p.relax, p.gap / p.speed))
 end
-local m = materials[p.material]
-if m == nil then error("unknown material '" .. p.material .. "'; valid: saitoh2010, lj_consistent") end
+local m = load_material(p.material)
 if p.bridge ~= "A" and p.bridge ~= "B" and p.bridge ~= "C" then
   error("bridge must be A, B or C, got '" .. p.bridge .. "'")
 end

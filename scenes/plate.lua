@@ -24,8 +24,7 @@ local p = params {
   vtk_every = { 0, doc = "steps between VTU files (0 = none)" },
   history_every = { 20, doc = "steps between history rows" },
 }
-local m = materials[p.material]
-if m == nil then error("unknown material '" .. p.material .. "'; valid: saitoh2010, lj_consistent") end
+local m = load_material(p.material)
 local dx, L, t = p.spacing, p.length, p.thickness
 local clamp = 4 * dx
 local wz = p.layers_z * dx

@@ -34,8 +34,7 @@ local p = params {
   vtk_every = { 0, doc = "steps between VTU files (0 = 16 per revolution)" },
   history_every = { 0, doc = "steps between history rows (0 = 200 per revolution)" },
 }
-local m = materials[p.material]
-if m == nil then error("unknown material '" .. p.material .. "'; valid: saitoh2010, lj_consistent") end
+local m = load_material(p.material)
 if p.mode ~= "driven" and p.mode ~= "free" then error("mode must be driven or free, got '" .. p.mode .. "'") end
 if p.torque ~= "none" and p.torque ~= "scale" and p.torque ~= "gauss" then
   error("torque must be none, scale or gauss, got '" .. p.torque .. "'")

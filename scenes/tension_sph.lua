@@ -13,7 +13,7 @@ local p = params {
   strain = { 0.05, doc = "final engineering strain (beyond ~0.06 the block fails by tensile instability)" },
   rate = { 0.01, unit = "1/ps", doc = "strain rate" },
   dt = { 2.0e-3, unit = "ps", doc = "time step" },
-  material = { "saitoh2010", doc = "material preset" },
+  material = { "saitoh2010", doc = "material preset (saitoh2010, lj_consistent) or a .lua file from mdsph calibrate" },
   hardening = { "swift", doc = "swift, ludwik, linear or none" },
   alpha = { 0.5, doc = "artificial viscosity alpha" },
   artificial_stress = { false, doc = "Gray-Monaghan artificial stress (on: survives larger strain, stress ~5% low)" },
@@ -23,8 +23,7 @@ local p = params {
   vtk_every = { 0, doc = "steps between VTU files (0 = none)" },
   history_every = { 10, doc = "steps between history rows" },
 }
-local m = materials[p.material]
-if m == nil then error("unknown material '" .. p.material .. "'; valid: saitoh2010, lj_consistent") end
+local m = load_material(p.material)
 if p.mode ~= "uniaxial_strain" and p.mode ~= "uniaxial_stress" then
   error("mode must be uniaxial_strain or uniaxial_stress, got " .. p.mode)
 end

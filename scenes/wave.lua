@@ -32,8 +32,7 @@ set_velocity { group = "piston", v = { 0, p.piston, 0 } }
 sph { kernel = p.kernel, spacing = dx, h_factor = p.h_factor, rho0 = al.rho0 }
 simulation { dt = p.dt, steps = math.floor(p.duration / p.dt + 0.5) }
 
-local m = materials[p.material]
-if m == nil then error("unknown material '" .. p.material .. "'; valid: saitoh2010, lj_consistent") end
+local m = load_material(p.material)
 engines {
   ForceReset {},
   CellBinner { skin = 0.5 },

@@ -77,10 +77,10 @@ TEST_CASE("TorqueScaling removes the internal torque of one SPH force evaluation
     Vec3 sum = Vec3::Zero();
     double scale = 0;
     for (const auto& f : s.scene.scene->particles.f()) sum += f, scale += f.norm();
-    MESSAGE(fix << ": internal torque " << ts.torque_before() << " eV before, " << ts.torque_after()
-                << " eV after");
+    MESSAGE(fix << ": internal torque " << ts.torque_before() << " eV before, "
+                << ts.torque_after(*s.scene.scene) << " eV after");
     CHECK(ts.torque_before() > 1e-3);
-    CHECK(ts.torque_after() < 1e-12 * ts.torque_before() + 1e-13);
+    CHECK(ts.torque_after(*s.scene.scene) < 1e-12 * ts.torque_before() + 1e-13);
     CHECK(sum.norm() < 1e-12 * scale);
   }
 }

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The nanoindentation visualisation scripts on a tiny run of scenes/nanoindent.lua:
-# viz/plot_von_mises_map.py and viz/plot_indent_history.py must write non-empty PNG files;
+# The visualisation scripts on tiny runs: viz/plot_von_mises_map.py and viz/plot_indent_history.py
+# (scenes/nanoindent.lua), viz/plot_rotation.py (scenes/rotating_cylinder.lua) and
+# viz/plot_calibration.py (tension_md, mdsph calibrate, tension_sph) must write non-empty PNG files;
 # viz/paraview_von_mises.py (ParaView, not installed here) must at least compile.
 # usage: viz_scripts.sh PATH/TO/mdsph SOURCE_DIR      (Python: $PYTHON, default /usr/bin/python3,
 # which needs python3-vtk9, numpy and matplotlib)
@@ -80,6 +81,47 @@ if ! out=$("$py" "$src/viz/plot_indent_history.py" "$run" "$d/cmp" --compare "$r
 fi
 check_png "$d/cmp_stress.png"
 check_png "$d/cmp_force.png"
+
+# Rotation: a tiny driven and a tiny free cylinder, then viz/plot_rotation.py on both.
+rot="$d/rotation"
+for c in driven_std_scale free_corrected; do
+  mode=${c%%_*}
+  sets=(--set mode=$mode --set radius=12 --set core_radius=5 --set spacing=4 --set dt=0.01 --set rim_ratio=0.05 --set revolutions=0.2 --set vtk_every=100)
+  [[ $c == free_corrected ]] && sets+=(--set formulation=corrected)
+  if ! out=$("$mdsph" run "$src/scenes/rotating_cylinder.lua" --out "$rot/$c" --threads 1 "${sets[@]}" 2>&1); then
+    echo "FAIL: the tiny rotating-cylinder run $c failed; its output:"
+    echo "$out"
+    exit 1
+  fi
+done
+if ! out=$("$py" "$src/viz/plot_rotation.py" "$rot" "$d/rotfig" 2>&1); then
+  echo "FAIL: plot_rotation.py exited non-zero:"
+  echo "$out"
+  fail=1
+elif ! grep -q "| driven_std_scale |" <<<"$out"; then
+  echo "FAIL: plot_rotation.py printed no table row for driven_std_scale:"
+  echo "$out"
+  fail=1
+fi
+for f in rotation_lz_drift rotation_von_mises rotation_ring_omega rotation_snapshots; do
+  check_png "$d/rotfig/$f.png"
+done
+
+# Calibration: MD tension to 20 %, the fit, a short SPH check run, the plot.
+cal="$d/cal"
+if ! out=$("$mdsph" run "$src/scenes/tension_md.lua" --out "$cal/md" --threads 1 --set strain=0.04 2>&1) ||
+  ! out=$("$mdsph" calibrate "$cal/md/history.csv" --material "$cal/m.lua" 2>&1) ||
+  ! out=$("$mdsph" run "$src/scenes/tension_sph.lua" --out "$cal/sph" --threads 1 --set strain=0.01 --set material="$cal/m.lua" 2>&1); then
+  echo "FAIL: the calibration chain (tension_md, calibrate, tension_sph) failed; its output:"
+  echo "$out"
+  exit 1
+fi
+if ! out=$("$py" "$src/viz/plot_calibration.py" "$cal/md" "$cal/sph" "$d/cal.png" --material "$cal/m.lua" 2>&1); then
+  echo "FAIL: plot_calibration.py exited non-zero:"
+  echo "$out"
+  fail=1
+fi
+check_png "$d/cal.png"
 
 # Compile only (ParaView is not importable here); the byte code goes to the temp dir.
 if ! out=$("$py" -c 'import py_compile, sys; py_compile.compile(sys.argv[1], cfile=sys.argv[2], doraise=True)' \
