@@ -108,17 +108,15 @@ void SPHForce::step(Scene& scene) {
         const double pi = viscous ? sph::monaghan_viscosity(v[i] - v[j], dx, r2, k.h, c0,
                                                             0.5 * (rho[i] + rho[j]), alpha, beta)
                                   : 0.0;
-        // Corrected (PHYSICS §6.3): V_i V_j (sigma_i B_i + sigma_j B_j) g, a_ = sigma B / rho.
-        const Mat3 ai = corrected ? Mat3(a_[i] / rho[j]) : a_[i];
-        const Mat3 aj = corrected ? Mat3(a_[j] / rho[i]) : a_[j];
-        Vec3 fij;
-        if (as) {
+        auto pair_force = [&](const Mat3& ai, const Mat3& aj) {
+          if (!as) return sph::momentum_pair_force(m[i], m[j], ai, aj, Mat3::Zero(), pi, g);
           const double q = k.w(r) / w_dp;
           const double fn = n4 ? (q * q) * (q * q) : std::pow(q, n_as);
-          fij = sph::momentum_pair_force(m[i], m[j], ai, aj, fn * (r_[i] + r_[j]), pi, g);
-        } else {
-          fij = sph::momentum_pair_force(m[i], m[j], ai, aj, Mat3::Zero(), pi, g);
-        }
+          return sph::momentum_pair_force(m[i], m[j], ai, aj, fn * (r_[i] + r_[j]), pi, g);
+        };
+        // Corrected (PHYSICS §6.3): V_i V_j (sigma_i B_i + sigma_j B_j) g, with a_ = sigma B / rho.
+        const Vec3 fij = corrected ? pair_force(Mat3(a_[i] / rho[j]), Mat3(a_[j] / rho[i]))
+                                   : pair_force(a_[i], a_[j]);
         if (pair_log) pair_log[e] = fij;
         Vec3* f = force.for_thread(t);
         f[i] += fij;

@@ -32,8 +32,10 @@ simulation { dt = p.dt, steps = math.floor(p.strain / p.rate / p.dt + 0.5) }
 engines {
   ForceReset {},
   CellBinner { skin = 1.0 },
-  BoxDeform { axis = "y", rate = p.rate, lateral = p.mode == "uniaxial_strain" and "fixed" or "zero_stress" },
   LJForce { epsilon = al.epsilon, sigma = al.sigma, cutoff = al.cutoff, shift = true, atomic_volume = 0 },
+  -- After LJForce: it reads the box stress of the step (uniaxial_stress); its box update runs
+  -- before the forces of the next step (pre_step).
+  BoxDeform { axis = "y", rate = p.rate, lateral = p.mode == "uniaxial_strain" and "fixed" or "zero_stress" },
   Integrator {},
   Probe { name = "box", field = "stress", every = p.history_every },
   VTKWriter { every = p.vtk_every },
