@@ -20,6 +20,10 @@ ParamSchema TLSPH::schema() {
   ParamSchema s = material::j2_schema();
   s.push_back(p_real("hourglass", 10.0, 0.0, 1000.0, "",
                      "hourglass-control coefficient gamma (Ganzenmueller 2015; 0 = off)"));
+  s.push_back(p_bool("midpoint", true,
+                     "velocity gradient L = dF/dt F^-1 with F at mid-step (exact for rigid "
+                     "rotation increments; false: F at the end of the step, a spurious strain "
+                     "rate -omega^2 dt/2 under rotation)"));
   s.push_back(p_real("alpha", 0.0, 0.0, 10.0, "", "artificial viscosity, linear term (0 = off)"));
   s.push_back(p_real("beta", 0.0, 0.0, 10.0, "", "artificial viscosity, quadratic term (0 = off)"));
   sph::TimeStepGuard::add_params(s);
@@ -30,6 +34,7 @@ TLSPH::TLSPH(const ParamTable& p)
     : Engine(p),
       mat_(material::j2_from_params(p, "TLSPH")),
       tait_(p.get_string("eos") == "tait"),
+      midpoint_(p.get_bool("midpoint")),
       tait_n_(p.get_real("tait_n")),
       hourglass_(p.get_real("hourglass")),
       alpha_(p.get_real("alpha")),
@@ -184,8 +189,13 @@ void TLSPH::step(Scene& scene) {
       continue;
     }
     const Mat3 Finv = F.inverse();
-    const Mat3 L = Fdraw[i] * B_[i] * Finv;
-    F_[i] = F, Fdot_[i] = Fdraw[i] * B_[i], L_[i] = L;
+    // L = dF/dt F^-1 with F at the middle of the step (the velocities are the mid-step ones):
+    // a rigid rotation increment then gives an exactly antisymmetric L (the Cayley transform),
+    // where F at the end of the step would give a spurious D of -omega^2 dt / 2.
+    const Mat3 Fdot = Fdraw[i] * B_[i];
+    const Mat3 L =
+        advance && midpoint_ ? Mat3(Fdot * (F - 0.5 * dt * Fdot).inverse()) : Mat3(Fdot * Finv);
+    F_[i] = F, Fdot_[i] = Fdot, L_[i] = L;
     Mat3 S = to_mat3(S6[i]);
     if (advance) {
       const material::ReturnResult r = material::j2_update(S, eps_p[i], L, dt, mat_);

@@ -55,7 +55,7 @@ class TLSPH : public Engine {
   void build_reference(Scene& scene);
 
   material::J2Material mat_;
-  bool tait_ = false;
+  bool tait_ = false, midpoint_ = true;
   double tait_n_ = 7.0, hourglass_ = 0.0, alpha_ = 0.0, beta_ = 0.0;
   sph::TimeStepGuard guard_;
   sph::Kernel kernel_;

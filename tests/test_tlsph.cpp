@@ -48,7 +48,7 @@ Mat3 rotation(double angle, Vec3 axis) {
 TEST_CASE("TLSPH: linear motions give the exact F and L on every particle, surface included") {
   Loaded s = load_text("tl_affine", std::string(kBlock) +
                                         "engines { ForceReset {}, TLSPH(with(materials.saitoh2010, "
-                                        "{ hardening = \"none\" })) }\n");
+                                        "{ hardening = \"none\", midpoint = false })) }\n");
   Mat3 F;
   F << 1.01, 0.02, -0.005, 0.003, 0.98, 0.01, -0.01, 0.004, 1.03;
   Mat3 L;
@@ -70,8 +70,9 @@ TEST_CASE("TLSPH: linear motions give the exact F and L on every particle, surfa
 }
 
 TEST_CASE("TLSPH: a rigid rotation leaves stress and forces zero") {
-  Loaded s = load_text(
-      "tl_rigid", std::string(kBlock) + "engines { ForceReset {}, TLSPH(materials.saitoh2010) }\n");
+  Loaded s = load_text("tl_rigid", std::string(kBlock) +
+                                       "engines { ForceReset {}, TLSPH(with(materials.saitoh2010, "
+                                       "{ midpoint = false })) }\n");
   const Mat3 R = rotation(0.7, Vec3(1, 2, -0.5));
   Mat3 W;  // spin about the same axis
   W << 0, -0.3, 0.1, 0.3, 0, -0.2, -0.1, 0.2, 0;
@@ -87,6 +88,35 @@ TEST_CASE("TLSPH: a rigid rotation leaves stress and forces zero") {
   CHECK(d < 1e-12);    // no strain rate
   CHECK(sig < 1e-12);  // eV/Å³: p = K (1/J - 1) = 0, S unchanged
   CHECK(f < 1e-10);    // eV/Å (hourglass forces vanish too: the motion is linear)
+}
+
+// One rigid rotation increment of a step, evaluated with TLSPH{midpoint = ...}: the largest
+// symmetric part of L over the particles (1/ps).
+double rigid_step_strain_rate(bool midpoint) {
+  // Velocity Verlet moves particles along chords: x(n+1) - x(n) = dt v(n+1/2). For a rigid
+  // rotation increment Q = R2 R1^-1 the chord velocity gives dF/dt = (R2 - R1)/dt; with F at
+  // mid-step L = (Q - I)(Q + I)^-1 2/dt is exactly antisymmetric (Cayley); with F at the end of
+  // the step its symmetric part is about -omega^2 dt/2.
+  Loaded s = load_text("tl_rigid_step", std::string(kBlock) +
+                                            "engines { ForceReset {}, TLSPH(with(materials."
+                                            "saitoh2010, { midpoint = " +
+                                            (midpoint ? "true" : "false") + " })) }\n");
+  const double dt = s.scene.scene->dt, omega = 0.2;
+  const Vec3 axis(1, 2, -0.5);
+  const Mat3 R1 = rotation(0.7, axis), R2 = rotation(0.7 + omega * dt, axis);
+  impose(s, R2, Mat3((R2 - R1) * R2.inverse() / dt));
+  double d = 0;
+  for (const auto& l : tl(s).velocity_gradient())
+    d = std::max(d, (0.5 * (l + l.transpose())).norm());
+  return d;
+}
+
+TEST_CASE("TLSPH: a rigid rotation increment of one step gives no strain rate (midpoint F)") {
+  const double mid = rigid_step_strain_rate(true), end = rigid_step_strain_rate(false);
+  MESSAGE("max |D| after a rigid rotation step: " << mid << " /ps (midpoint), " << end
+                                                  << " /ps (F at the end of the step)");
+  CHECK(mid < 1e-12);
+  CHECK(end > 1e-6);  // omega^2 dt / 2 = 2e-5 /ps at dt = 1e-3 ps
 }
 
 TEST_CASE("TLSPH: uniaxial strain reproduces K + 4G/3 on every particle") {

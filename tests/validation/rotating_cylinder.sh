@@ -7,7 +7,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 OUT=${1:-out/rotation}
-CASES=${CASES:-"free_plain free_std free_scale free_gauss free_corrected free_total driven_plain_none driven_plain_scale driven_std_none driven_std_scale driven_corrected"}
+CASES=${CASES:-"free_plain free_std free_scale free_gauss free_corrected free_total driven_plain_none driven_plain_scale driven_std_none driven_std_scale driven_corrected driven_total"}
 mkdir -p "$OUT"
 # Free: R = 50 Å, spacing 4 Å, omega R = 0.015 c_s (omega = 0.0196 rad/ps), elastic, dt 0.01 ps.
 FREE="--set mode=free --set radius=50 --set spacing=4 --set dt=0.01 --set revolutions=2 --set elastic=true --set vtk_every=16000"
@@ -26,6 +26,7 @@ args() {
     driven_std_none) echo "$DRIVEN --set torque=none" ;;
     driven_std_scale) echo "$DRIVEN --set torque=scale" ;;
     driven_corrected) echo "$DRIVEN --set formulation=corrected" ;;
+    driven_total) echo "$DRIVEN --set formulation=total" ;;
     *) echo "unknown case $1" >&2; exit 2 ;;
   esac
 }
