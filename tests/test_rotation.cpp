@@ -86,18 +86,19 @@ TEST_CASE("TorqueScaling removes the internal torque of one SPH force evaluation
 }
 
 TEST_CASE("Free spinning cylinder: angular momentum over two revolutions") {
-  // PHYSICS §6 test, coarse: |Lz(t) - Lz(0)| / |Lz(0)| < 1e-8 over 2 revolutions for T1, T2 and
-  // the corrected formulation; linear momentum exact with TorqueScaling on. The plain scheme's
-  // drift is reported, not asserted. T1 and T2 run with the kernel-corrected velocity gradient
-  // (l_correction, the scene default): with the plain gradient rigid rotation has a spurious
-  // strain rate at the free surface, the stress grows without bound and the run stops
+  // PHYSICS §6 test, coarse: |Lz(t) - Lz(0)| / |Lz(0)| < 1e-8 over 2 revolutions for T1, T2,
+  // the corrected formulation and TLSPH; linear momentum exact with TorqueScaling on. The plain
+  // scheme's drift is reported, not asserted. T1 and T2 run with the kernel-corrected velocity
+  // gradient (l_correction, the scene default): with the plain gradient rigid rotation has a
+  // spurious strain rate at the free surface, the stress grows without bound and the run stops
   // (docs/results.md).
   struct Case {
     std::string torque, formulation;
     bool assert_lz;
   };
   for (const Case& c : {Case{"none", "standard", false}, Case{"scale", "standard", true},
-                        Case{"gauss", "standard", true}, Case{"none", "corrected", true}}) {
+                        Case{"gauss", "standard", true}, Case{"none", "corrected", true},
+                        Case{"none", "total", true}}) {
     INFO("torque " << c.torque << ", formulation " << c.formulation);
     Loaded s = cylinder(coarse_free(c.torque, c.formulation));
     Scene& sc = *s.scene.scene;
