@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -234,7 +235,7 @@ Fit fit(const Curve& c, const Options& o) {
     const double eps0 = std::pow(sy / F, 1.0 / nn);
     return misfit([&](double e) { return F * std::pow(eps0 + e, nn); });
   };
-  auto cost = [&](const std::array<double, 2>& q) {  // q = (n, log(F / sigma_y - 1))
+  auto cost = [&](const std::array<double, 2>& q) {    // q = (n, log(F / sigma_y - 1))
     if (!(q[0] > 0.005 && q[0] <= 1.0)) return 1e300;  // SPHStress takes n in (0, 1]
     return swift(q[0], sy * (1.0 + std::exp(q[1])));
   };

@@ -14,8 +14,9 @@
 
 namespace mdsph {
 
-// As for_each_pair, with the list entry k of each pair: body(thread, k, i, j, dx, r2). For
-// engines that keep per-pair data (SPHForce's pair forces for TorqueScaling).
+// for_each_listed_pair is the same loop with the list entry k of each pair passed too,
+// body(thread, k, i, j, dx, r2), for engines that keep per-pair data (SPHForce's pair forces for
+// TorqueScaling); for_each_pair is written on it.
 template <class Body>
 void for_each_listed_pair(const NeighborList& list, const std::vector<Vec3>& x, double rc2,
                           int threads, Body&& body) {
@@ -44,26 +45,9 @@ void for_each_listed_pair(const NeighborList& list, const std::vector<Vec3>& x, 
 template <class Body>
 void for_each_pair(const NeighborList& list, const std::vector<Vec3>& x, double rc2, int threads,
                    Body&& body) {
-  const std::size_t n = list.rows();
-  const std::int32_t* partner = list.partner.data();
-  const std::int32_t* image = list.image.data();
-  const std::size_t* row = list.row.data();
-  const Vec3* shift = list.shift.data();
-#pragma omp parallel num_threads(threads)
-  {
-    const int t = omp_get_thread_num();
-    const int nt = omp_get_num_threads();
-    const std::size_t i0 = n * t / nt, i1 = n * (t + 1) / nt;
-    for (std::size_t i = i0; i < i1; ++i) {
-      const Vec3 xi = x[i];
-      for (std::size_t k = row[i]; k < row[i + 1]; ++k) {
-        const std::size_t j = std::size_t(partner[k]);
-        const Vec3 dx = xi - x[j] - shift[image[k]];
-        const double r2 = dx.squaredNorm();
-        if (r2 < rc2) body(t, i, j, dx, r2);
-      }
-    }
-  }
+  for_each_listed_pair(list, x, rc2, threads,
+                       [&](int t, std::size_t, std::size_t i, std::size_t j, const Vec3& dx,
+                           double r2) { body(t, i, j, dx, r2); });
 }
 
 // Per-thread accumulation into a particle array. Thread 0 writes into the target directly.

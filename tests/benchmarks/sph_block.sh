@@ -11,33 +11,18 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 build=${1:-$root/build}
 repeats=${2:-3}
-mdsph="$build/mdsph"
-[[ -x $mdsph ]] || { echo "no mdsph in $build: build it first (bash .ci/build.sh)" >&2; exit 1; }
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-pin=()
-if [[ ${BENCH_CPU:-0} != none ]] && command -v taskset >/dev/null 2>&1; then pin=(taskset -c "${BENCH_CPU:-0}"); fi
-echo "=== mdsph SPH block benchmark ==="
-echo "date:    $(date -u '+%Y-%m-%d %H:%M:%S UTC')"
-echo "machine: $(lscpu | sed -n 's/^Model name: *//p' | head -1), nproc $(nproc)"
-echo "mdsph:   $("$mdsph" --version) (git $(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo ?))"
+# shellcheck source=tests/benchmarks/common.sh
+source "$here/common.sh"
+bench_init "$build"
+bench_header "mdsph SPH block benchmark"
 echo "system:  22^3 = 10,648 SPH particles, spacing 2.5576 Å, saitoh2010 J2 (Swift), 200 steps of 1 fs,"
 echo "         compressed at 0.25/ps (yields from ~0.12 ps), 1 thread (pinned to core ${BENCH_CPU:-0})"
 echo
 printf '%-22s %12s %12s %14s %12s\n' "case" "ns/part-step" "neighbours" "ns/neighbour" "ns/pair"
 for case in "cubic_spline 1.3" "cubic_spline 1.2" "wendland_c2 1.3"; do
   read -r kernel hf <<<"$case"
-  best=""
-  for ((r = 1; r <= repeats; ++r)); do
-    OMP_NUM_THREADS=1 "${pin[@]}" "$mdsph" run "$here/bench_sph.lua" --out "$tmp/run" --threads 1 \
-      --set kernel="$kernel" --set h_factor="$hf" >"$tmp/out" 2>"$tmp/err" ||
-      { cat "$tmp/err" >&2; exit 1; }
-    ns=$(sed -n 's/^loop time [0-9.]* s, \([0-9.]*\) ns per particle-step.*/\1/p' "$tmp/out")
-    if [[ -z $best ]] || awk -v a="$ns" -v b="$best" 'BEGIN { exit !(a < b) }'; then
-      best=$ns
-      cp "$tmp/out" "$tmp/best"
-    fi
-  done
+  bench_best "$repeats" "$mdsph" run "$here/bench_sph.lua" --out "$tmp/run" --threads 1 \
+    --set kernel="$kernel" --set h_factor="$hf"
   nb=$(sed -n 's/^neighbours per particle within the cutoff .*: \([0-9.]*\)$/\1/p' "$tmp/best")
   awk -v c="$kernel h=$hf" -v ns="$best" -v nb="$nb" \
     'BEGIN { printf "%-22s %12.1f %12.1f %14.1f %12.1f\n", c, ns, nb, ns / nb, 2 * ns / nb }'
