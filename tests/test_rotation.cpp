@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 #include "engine/errors.hpp"
 #include "engine/rigid_driver.hpp"
 #include "engine/scene.hpp"
@@ -167,6 +169,31 @@ TEST_CASE("RigidDriver: the group turns rigidly, and an unfixed group is an erro
   }
   CHECK(worst < 1e-9);
   CHECK(std::isfinite(driver.torque()[2]));
+
+  // Rotation with translation: x = c0 + v t + R(omega t) (x0 - c0), v = v_c + omega x r.
+  {
+    const std::string moving =
+        "box { lo = {-20, -20, -20}, hi = {20, 20, 20}, periodic = {false, false, false} }\n"
+        "block { lo = {-4, -4, -4}, hi = {4, 4, 4}, spacing = 2, density = 1.6, group = \"c\" }\n"
+        "sph { spacing = 2, h_factor = 1.3, rho0 = 1.6 }\n"
+        "simulation { dt = 0.01, steps = 100 }\n"
+        "engines { ForceReset {}, Integrator { fixed = {\"c\"} }, RigidDriver { group = \"c\", "
+        "axis = \"x\", omega = 0.3, x = 1, y = 0, z = 0, vx = 0.5, vy = -0.2 } }\n";
+    test::Loaded m = test::load_text("rigid_moving", moving);
+    auto& ps = m.scene.scene->particles;
+    const std::vector<Vec3> start = ps.x();
+    m.pipeline->run(*m.scene.scene, 100);  // t = 1 ps
+    const Vec3 c0(1, 0, 0), vc(0.5, -0.2, 0), w(0.3, 0, 0);
+    const Mat3 R = Eigen::AngleAxisd(0.3, Vec3::UnitX()).toRotationMatrix();
+    double ex = 0, ev = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      const Vec3 r = R * (start[i] - c0);
+      ex = std::max(ex, (ps.x()[i] - (c0 + vc + r)).norm());
+      ev = std::max(ev, (ps.v()[i] - (vc + w.cross(r))).norm());
+    }
+    CHECK(ex < 1e-12);
+    CHECK(ev < 1e-12);
+  }
 
   // Without the group in the Integrator's fixed list another engine moves it: exit-2 error.
   const std::string text =
