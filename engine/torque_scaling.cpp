@@ -9,6 +9,27 @@
 
 namespace mdsph {
 
+namespace {
+
+// fn(k, i, j, x_ij) for every listed pair with both partners in the body and a nonzero SPH pair
+// force (x_ij = x_i - x_j - image shift): the pairs whose torque TorqueScaling works on.
+template <class Fn>
+void for_each_body_pair(const Scene& scene, const std::vector<char>& in_body,
+                        const std::vector<Vec3>& pair_f, Fn&& fn) {
+  const NeighborList& list = scene.neighbors;
+  const auto& x = scene.particles.x();
+  for (std::size_t i = 0; i < list.rows(); ++i) {
+    if (!in_body[i]) continue;
+    for (std::size_t k = list.row[i]; k < list.row[i + 1]; ++k) {
+      const std::size_t j = std::size_t(list.partner[k]);
+      if (!in_body[j] || pair_f[k].isZero(0.0)) continue;
+      fn(k, i, j, Vec3(x[i] - x[j] - list.shift[list.image[k]]));
+    }
+  }
+}
+
+}  // namespace
+
 ParamSchema TorqueScaling::schema() {
   return {
       p_choice("torque_fix", "scale", {"scale", "gauss"},
@@ -54,17 +75,10 @@ void TorqueScaling::setup(Scene& scene) {
 
 // Internal torque of the body, sum over body pairs of x_ij x F_ij (origin-independent).
 Vec3 TorqueScaling::body_torque(const Scene& scene, const std::vector<Vec3>& pair_f) const {
-  const NeighborList& list = scene.neighbors;
-  const auto& x = scene.particles.x();
   Vec3 gamma = Vec3::Zero();
-  for (std::size_t i = 0; i < list.rows(); ++i) {
-    if (!in_body_[i]) continue;
-    for (std::size_t k = list.row[i]; k < list.row[i + 1]; ++k) {
-      const std::size_t j = std::size_t(list.partner[k]);
-      if (!in_body_[j] || pair_f[k].isZero(0.0)) continue;
-      gamma += (x[i] - x[j] - list.shift[list.image[k]]).cross(pair_f[k]);
-    }
-  }
+  for_each_body_pair(
+      scene, in_body_, pair_f,
+      [&](std::size_t k, std::size_t, std::size_t, const Vec3& d) { gamma += d.cross(pair_f[k]); });
   return gamma;
 }
 
@@ -96,8 +110,6 @@ double TorqueScaling::torque_after(const Scene& scene) const {
 // torque e and s- where it is against, s+ = sqrt(|G-|/G+), s- = 1/s+: then s+ G+ + s- G- = 0.
 // About one axis this is exact in one pass; for all three components it is repeated (<= 3).
 void TorqueScaling::scale_pairs(Scene& scene) {
-  const NeighborList& list = scene.neighbors;
-  const auto& x = scene.particles.x();
   auto& f = scene.particles.f();
   auto& pf = scene.sph_pair_forces.f;
   const int passes = axis_ < 0 ? 3 : 1;
@@ -109,19 +121,15 @@ void TorqueScaling::scale_pairs(Scene& scene) {
     // the net torque is negative); for all components a second sweep splits along gamma.
     if (axis_ >= 0) e[axis_] = 1.0;
     for (int sweep = 0; sweep < (axis_ >= 0 ? 1 : 2); ++sweep) {
-      for (std::size_t i = 0; i < list.rows(); ++i) {
-        if (!in_body_[i]) continue;
-        for (std::size_t k = list.row[i]; k < list.row[i + 1]; ++k) {
-          const std::size_t j = std::size_t(list.partner[k]);
-          if (!in_body_[j] || pf[k].isZero(0.0)) continue;
-          const Vec3 tau = (x[i] - x[j] - list.shift[list.image[k]]).cross(pf[k]);
-          if (sweep == 0) gamma += tau, total += tau.norm();
-          if (sweep == 1 || axis_ >= 0) {
-            const double t = tau.dot(e);
-            (t > 0 ? g_plus : g_minus) += t;
-          }
-        }
-      }
+      for_each_body_pair(scene, in_body_, pf,
+                         [&](std::size_t k, std::size_t, std::size_t, const Vec3& d) {
+                           const Vec3 tau = d.cross(pf[k]);
+                           if (sweep == 0) gamma += tau, total += tau.norm();
+                           if (sweep == 1 || axis_ >= 0) {
+                             const double t = tau.dot(e);
+                             (t > 0 ? g_plus : g_minus) += t;
+                           }
+                         });
       if (sweep == 0) {
         if (pass == 0) before_ = measure(gamma);
         if (axis_ >= 0 && gamma[axis_] < 0) {
@@ -137,21 +145,16 @@ void TorqueScaling::scale_pairs(Scene& scene) {
     // g_plus > 0 here (the net torque along e is positive).
     const double s_plus = g_minus < 0 ? std::sqrt(-g_minus / g_plus) : 0.0;
     const double s_minus = g_minus < 0 ? 1.0 / s_plus : 1.0;
-    for (std::size_t i = 0; i < list.rows(); ++i) {
-      if (!in_body_[i]) continue;
-      for (std::size_t k = list.row[i]; k < list.row[i + 1]; ++k) {
-        const std::size_t j = std::size_t(list.partner[k]);
-        if (!in_body_[j] || pf[k].isZero(0.0)) continue;
-        const Vec3 d = x[i] - x[j] - list.shift[list.image[k]];
-        const Vec3 u = d.normalized();
-        const Vec3 nc = pf[k] - pf[k].dot(u) * u;
-        const double s = d.cross(pf[k]).dot(e) > 0 ? s_plus : s_minus;
-        const Vec3 df = (s - 1.0) * nc;
-        pf[k] += df;
-        f[i] += df;
-        f[j] -= df;
-      }
-    }
+    for_each_body_pair(scene, in_body_, pf,
+                       [&](std::size_t k, std::size_t i, std::size_t j, const Vec3& d) {
+                         const Vec3 u = d.normalized();
+                         const Vec3 nc = pf[k] - pf[k].dot(u) * u;
+                         const double s = d.cross(pf[k]).dot(e) > 0 ? s_plus : s_minus;
+                         const Vec3 df = (s - 1.0) * nc;
+                         pf[k] += df;
+                         f[i] += df;
+                         f[j] -= df;
+                       });
   }
 }
 
