@@ -37,12 +37,15 @@ ParamSchema BridgeForce::schema() {
              "hard core for MD-SPH pairs (0 = off, the paper's option B): the LJ force minus its "
              "value at r = core, repulsive, for r < core (keep core below the nearest-neighbour "
              "distance, 2.87 Å in Al, so it acts only on overlapping pairs)"),
-      p_choice("ghost_correction", "none", {"none", "initial"},
+      p_choice("ghost_correction", "none", {"none", "initial", "current"},
                "none: the paper's bridge; initial: each transition atom's ghost force on the "
                "first step - its bridge force minus the LJ force of the SPH particles as atoms, "
                "i.e. the free-surface force the SPH-form bridge leaves - is subtracted as a dead "
                "load at every step, mean removed so linear momentum stays exact (start from the "
-               "unstressed lattice)"),
+               "unstressed lattice); current: the ghost force of this step is subtracted (force-"
+               "based coupling: transition atoms feel the SPH particles as atoms, SPH particles "
+               "the bridge force; the pair imbalance is spread equally over the transition atoms "
+               "so linear momentum stays exact; no energy is conserved by construction)"),
   };
 }
 
@@ -57,7 +60,9 @@ BridgeForce::BridgeForce(const ParamTable& p)
       n_as_(p.get_real("n_as")),
       cutoff_(p.get_real("cutoff")),
       core_(p.get_real("core")),
-      ghost_correction_(p.get_string("ghost_correction") == "initial"),
+      ghost_(p.get_string("ghost_correction") == "initial"   ? Ghost::Initial
+             : p.get_string("ghost_correction") == "current" ? Ghost::Current
+                                                             : Ghost::None),
       lj_(p.get_real("epsilon"), p.get_real("sigma"), p.get_real("cutoff"), false) {
   if (core_ > 0 && !(core_ < std::pow(2.0, 1.0 / 6.0) * p.get_real("sigma")))
     throw ConfigError("BridgeForce: core (" + std::to_string(core_) +
@@ -209,13 +214,16 @@ void BridgeForce::step(Scene& scene) {
   const double wa = option_ == Option::C ? 0.5 : 1.0;
   // Hard core: |F| = F_LJ(r) - F_LJ(core) for r < core (continuous at the core radius).
   const double core2 = core_ * core_, fcore = core_ > 0 ? lj_.fpair(core2) * core_ : 0.0;
+  const bool initial = ghost_ == Ghost::Initial, current = ghost_ == Ghost::Current;
   std::vector<Vec3> before;  // forces before the bridge, for the ghost-force residual
-  if (ghost_correction_ && !ghost_recorded_) before = ps.f();
+  if (initial && !ghost_recorded_) before = ps.f();
   ScatterBuffer<Vec3> force(ps.f(), threads);
+  std::vector<Vec3> imbalance(std::size_t(threads), Vec3::Zero());  // sum of atom + SPH forces
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     Vec3* f = force.for_thread(t);
+    Vec3 sum = Vec3::Zero();
     for (std::size_t p = np * t / nt; p < np * (t + 1) / nt; ++p) {
       const std::size_t i = std::size_t(pa_[p]), j = std::size_t(ps_[p]);
       const Vec3& dx = dx_[p];
@@ -235,13 +243,30 @@ void BridgeForce::step(Scene& scene) {
         fij += wa * sph::momentum_pair_force(m[i], m[j], a_over[i], a_over[j], r_fn, pi, g);
       }
       if (use_a && r2 < rc2) fij += wa * lj_.fpair(r2) * dx;
-      if (r2 < core2) fij += (lj_.fpair(r2) - fcore / std::sqrt(r2)) * dx;
-      f[i] += fij;
+      const Vec3 fcore_ij =
+          r2 < core2 ? Vec3((lj_.fpair(r2) - fcore / std::sqrt(r2)) * dx) : Vec3(Vec3::Zero());
+      fij += fcore_ij;
       f[j] -= fij;
+      if (current) {  // the atom feels the SPH particle as an atom (LJ across) instead
+        const Vec3 fa = (r2 < rc2 ? Vec3(lj_.fpair(r2) * dx) : Vec3(Vec3::Zero())) + fcore_ij;
+        f[i] += fa;
+        sum += fa - fij;
+      } else {
+        f[i] += fij;
+      }
     }
+    imbalance[std::size_t(t)] = sum;
   }
   force.reduce();
-  if (ghost_correction_) correct_ghost_forces(ps.f(), before);
+  if (initial) correct_ghost_forces(ps.f(), before);
+  if (current && n_transition_ > 0) {  // spread the pair imbalance over the transition atoms
+    Vec3 total = Vec3::Zero();
+    for (const Vec3& s : imbalance) total += s;
+    const Vec3 share = total / double(n_transition_);
+    auto& f = ps.f();
+    for (std::size_t i = 0; i < n; ++i)
+      if (transition_[i]) f[i] -= share;
+  }
 }
 
 // Dead-load ghost-force correction (after Shenoy et al. 1999, quasicontinuum): the ghost force

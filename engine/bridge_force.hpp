@@ -10,7 +10,9 @@
 // Omega_i = m_i/rho_i with rho_i from SPHDensity (atom_volume = "density") or m_i/rho0
 // ("constant"). The atom stress is written to `stress` (read by outputs and control volumes).
 // ghost_correction = "initial" subtracts the first step's ghost forces of the transition atoms
-// (bridge minus LJ across) as dead loads, so the unstrained interface is in equilibrium.
+// (bridge minus LJ across) as dead loads, so the unstrained interface is in equilibrium;
+// "current" subtracts this step's ghost forces (force-based coupling: the atoms feel LJ across,
+// the SPH particles the bridge force, the pair imbalance spread over the transition atoms).
 #pragma once
 
 #include <cstdint>
@@ -54,7 +56,9 @@ class BridgeForce : public Engine {
   Option option_ = Option::B;
   bool virtual_sites_ = true, density_volume_ = true, artificial_stress_ = true;
   double alpha_, beta_, eps_as_, n_as_, cutoff_, core_;
-  bool ghost_correction_ = false, ghost_recorded_ = false;
+  enum class Ghost { None, Initial, Current };
+  Ghost ghost_ = Ghost::None;
+  bool ghost_recorded_ = false;
   std::vector<std::int32_t> ghost_index_;  // particles corrected, and their dead loads (eV/Å)
   std::vector<Vec3> ghost_force_;
   LJPair lj_;

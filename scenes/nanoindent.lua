@@ -34,7 +34,7 @@ local p = params {
   damping = { 2.0, unit = "1/ps", doc = "viscous damping during the relaxation (0 = no relaxation)" },
   bridge = { "B", doc = "MD-SPH bridging option: A (LJ across), B (SPH form), C (mean)" },
   bridge_core = { 0.0, unit = "Å", doc = "hard core of MD-SPH pairs (0 = off, the paper's B; 2.5 lets the deep run to 40 ps finish, docs/results.md)" },
-  ghost = { "none", doc = "ghost-force correction of the bridge: none (the paper's) or initial (dead load that balances the unstrained interface, docs/results.md)" },
+  ghost = { "none", doc = "ghost-force correction of the bridge: none (the paper's), initial (dead load that balances the unstrained interface) or current (force-based: transition atoms feel the SPH particles as atoms), docs/results.md" },
   material = { "saitoh2010", doc = "SPH material preset: saitoh2010 or lj_consistent" },
   cv_halfwidth = { 6.0, unit = "Å", doc = "half width in x and z of the control volumes" },
   cv_window = { 0, doc = "steps of the MD stress time average (0: history_every)" },

@@ -58,15 +58,14 @@ Vec3 total_momentum(const ParticleStore& ps, double* scale = nullptr) {
 }  // namespace
 
 TEST_CASE("Bridge: an isolated coupled slab keeps its linear momentum over 10^4 steps") {
-  for (const std::string option : {"B", "C", "B+ghost"}) {
+  for (const std::string option : {"B", "C", "B+initial", "B+current"}) {
     INFO("option " << option);
-    const bool ghost = option == "B+ghost";
-    Loaded s = load_text(
-        "bridge_momentum_" + option.substr(0, 1) + (ghost ? "g" : ""),
-        column(8, 8, false, "saitoh2010", ghost ? "B" : option, "", ghost ? "initial" : "none") +
-            "set_velocity { fn = function(x, y, z) return 0.05 * math.sin(x), "
-            "0.04 * math.cos(y + z), 0.03 * math.sin(x * z) end }\n"
-            "engines { engines_list, Integrator {} }\n");
+    const std::string ghost = option.size() > 2 ? option.substr(2) : "none";
+    Loaded s = load_text("bridge_momentum_" + option.substr(0, 1) + ghost,
+                         column(8, 8, false, "saitoh2010", option.substr(0, 1), "", ghost) +
+                             "set_velocity { fn = function(x, y, z) return 0.05 * math.sin(x), "
+                             "0.04 * math.cos(y + z), 0.03 * math.sin(x * z) end }\n"
+                             "engines { engines_list, Integrator {} }\n");
     auto& ps = s.scene.scene->particles;
     double scale = 0;
     const Vec3 p0 = total_momentum(ps, &scale);
@@ -95,21 +94,22 @@ TEST_CASE("Bridge patch test: uniform uniaxial strain across the interface (lj_c
   // the unbalanced LJ forces of a free surface (-0.36, +0.34, +0.03 eV/Å on the three layers at
   // zero strain; they sum to zero), which the SPH-form bridge (zero at zero stress) cannot cancel.
   // Option A (LJ across) balances atoms exactly, not SPH particles. B with the dead-load
-  // ghost-force correction (ghost_correction = "initial") takes the atoms from 124 % to 11.5 %. See
-  // docs/results.md.
-  for (const std::string option : {"A", "B", "C", "B+ghost"}) {
+  // ghost-force correction (ghost_correction = "initial") takes the atoms from 124 % to 11.5 %,
+  // with the ghost force of every step removed ("current", force-based) to 3.2 %. Then a damped
+  // dynamic relaxation with the ends held compares the bulk stresses. See docs/results.md.
+  for (const std::string option : {"A", "B", "C", "B+initial", "B+current"}) {
     INFO("option " << option);
-    const bool ghost = option == "B+ghost";
-    const std::string text = column(12, 12, true, "lj_consistent", ghost ? "B" : option, "",
-                                    ghost ? "initial" : "none") +
+    const std::string ghost = option.size() > 2 ? option.substr(2) : "none";
+    const std::string text = column(12, 12, true, "lj_consistent", option.substr(0, 1), "", ghost) +
                              "select { layers = {0, 23}, group = \"col\" }\n"
                              "set_velocity { fn = function(x, y, z) return 0, 0.05 * (y - 23.35), "
                              "0 end }\n"
-                             "engines { engines_list, Integrator { moving = {\"col\"} } }\n";
-    Loaded s = load_text("bridge_patch_" + option.substr(0, 1) + (ghost ? "g" : ""), text);
+                             "engines { engines_list, Integrator { moving = {\"col\"}, "
+                             "damping = 10, damping_until = 100 } }\n";
+    Loaded s = load_text("bridge_patch_" + option.substr(0, 1) + ghost, text);
     Scene& sc = *s.scene.scene;
     auto& ps = sc.particles;
-    s.pipeline->run(sc, 100);  // 0.05/ps for 0.1 ps: strain 0.5 %
+    s.pipeline->run(sc, 100);  // 0.05/ps for 0.1 ps: strain 0.5 % (damping acts on free ones)
     auto only = [&](const std::string& name) {
       for (auto& f : ps.f()) f = Vec3::Zero();
       for (auto& e : s.pipeline->engines())
@@ -145,8 +145,14 @@ TEST_CASE("Bridge patch test: uniform uniaxial strain across the interface (lj_c
     // The dead-load ghost-force correction removes the zero-strain residual; what is left is
     // the strain-dependent mismatch of the one-sided LJ and SPH-form forces (measured 11.5 %
     // on the layer next to the interface, 8 % and 4 % on the next two; SPH side 1.6 %).
-    if (ghost) {
+    if (ghost == "initial") {
       CHECK(worst[0] < 0.15);
+      CHECK(worst[1] < 0.05);
+    }
+    // The ghost force of every step removed (force-based coupling): the atoms see the SPH
+    // particles as atoms, so the atom side is balanced up to the spread pair imbalance.
+    if (ghost == "current") {
+      CHECK(worst[0] < 0.05);
       CHECK(worst[1] < 0.05);
     }
     REQUIRE(c[0] > 0);
@@ -156,7 +162,48 @@ TEST_CASE("Bridge patch test: uniform uniaxial strain across the interface (lj_c
     const double md = syy[0] / c[0] * units::kEvPerA3ToGPa,
                  sph = syy[1] / c[1] * units::kEvPerA3ToGPa;
     MESSAGE("bulk sigma_yy: MD " << md << " GPa, SPH " << sph << " GPa");
-    CHECK(md == doctest::Approx(sph).epsilon(0.05));
+    CHECK(std::abs(md - sph) < 0.05 * std::abs(sph));
+    if (option.substr(0, 1) != "B") continue;
+
+    // Dynamic relaxation (test (b), second half): the two end pairs of layers are held at the
+    // strained positions, everything else is released from rest with viscous damping
+    // (10/ps, 3 ps: the column's lowest mode, 7 rad/ps, is overdamped). In equilibrium the
+    // axial stress is uniform, so the virial and SPH stresses must read the same sigma_yy.
+    for (auto& e : s.pipeline->engines())  // this step's forces again, for the first kick
+      if (e->name() != "Integrator") e->step(sc);
+    const std::uint32_t col = sc.find_group("col");
+    double ylo = 1e30, yhi = -1e30;
+    for (const auto& xi : ps.x()) ylo = std::min(ylo, xi[1]), yhi = std::max(yhi, xi[1]);
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      ps.v()[i] = Vec3::Zero();
+      const double y = ps.x()[i][1];
+      if (y > ylo + 3.0 && y < yhi - 3.0) ps.group()[i] &= ~col;  // released
+    }
+    s.pipeline->run(sc, 3000);
+    double vmax = 0;
+    for (const auto& vi : ps.v()) vmax = std::max(vmax, vi.norm());
+    const std::vector<Sym6> s_md = (only("LJForce"), ps.get<Sym6>("stress"));
+    double relaxed[2] = {0, 0};
+    int count[2] = {0, 0};
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      const double d = ps.x()[i][1] - interface;
+      const int k = ps.kind()[i];
+      if (std::abs(d) > 7 && std::abs(d) < 17)
+        relaxed[k] += (k == 0 ? s_md[i][1] : ps.get<Sym6>("stress")[i][1]), ++count[k];
+    }
+    REQUIRE(count[0] > 0);
+    REQUIRE(count[1] > 0);
+    const double md_r = relaxed[0] / count[0] * units::kEvPerA3ToGPa,
+                 sph_r = relaxed[1] / count[1] * units::kEvPerA3ToGPa;
+    MESSAGE("relaxed (max |v| " << vmax << " Å/ps): sigma_yy MD " << md_r << " GPa, SPH " << sph_r
+                                << " GPa");
+    CHECK(vmax < 2e-3);
+    // Measured: B 1.440 vs 1.536 GPa (6.3 %: the interface atoms' free-surface forces relax the
+    // strain next to the interface and the bulk, PHYSICS §7 (b) not met by the paper's bridge);
+    // B+initial 1.625 vs 1.698 (4.3 %), B+current 1.611 vs 1.686 (4.4 %). The rest is the SPH
+    // lattice sum: a relaxed SPH block carries its stress through a plane ~4 % less effectively.
+    const double gap = std::abs(md_r - sph_r) / std::abs(sph_r);
+    CHECK(gap < (ghost == "none" ? 0.08 : 0.05));
   }
 }
 
@@ -240,9 +287,9 @@ TEST_CASE("Bridge: a compressive pulse crosses the interface with the impedance 
   // (PHYSICS §7.4), c_SPH = c_L = 140.07 Å/ps: T = 0.8925. Measured 0.861 (-3.5 %); shorter
   // pulses transmit less (half width 4 / 8 layers: 0.796 / 0.835): the bridged interface acts
   // as a thin compliant layer (docs/results.md).
-  auto run = [&](double v0) {
+  auto run = [&](double v0, const std::string& ghost) {
     const std::string text =
-        column(80, 40, true, "saitoh2010") + "local yi = 39.5 * a / 2\n" +
+        column(80, 40, true, "saitoh2010", "B", "", ghost) + "local yi = 39.5 * a / 2\n" +
         "set_velocity { fn = function(x, y, z) local u = (y - yi - 40 * a / 2) / (12 * a / 2)\n"
         "  return 0, -" +
         std::to_string(v0) +
@@ -265,18 +312,21 @@ TEST_CASE("Bridge: a compressive pulse crosses the interface with the impedance 
     REQUIRE(sc.observables[4].name == "sph_y[A/ps]");
     return std::make_pair(md, sph);
   };
-  const auto [md0, sph0] = run(0.0);
-  const auto [md1, sph1] = run(0.5);
-  double peak_md = 0, peak_sph = 0;
-  for (std::size_t k = 0; k < md0.size(); ++k) {
-    peak_md = std::min(peak_md, md1[k] - md0[k]);
-    peak_sph = std::min(peak_sph, sph1[k] - sph0[k]);
+  for (const std::string ghost : {"none", "current"}) {
+    INFO("ghost_correction " << ghost);
+    const auto [md0, sph0] = run(0.0, ghost);
+    const auto [md1, sph1] = run(0.5, ghost);
+    double peak_md = 0, peak_sph = 0;
+    for (std::size_t k = 0; k < md0.size(); ++k) {
+      peak_md = std::min(peak_md, md1[k] - md0[k]);
+      peak_sph = std::min(peak_sph, sph1[k] - sph0[k]);
+    }
+    const double T = 2 * 112.9 / (112.9 + 140.07);
+    MESSAGE("ghost " << ghost << ": incident peak " << peak_md << " Å/ps, transmitted " << peak_sph
+                     << " Å/ps, ratio " << peak_sph / peak_md << " (impedance ratio " << T << ")");
+    CHECK(std::abs(peak_md + 0.25) < 0.1 * 0.25);
+    CHECK(std::abs(peak_sph / peak_md - T) < 0.05 * T);
   }
-  const double T = 2 * 112.9 / (112.9 + 140.07);
-  MESSAGE("incident peak " << peak_md << " Å/ps, transmitted " << peak_sph << " Å/ps, ratio "
-                           << peak_sph / peak_md << " (impedance ratio " << T << ")");
-  CHECK(peak_md == doctest::Approx(-0.25).epsilon(0.1));
-  CHECK(peak_sph / peak_md == doctest::Approx(T).epsilon(0.05));
 }
 
 TEST_CASE("BridgeForce core: an overlapping atom-SPH pair gets F_LJ(r) - F_LJ(core) more") {

@@ -4,6 +4,7 @@
 #   b_ljc     hybrid, bridge B, SPH material lj_consistent (elastically matched to the LJ crystal)
 #   b         hybrid, bridge B, saitoh2010 (the paper's Table 1; the README's main job)
 #   a, c      hybrid, bridge A and C, saitoh2010
+#   b_cur, b_ljc_cur   b and b_ljc with the force-based ghost-force correction (ghost=current)
 # then prints each run's cost and writes the comparison plots with viz/.
 # usage: [THREADS=2] [CASES="md b_ljc b a c"] bash tests/validation/nanoindent_compare.sh [BUILD_DIR] [OUT_DIR] [--set k=v ...]
 # About 12 minutes on 2 cores at the demo size.
@@ -22,6 +23,8 @@ declare -A sets=(
   [b]="--set bridge=B"
   [a]="--set bridge=A"
   [c]="--set bridge=C"
+  [b_cur]="--set bridge=B --set ghost=current"
+  [b_ljc_cur]="--set bridge=B --set material=lj_consistent --set ghost=current"
 )
 for c in ${CASES:-md b_ljc b a c}; do
   # shellcheck disable=SC2086
@@ -35,5 +38,7 @@ plot b_ljc md hybrid_vs_md "hybrid (B, lj_consistent)" "full MD"
 plot b md hybrid_saitoh_vs_md "hybrid (B, saitoh2010)" "full MD"
 plot a b option_a_vs_b "option A" "option B"
 plot c b option_c_vs_b "option C" "option B"
+plot b_ljc_cur md hybrid_current_vs_md "hybrid (B + ghost=current, lj_consistent)" "full MD"
+plot b_cur b current_vs_b "B + ghost=current" "option B"
 [[ -d $out/b ]] && /usr/bin/python3 "$root/viz/plot_von_mises_map.py" "$out/b" "$out/von_mises_b.png" || true
 echo "plots in $out"
