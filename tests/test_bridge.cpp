@@ -3,6 +3,8 @@
 // uniform uniaxial strain, option A/C consistency, and a short indentation run.
 #include <doctest/doctest.h>
 
+#include "approx.hpp"
+
 #include <cmath>
 #include <random>
 
@@ -352,7 +354,7 @@ TEST_CASE("BridgeForce core: an overlapping atom-SPH pair gets F_LJ(r) - F_LJ(co
   const double expected = lj.fpair(2.2 * 2.2) * 2.2 - lj.fpair(2.5 * 2.5) * 2.5;  // eV/Å
   CHECK(expected > 0);
   const std::size_t atom = 1, sph = 0;  // the upper particle is the atom
-  CHECK((with[atom] - without[atom])[1] == doctest::Approx(expected).epsilon(1e-10));
-  CHECK((with[sph] - without[sph])[1] == doctest::Approx(-expected).epsilon(1e-10));
+  CHECK((with[atom] - without[atom])[1] == test::rel(expected, 1e-10));
+  CHECK((with[sph] - without[sph])[1] == test::rel(-expected, 1e-10));
   CHECK(std::abs((with[atom] - without[atom])[0]) < 1e-12);
 }

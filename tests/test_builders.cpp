@@ -2,6 +2,8 @@
 // Lua unit helpers.
 #include <doctest/doctest.h>
 
+#include "approx.hpp"
+
 #include <fstream>
 
 #include "engine/builders.hpp"
@@ -27,7 +29,7 @@ TEST_CASE("fcc builder: 4 atoms per cell on the x[100] y[010] z[001] lattice") {
   double dmin = 1e9;
   for (std::size_t i = 1; i < 24; ++i)
     dmin = std::min(dmin, (s.particles.x()[i] - s.particles.x()[0]).norm());
-  CHECK(dmin == doctest::Approx(4.0 / std::sqrt(2.0)));
+  CHECK(dmin == test::rel(4.0 / std::sqrt(2.0), 1e-5));
 }
 
 TEST_CASE("select by (010) layer range and by region") {
@@ -45,7 +47,7 @@ TEST_CASE("select by (010) layer range and by region") {
   top.spacing = 2.0;
   const auto idx = select_particles(s, top);
   CHECK(idx.size() == 8);
-  for (auto i : idx) CHECK(s.particles.x()[i][1] == doctest::Approx(14.0));
+  for (auto i : idx) CHECK(s.particles.x()[i][1] == test::rel(14.0, 1e-5));
   Selection region;
   region.region_lo = Vec3(-1, -1, -1);
   region.region_hi = Vec3(3.9, 3.9, 3.9);  // one cell
@@ -59,7 +61,7 @@ TEST_CASE("velocities: exact temperature, zero momentum, reproducible with the s
   build_fcc(s, spec);
   assign_velocities(s, 300.0, 42, 0);
   const GlobalSums g = global_sums(s, nullptr);
-  CHECK(g.temperature == doctest::Approx(300.0).epsilon(1e-12));
+  CHECK(g.temperature == test::rel(300.0, 1e-12));
   CHECK(g.momentum.norm() < 1e-10);
   const Vec3 v5 = s.particles.v()[5];
   assign_velocities(s, 300.0, 42, 0);
@@ -82,9 +84,9 @@ TEST_CASE("extended XYZ: box, periodicity, species masses and origin from the he
   CHECK(t.box.lo.isApprox(Vec3(-1, -2, -3)));
   CHECK(t.box.hi.isApprox(Vec3(9, 10, 11)));
   CHECK(t.box.periodic == std::array<bool, 3>{true, false, true});
-  CHECK(t.particles.m()[0] == doctest::Approx(26.9815));
-  CHECK(t.particles.m()[1] == doctest::Approx(63.546));
-  CHECK(t.particles.m()[2] == doctest::Approx(7.5));
+  CHECK(t.particles.m()[0] == test::rel(26.9815, 1e-5));
+  CHECK(t.particles.m()[1] == test::rel(63.546, 1e-5));
+  CHECK(t.particles.m()[2] == test::rel(7.5, 1e-5));
   CHECK(t.particles.x()[2].isApprox(Vec3(4, 5, 6)));
 }
 
@@ -127,7 +129,7 @@ TEST_CASE("Lua unit helpers convert into metal units") {
                          "assert(math.abs(1 * units.g_cm3 - 0.6022140) < 1e-6)\n"
                          "engines { ForceReset {} }\n";
   LoadedScene s = load_scene(path, {});
-  CHECK(s.scene->dt == doctest::Approx(0.002));
+  CHECK(s.scene->dt == test::rel(0.002, 1e-5));
   CHECK(s.scene->box.hi.isApprox(Vec3(10, 20, 5)));
-  CHECK(units::kGPa * units::kEvPerA3ToGPa == doctest::Approx(1.0));
+  CHECK(units::kGPa * units::kEvPerA3ToGPa == test::rel(1.0, 1e-5));
 }

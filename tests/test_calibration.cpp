@@ -4,6 +4,8 @@
 // loads in a scene.
 #include <doctest/doctest.h>
 
+#include "approx.hpp"
+
 #include <cmath>
 #include <fstream>
 
@@ -73,14 +75,14 @@ TEST_CASE("Calibration: the 0 K LJ uniaxial-strain curve gives Table 1's E, nu, 
   const calibration::Fit f = calibration::fit(c, {});
   MESSAGE(calibration::table(f));
   CHECK(f.dropped);
-  CHECK(f.E == doctest::Approx(311.1).epsilon(0.02));
-  CHECK(f.nu == doctest::Approx(0.361).epsilon(0.02));
-  CHECK(f.sigma_y == doctest::Approx(7.002).epsilon(0.02));
+  CHECK(f.E == test::rel(311.1, 0.02));
+  CHECK(f.nu == test::rel(0.361, 0.02));
+  CHECK(f.sigma_y == test::rel(7.002, 0.02));
   // PHYSICS §8 lattice sums: sigma_yy = 3.264 GPa, sigma_xx = 1.824 GPa at 1 % strain.
   for (std::size_t k = 0; k < c.eps.size(); ++k)
     if (std::abs(c.eps[k] - 0.01) < 1e-9) {
-      CHECK(c.syy[k] == doctest::Approx(3.264).epsilon(0.002));
-      CHECK(c.sxx[k] == doctest::Approx(1.824).epsilon(0.002));
+      CHECK(c.syy[k] == test::rel(3.264, 0.002));
+      CHECK(c.sxx[k] == test::rel(1.824, 0.002));
     }
 
   // The fitted material file loads in a scene and gives the same numbers.
@@ -97,11 +99,11 @@ TEST_CASE("Calibration: the 0 K LJ uniaxial-strain curve gives Table 1's E, nu, 
           "engines { ForceReset {}, CellBinner {}, SPHDensity {}, SPHStress(m) }\n");
   const ParamTable& p = test::engine<SPHStress>(*s.pipeline, "SPHStress").params();
   const double gpa = units::kEvPerA3ToGPa;
-  CHECK(p.get_real("E") * gpa == doctest::Approx(f.E).epsilon(1e-5));
-  CHECK(p.get_real("nu") == doctest::Approx(f.nu).epsilon(1e-5));
-  CHECK(p.get_real("sigma_y") * gpa == doctest::Approx(f.sigma_y).epsilon(1e-5));
-  CHECK(p.get_real("n") == doctest::Approx(f.n).epsilon(1e-5));
-  CHECK(p.get_real("F") * gpa == doctest::Approx(f.F).epsilon(1e-5));
+  CHECK(p.get_real("E") * gpa == test::rel(f.E, 1e-5));
+  CHECK(p.get_real("nu") == test::rel(f.nu, 1e-5));
+  CHECK(p.get_real("sigma_y") * gpa == test::rel(f.sigma_y, 1e-5));
+  CHECK(p.get_real("n") == test::rel(f.n, 1e-5));
+  CHECK(p.get_real("F") * gpa == test::rel(f.F, 1e-5));
   CHECK(p.get_string("hardening") == "swift");
   std::filesystem::remove_all(dir);
 }
@@ -117,11 +119,11 @@ TEST_CASE("Calibration round trip: a Swift curve of the SPH update is fitted bac
   MESSAGE(calibration::table(f));
   const double gpa = units::kEvPerA3ToGPa;
   CHECK_FALSE(f.dropped);
-  CHECK(f.E == doctest::Approx(m.E * gpa).epsilon(0.01));
-  CHECK(f.nu == doctest::Approx(m.nu).epsilon(0.01));
-  CHECK(f.sigma_y == doctest::Approx(m.sigma_y * gpa).epsilon(0.01));
-  CHECK(f.n == doctest::Approx(m.n).epsilon(0.01));
-  CHECK(f.F == doctest::Approx(m.F * gpa).epsilon(0.01));
+  CHECK(f.E == test::rel(m.E * gpa, 0.01));
+  CHECK(f.nu == test::rel(m.nu, 0.01));
+  CHECK(f.sigma_y == test::rel(m.sigma_y * gpa, 0.01));
+  CHECK(f.n == test::rel(m.n, 0.01));
+  CHECK(f.F == test::rel(m.F * gpa, 0.01));
   // A linear-hardening curve by the linear fit. (A Ludwik curve is not in the round trip: its
   // hardening slope is infinite at yield, so the curve alone does not show where yield is.)
   material::J2Material lin = m;
@@ -129,19 +131,19 @@ TEST_CASE("Calibration round trip: a Swift curve of the SPH update is fitted bac
   lin.H = 100.0 * units::kGPa;
   o.hardening = "linear";
   const calibration::Fit fl = calibration::fit(material_point_uniaxial_stress(lin, 0.10, 2e-5), o);
-  CHECK(fl.sigma_y == doctest::Approx(m.sigma_y * gpa).epsilon(0.01));
-  CHECK(fl.H == doctest::Approx(100.0).epsilon(0.01));
+  CHECK(fl.sigma_y == test::rel(m.sigma_y * gpa, 0.01));
+  CHECK(fl.H == test::rel(100.0, 0.01));
   // Uniaxial strain read with the consistent convention gives back the 3D material.
   calibration::Options oc;
   oc.mode = "uniaxial_strain", oc.convention = "consistent", oc.max_strain = 0.10;
   const calibration::Fit fc =
       calibration::fit(material_point_uniaxial_stress(m, 0.10, 2e-5, false), oc);
   MESSAGE(calibration::table(fc));
-  CHECK(fc.E == doctest::Approx(m.E * gpa).epsilon(0.01));
-  CHECK(fc.nu == doctest::Approx(m.nu).epsilon(0.01));
-  CHECK(fc.sigma_y == doctest::Approx(m.sigma_y * gpa).epsilon(0.01));
-  CHECK(fc.n == doctest::Approx(m.n).epsilon(0.01));
-  CHECK(fc.F == doctest::Approx(m.F * gpa).epsilon(0.01));
+  CHECK(fc.E == test::rel(m.E * gpa, 0.01));
+  CHECK(fc.nu == test::rel(m.nu, 0.01));
+  CHECK(fc.sigma_y == test::rel(m.sigma_y * gpa, 0.01));
+  CHECK(fc.n == test::rel(m.n, 0.01));
+  CHECK(fc.F == test::rel(m.F * gpa, 0.01));
 }
 
 TEST_CASE("calibrate command: table, material file, bad input") {

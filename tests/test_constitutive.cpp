@@ -3,6 +3,8 @@
 // hardening law, Jaumann objectivity (§2 test c) and the robustness of the return map.
 #include <doctest/doctest.h>
 
+#include "approx.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -132,13 +134,13 @@ TEST_CASE("constitutive: paper constants, moduli and hardening curves (PHYSICS �
   check_digits(m.E, 1.94173, 1e-5, "E [eV/A^3]");
   check_digits(m.G(), 0.713348, 1e-6, "G [eV/A^3]");
   check_digits(m.K(), 2.32822, 1e-5, "K [eV/A^3]");
-  CHECK(m.lambda() == doctest::Approx(m.K() - 2.0 * m.G() / 3.0).epsilon(1e-14));
+  CHECK(m.lambda() == test::rel(m.K() - 2.0 * m.G() / 3.0, 1e-14));
   check_digits(m.sigma_y, 0.0437030, 1e-7, "sigma_y [eV/A^3]");
   check_digits(m.F, 0.352458, 1e-6, "F [eV/A^3]");
   CHECK(m.n == 0.3605);
   check_digits(m.eps0(), 3.056e-3, 1e-6, "eps0");
   check_digits(hardening_modulus(m, 0.0) * kToGPa, 826.0, 1.0, "H'(0) Swift [GPa]");
-  CHECK(flow_stress(m, 0.0) == doctest::Approx(m.sigma_y).epsilon(1e-13));  // Swift continuous
+  CHECK(flow_stress(m, 0.0) == test::rel(m.sigma_y, 1e-13));  // Swift continuous
   // §2.6 / §5 (a): uniaxial-strain elastic limit.
   const double eps_hel = m.sigma_y / (2.0 * m.G());
   check_digits(eps_hel, 0.03063, 1e-5, "eps_HEL");
@@ -179,22 +181,22 @@ TEST_CASE("constitutive: hardening laws, moduli, cap and EOS") {
   for (Hardening h : {Hardening::Swift, Hardening::Ludwik, Hardening::Linear}) {
     m = paper_law(h);
     INFO(name(h));
-    CHECK(flow_stress(m, 0.0) == doctest::Approx(m.sigma_y).epsilon(1e-13));
+    CHECK(flow_stress(m, 0.0) == test::rel(m.sigma_y, 1e-13));
     for (double e : {2e-6, 1e-4, 1e-2, 0.3}) {
       const double de = 1e-4 * e;
       const double fd = (flow_stress(m, e + de) - flow_stress(m, e - de)) / (2 * de);
-      CHECK(hardening_modulus(m, e) == doctest::Approx(fd).epsilon(1e-6));
+      CHECK(hardening_modulus(m, e) == test::rel(fd, 1e-6));
     }
   }
   m = paper_law(Hardening::Linear);
   CHECK(hardening_modulus(m, 0.3) == m.H);
-  CHECK(flow_stress(m, 0.1) == doctest::Approx(m.sigma_y + 0.1 * m.H).epsilon(1e-14));
+  CHECK(flow_stress(m, 0.1) == test::rel(m.sigma_y + 0.1 * m.H, 1e-14));
   // Ludwik: the modulus is floored at ε̄p = 1e-6, the flow stress is not.
   m = paper_law(Hardening::Ludwik);
   CHECK(std::isfinite(hardening_modulus(m, 0.0)));
   CHECK(hardening_modulus(m, 0.0) == hardening_modulus(m, 1e-6));
   CHECK(hardening_modulus(m, 1e-9) == hardening_modulus(m, 1e-6));
-  CHECK(flow_stress(m, 1e-9) - m.sigma_y == doctest::Approx(m.F * std::pow(1e-9, m.n)));
+  CHECK(flow_stress(m, 1e-9) - m.sigma_y == test::rel(m.F * std::pow(1e-9, m.n), 1e-5));
   m = paper_law(Hardening::None);
   CHECK(hardening_modulus(m, 0.1) == 0.0);
   // Cap: σ_f ≤ σ_max, H' = 0 above it.
@@ -210,18 +212,18 @@ TEST_CASE("constitutive: hardening laws, moduli, cap and EOS") {
   // EOS: compression positive, slope K at ρ0; Tait → linear for nT = 1.
   const double K = saitoh2010().K();
   CHECK(pressure_linear(kRho0, kRho0, K) == 0.0);
-  CHECK(pressure_linear(1.01 * kRho0, kRho0, K) == doctest::Approx(0.01 * K).epsilon(1e-12));
+  CHECK(pressure_linear(1.01 * kRho0, kRho0, K) == test::rel(0.01 * K, 1e-12));
   CHECK(pressure_linear(0.99 * kRho0, kRho0, K) < 0.0);
   CHECK(pressure_tait(kRho0, kRho0, K, 7.0) == 0.0);
   CHECK(pressure_tait(1.02 * kRho0, kRho0, K, 1.0) ==
-        doctest::Approx(pressure_linear(1.02 * kRho0, kRho0, K)).epsilon(1e-12));
+        test::rel(pressure_linear(1.02 * kRho0, kRho0, K), 1e-12));
   CHECK(pressure_tait(1.02 * kRho0, kRho0, K, 7.0) ==
-        doctest::Approx(K / 7.0 * (std::pow(1.02, 7.0) - 1.0)).epsilon(1e-14));
+        test::rel(K / 7.0 * (std::pow(1.02, 7.0) - 1.0), 1e-14));
   const double dr = 1e-6 * kRho0;
   CHECK((pressure_tait(kRho0 + dr, kRho0, K, 7.0) - pressure_tait(kRho0 - dr, kRho0, K, 7.0)) /
             (2 * dr / kRho0) ==
-        doctest::Approx(K).epsilon(1e-6));
-  CHECK(pressure_tait(1.02 * kRho0, kRho0, K, 0.0) == doctest::Approx(K * std::log(1.02)));
+        test::rel(K, 1e-6));
+  CHECK(pressure_tait(1.02 * kRho0, kRho0, K, 0.0) == test::rel(K * std::log(1.02), 1e-5));
 }
 
 TEST_CASE("constitutive: hardening names round trip, bad names rejected") {
@@ -437,7 +439,7 @@ TEST_CASE("constitutive: (c) consistency on a non-proportional path, Newton resi
       CHECK(max_g < 1e-10);
       if (cap > 0) CHECK(max_seq <= cap * (1 + 1e-12));
       if (cap > 0 && (h == Hardening::Swift || h == Hardening::Ludwik))
-        CHECK(max_seq == doctest::Approx(cap).epsilon(1e-12));  // the path reaches the cap
+        CHECK(max_seq == test::rel(cap, 1e-12));  // the path reaches the cap
       MESSAGE("(c) " << name(h) << std::string(cap > 0 ? " capped" : "") << ": " << c.plastic_steps
                      << " plastic steps, max |sigma_eq - sigma_f|/sigma_y " << c.max_err
                      << ", max |g|/sigma_y " << max_g << ", final eps_p " << p.eps_p
@@ -494,7 +496,7 @@ TEST_CASE("constitutive: return map converges over decades of eps_p and overstre
   const J2Material lin = paper_law(Hardening::Linear);
   const ReturnResult rl = j2_return_map(2.0 * lin.sigma_y * dir, 0.01, lin);
   CHECK(rl.d_eps_p ==
-        doctest::Approx((2.0 * lin.sigma_y - flow_stress(lin, 0.01)) / (3 * lin.G() + lin.H))
+        test::rel((2.0 * lin.sigma_y - flow_stress(lin, 0.01)) / (3 * lin.G() + lin.H), 1e-5)
             .epsilon(1e-13));
   // j2_update is jaumann_trial followed by j2_return_map.
   Mat3 L;
@@ -535,11 +537,11 @@ TEST_CASE("constitutive: Jaumann rate, deviatoric trace and rigid rotation (PHYS
     const Mat3 St = jaumann_trial(S0, L, m.G(), theta / omega);
     change[i] = equivalent(St) - s0;
     CHECK(std::abs(change[i]) <= 2 * theta * theta * s0);
-    CHECK(change[i] == doctest::Approx(0.75 * C.squaredNorm() * theta * theta / s0).epsilon(1e-3));
+    CHECK(change[i] == test::rel(0.75 * C.squaredNorm() * theta * theta / s0, 1e-3));
     CHECK(std::abs(St.trace()) < 1e-15);
     ++i;
   }
-  CHECK(change[0] / change[1] == doctest::Approx(4.0).epsilon(1e-3));  // quadratic in dt
+  CHECK(change[0] / change[1] == test::rel(4.0, 1e-3));  // quadratic in dt
 
   // 90° in explicit steps: S(t) = Q S(0) Qᵀ. Forward Euler grows the 2ω mode by ≈ exp(π ω dt)
   // over the quarter turn, so ω dt = 7.9e-5 leaves ≈ 2.5e-4 relative.

@@ -2,6 +2,8 @@
 // lattice constant, elastic constants by finite differences, uniaxial strain.
 #include <doctest/doctest.h>
 
+#include "approx.hpp"
+
 #include <cmath>
 
 #include "engine/builders.hpp"
@@ -72,12 +74,12 @@ double zero_stress_a0() {
 
 TEST_CASE("LJ fcc lattice: cohesive energy equals the direct lattice sum") {
   const double direct = lattice_energy_per_atom(kA0, false);
-  CHECK(direct == doctest::Approx(-3.17505).epsilon(2e-6));
+  CHECK(direct == test::rel(-3.17505, 2e-6));
   const BoxState st = periodic_crystal(kA0, 4, Vec3::Ones(), false);
   CHECK(std::abs(st.energy / direct - 1.0) < 1e-10);
   const BoxState shifted = periodic_crystal(kA0, 4, Vec3::Ones(), true);
   CHECK(std::abs(shifted.energy / lattice_energy_per_atom(kA0, true) - 1.0) < 1e-10);
-  CHECK(shifted.energy == doctest::Approx(-2.92560).epsilon(2e-6));
+  CHECK(shifted.energy == test::rel(-2.92560, 2e-6));
 }
 
 TEST_CASE("LJ fcc lattice: a0 = 4.05996 Å is the zero-stress lattice constant") {
@@ -98,10 +100,10 @@ TEST_CASE("LJ fcc lattice: finite-difference C11 and C12 in a periodic box") {
   const Sym6 minus = periodic_crystal(a0, 4, Vec3(1 - e, 1, 1), true).stress;
   const double c11 = (plus[0] - minus[0]) / (2 * e) * units::kEvPerA3ToGPa;
   const double c12 = (plus[1] - minus[1]) / (2 * e) * units::kEvPerA3ToGPa;
-  CHECK(c11 == doctest::Approx(341.4).epsilon(1e-3));
-  CHECK(c12 == doctest::Approx(194.4).epsilon(1e-3));
-  CHECK(c11 / units::kEvPerA3ToGPa == doctest::Approx(2.12976).epsilon(1e-4));
-  CHECK(c12 / units::kEvPerA3ToGPa == doctest::Approx(1.21245).epsilon(1e-4));
+  CHECK(c11 == test::rel(341.4, 1e-3));
+  CHECK(c12 == test::rel(194.4, 1e-3));
+  CHECK(c11 / units::kEvPerA3ToGPa == test::rel(2.12976, 1e-4));
+  CHECK(c12 / units::kEvPerA3ToGPa == test::rel(1.21245, 1e-4));
 }
 
 TEST_CASE("LJ fcc lattice: finite-difference C44 from a sheared open cluster") {
@@ -134,7 +136,7 @@ TEST_CASE("LJ fcc lattice: finite-difference C44 from a sheared open cluster") {
   const Sym6 plus = central_stress(g), minus = central_stress(-g);
   // sigma_xy = C44 * gamma (engineering shear strain gamma = 2 eps_xy)
   const double c44 = (plus[3] - minus[3]) / (2 * g) * units::kEvPerA3ToGPa;
-  CHECK(c44 == doctest::Approx(194.4).epsilon(1e-3));
+  CHECK(c44 == test::rel(194.4, 1e-3));
   const Sym6 zero = central_stress(0.0);
   for (int k = 0; k < 6; ++k) CHECK(std::abs(zero[k]) < 1e-8);  // bulk atom at a0: no stress
 }
@@ -142,6 +144,6 @@ TEST_CASE("LJ fcc lattice: finite-difference C44 from a sheared open cluster") {
 TEST_CASE("LJ fcc lattice: uniaxial strain of 1% along y gives sigma_yy = 3.264 GPa") {
   const BoxState st = periodic_crystal(kA0, 4, Vec3(1, 1.01, 1), true);
   // Tension positive; PHYSICS §8: sigma_yy = 3.264 GPa, sigma_xx = 1.824 GPa.
-  CHECK(st.stress[1] * units::kEvPerA3ToGPa == doctest::Approx(3.264).epsilon(0.01 / 3.264));
-  CHECK(st.stress[0] * units::kEvPerA3ToGPa == doctest::Approx(1.824).epsilon(0.01 / 1.824));
+  CHECK(st.stress[1] * units::kEvPerA3ToGPa == test::rel(3.264, 0.01 / 3.264));
+  CHECK(st.stress[0] * units::kEvPerA3ToGPa == test::rel(1.824, 0.01 / 1.824));
 }

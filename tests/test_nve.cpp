@@ -2,6 +2,8 @@
 // through the command line entry point.
 #include <doctest/doctest.h>
 
+#include "approx.hpp"
+
 #include <cmath>
 #include <numeric>
 #include <sstream>
@@ -84,7 +86,7 @@ TEST_CASE("Integrator damping: a free atom slows as exp(-gamma t) until damping_
   const auto& px = h.at("px[amu*A/ps]");
   for (std::size_t k = 0; k < t.size(); ++k) {
     const double expected = px[0] * std::exp(-2.0 * std::min(t[k], 0.5));
-    CHECK(px[k] == doctest::Approx(expected).epsilon(1e-9));
+    CHECK(px[k] == test::rel(expected, 1e-9));
   }
   std::filesystem::remove_all(dir);
 }

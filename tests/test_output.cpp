@@ -1,6 +1,8 @@
 // VTKWriter and History outputs, read back with VTK's own reader.
 #include <doctest/doctest.h>
 
+#include "approx.hpp"
+
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -70,7 +72,7 @@ TEST_CASE("lj_crystal writes a PVD series whose VTU files carry every listed arr
     CHECK(a->GetNumberOfTuples() == 32);
   }
   // Values: mass, kind, and von Mises consistent with the stress tensor (both in GPa).
-  CHECK(pd->GetArray("mass")->GetTuple1(5) == doctest::Approx(26.9815));
+  CHECK(pd->GetArray("mass")->GetTuple1(5) == test::rel(26.9815, 1e-5));
   CHECK(pd->GetArray("kind")->GetTuple1(5) == 0);
   double s[6];
   pd->GetArray("stress")->GetTuple(7, s);
@@ -78,17 +80,17 @@ TEST_CASE("lj_crystal writes a PVD series whose VTU files carry every listed arr
   const double vm = std::sqrt(
       1.5 * ((s[0] - p) * (s[0] - p) + (s[1] - p) * (s[1] - p) + (s[2] - p) * (s[2] - p)) +
       3 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]));
-  CHECK(pd->GetArray("von_mises")->GetTuple1(7) == doctest::Approx(vm).epsilon(1e-12));
+  CHECK(pd->GetArray("von_mises")->GetTuple1(7) == test::rel(vm, 1e-12));
   // Energy per atom near the 0 K value at 20 K: -2.9256 + O(kT) eV.
   double e = 0;
   for (int i = 0; i < 32; ++i) e += pd->GetArray("potential_energy")->GetTuple1(i);
-  CHECK(e / 32 == doctest::Approx(-2.9256).epsilon(0.01));
+  CHECK(e / 32 == test::rel(-2.9256, 0.01));
 
   // History: header names units; one row per 10 steps (steps 0, 10, 20).
   auto cols = test::read_csv(dir / "history.csv");
   CHECK(cols.at("step") == std::vector<double>{0, 10, 20});
   CHECK(cols.count("temperature[K]") == 1);
-  CHECK(cols.at("temperature[K]")[0] == doctest::Approx(20.0));
+  CHECK(cols.at("temperature[K]")[0] == test::rel(20.0, 1e-5));
   CHECK(std::abs(cols.at("px[amu*A/ps]")[2]) < 1e-9);
   std::filesystem::remove_all(dir);
 }
@@ -108,20 +110,21 @@ TEST_CASE("md_from_xyz with --steps 0 writes the step-0 forces of the file") {
   // First atom of the LAMMPS reference (tests/data/lammps/fcc_small_box.ref, row 0).
   double f[3];
   grid->GetPointData()->GetArray("force")->GetTuple(0, f);
-  CHECK(f[0] == doctest::Approx(-0.70013183025053305).epsilon(1e-9));
-  CHECK(f[1] == doctest::Approx(1.1760124368644371).epsilon(1e-9));
-  CHECK(f[2] == doctest::Approx(0.56708157692578964).epsilon(1e-9));
+  CHECK(f[0] == test::rel(-0.70013183025053305, 1e-9));
+  CHECK(f[1] == test::rel(1.1760124368644371, 1e-9));
+  CHECK(f[2] == test::rel(0.56708157692578964, 1e-9));
   CHECK(grid->GetPointData()->GetArray("potential_energy")->GetTuple1(0) ==
-        doctest::Approx(-2.8790765523213149).epsilon(1e-9));
+        test::rel(-2.8790765523213149, 1e-9));
   // stress in GPa = virial [eV] / Omega [Å³] * 160.2177; reference vxx = -0.10393565179788807 eV.
   double s[6];
   grid->GetPointData()->GetArray("stress")->GetTuple(0, s);
-  CHECK(s[0] == doctest::Approx(-0.10393565179788807 / (4.05996 * 4.05996 * 4.05996 / 4.0) *
-                                units::kEvPerA3ToGPa)
-                    .epsilon(1e-6));
+  CHECK(s[0] ==
+        test::rel(-0.10393565179788807 / (4.05996 * 4.05996 * 4.05996 / 4.0) * units::kEvPerA3ToGPa,
+                  1e-5)
+            .epsilon(1e-6));
   auto cols = test::read_csv(dir / "history.csv");
   CHECK(cols.at("step") == std::vector<double>{0});
-  CHECK(cols.at("potential[eV]")[0] == doctest::Approx(-90.124188158037143).epsilon(1e-12));
+  CHECK(cols.at("potential[eV]")[0] == test::rel(-90.124188158037143, 1e-12));
   std::filesystem::remove_all(dir);
 }
 
@@ -170,8 +173,8 @@ TEST_CASE("VTKWriter average = N writes the mean stress of the last N steps") {
   };
   const double now = run(1), mean = run(10);
   // Tension: (K + 4G/3) rate t = 525.4 GPa * 0.01/ps * 0.020 ps = 0.1051 GPa at step 20.
-  CHECK(now == doctest::Approx(0.1051).epsilon(0.01));
-  CHECK(mean / now == doctest::Approx(15.5 / 20.0).epsilon(0.01));
+  CHECK(now == test::rel(0.1051, 0.01));
+  CHECK(mean / now == test::rel(15.5 / 20.0, 0.01));
 }
 
 TEST_CASE("every run prints the per-engine timing table") {

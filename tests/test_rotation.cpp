@@ -2,6 +2,8 @@
 // (angular-momentum-conserving) pair force, the RigidDriver, and the rotating-cylinder scene.
 #include <doctest/doctest.h>
 
+#include "approx.hpp"
+
 #include <cmath>
 
 #include <Eigen/Geometry>
@@ -158,7 +160,7 @@ TEST_CASE("RigidDriver: the group turns rigidly, and an unfixed group is an erro
   // After 3 ps each core particle is at R(omega t) x0 (z periodic: compare in the x-y plane).
   const auto& driver = test::engine<RigidDriver>(*s.pipeline, "RigidDriver");
   const double omega = driver.params().get_real("omega");
-  CHECK(omega == doctest::Approx(0.05 * 65.3 / 24).epsilon(0.01));  // 0.05 c_s / R
+  CHECK(omega == test::rel(0.05 * 65.3 / 24, 0.01));  // 0.05 c_s / R
   const double angle = omega * sc.time;
   double worst = 0;
   for (std::size_t k = 0; k < idx.size(); ++k) {
@@ -236,6 +238,6 @@ TEST_CASE("Driven cylinder keeps turning with the driver for three revolutions (
       test::engine<RigidDriver>(*s.pipeline, "RigidDriver").params().get_real("omega");
   MESSAGE("ring angular velocity " << l / inertia << " rad/ps, driver " << omega << ", max radius "
                                    << rmax << " Å");
-  CHECK(l / inertia == doctest::Approx(omega).epsilon(0.05));
+  CHECK(l / inertia == test::rel(omega, 0.05));
   CHECK(rmax < 24 + 8);
 }

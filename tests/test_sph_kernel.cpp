@@ -2,6 +2,8 @@
 // sums (correction matrix and Shepard sum), kernel names.
 #include <doctest/doctest.h>
 
+#include "approx.hpp"
+
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -114,7 +116,7 @@ TEST_CASE("sph kernel: normalisation ∫W dV = 1") {
 TEST_CASE("sph kernel: exactly zero outside the support") {
   for (KernelType t : kBoth) {
     const Kernel k{t, 1.3};
-    CHECK(k.support() == doctest::Approx(2.6));
+    CHECK(k.support() == test::rel(2.6, 1e-5));
     for (double r : {2.6, 2.6 + 1e-12, 3.0, 100.0}) {
       CHECK(k.w(r) == 0.0);
       CHECK(k.dw_dr(r) == 0.0);
@@ -171,7 +173,7 @@ TEST_CASE("sph kernel: gradient equals central finite difference of W") {
 }
 
 TEST_CASE("sph kernel: fcc lattice sums (a0 = 4.05996 Å)") {
-  CHECK(kDx == doctest::Approx(2.5576).epsilon(2e-5));
+  CHECK(kDx == test::rel(2.5576, 2e-5));
 
   SUBCASE("cubic spline, PHYSICS §1 values") {
     struct Case {
@@ -189,7 +191,7 @@ TEST_CASE("sph kernel: fcc lattice sums (a0 = 4.05996 Å)") {
       if (c.ratio == 1.3) {
         CHECK(std::abs(s.shepard - 1.0021) < 5e-5);
         // PHYSICS §1.3: 78 fcc neighbours inside 2h = 6.650 Å.
-        CHECK(k.support() == doctest::Approx(6.650).epsilon(1e-4));
+        CHECK(k.support() == test::rel(6.650, 1e-4));
         CHECK(s.neighbours == 78);
       }
     }

@@ -4,6 +4,8 @@
 // as a numerical failure, and the plate period at coarse resolution.
 #include <doctest/doctest.h>
 
+#include "approx.hpp"
+
 #include <cmath>
 #include <random>
 
@@ -66,7 +68,7 @@ TEST_CASE("TLSPH: linear motions give the exact F and L on every particle, surfa
   CHECK(eL < 1e-12);
   // density = rho0 / det F
   const auto& rho = s.scene.scene->particles.get<double>("density");
-  CHECK(rho[0] == doctest::Approx(1.6 / F.determinant()).epsilon(1e-12));
+  CHECK(rho[0] == test::rel(1.6 / F.determinant(), 1e-12));
 }
 
 TEST_CASE("TLSPH: a rigid rotation leaves stress and forces zero") {
@@ -138,7 +140,7 @@ TEST_CASE("TLSPH: uniaxial strain reproduces K + 4G/3 on every particle") {
   const auto& m = tl(s).material();
   const double expected = (m.K() + 4.0 * m.G() / 3.0) * 1e-3;
   for (std::size_t i = 0; i < ps.size(); ++i)
-    REQUIRE(ps.get<Sym6>("stress")[i][1] == doctest::Approx(expected).epsilon(0.005));
+    REQUIRE(ps.get<Sym6>("stress")[i][1] == test::rel(expected, 0.005));
 }
 
 TEST_CASE("TLSPH: forces keep linear and angular momentum exact") {
@@ -188,6 +190,6 @@ TEST_CASE(
   const auto c = test::zero_crossings(h.at("time[ps]"), h.at("tip_y[A]"));
   REQUIRE(c.size() >= 2);
   MESSAGE("TLSPH plate period " << c[1] << " ps (Euler-Bernoulli 107.1 ps)");
-  CHECK(c[1] == doctest::Approx(107.1).epsilon(0.10));
+  CHECK(c[1] == test::rel(107.1, 0.10));
   CHECK(c[1] > 107.1);  // converges from above (the coarse plate is too soft)
 }
