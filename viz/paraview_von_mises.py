@@ -1,11 +1,11 @@
 #!/usr/bin/python3
 """ParaView rendering of the von Mises stress of a nanoindentation run, seen along -z.
 
-NOT RUN HERE: ParaView is not installed on the machine this was written on (python3-paraview
-conflicts with the build's libvtk9-dev). It was written from the paraview.simple documentation
-and only checked with `/usr/bin/python3 -m py_compile`; expect to adjust a property name or two
-on a given ParaView version (the version-dependent ones are set through `setp`, which skips a
-property the running ParaView does not have).
+Run with ParaView 5.11 (Debian 12 python3-paraview, headless under Xvfb) on 2026-12-13 for all
+three cuts: docs/figures/paraview_von_mises_*.png, commands in docs/user-guide.md ("ParaView").
+python3-paraview conflicts with the build's python3-vtk9/libvtk9-dev: install it on a machine
+without the build dependencies, or swap the packages and back (`bash .ci/deps.sh`). Debian's
+ParaView renders through X: on a headless machine run it as `xvfb-run -a pvbatch ...`.
 
 usage: pvbatch viz/paraview_von_mises.py RUN_DIR OUT.png [--time T] [--cut slab|clip|none]
            [--slab 2.0] [--vmax GPa] [--representation gaussian|points] [--size 1600 1000]
@@ -159,7 +159,7 @@ def main():
     setp(bar, "LabelColor", [0.0, 0.0, 0.0])
 
     label = Text(Text=f"t = {t:g} ps   von Mises stress, "
-                      + {"slab": f"section |z - {z0:.2f}| < {a.slab:g} A",
+                      + {"slab": f"section {z0 - a.slab:.2f} < z < {z0 + a.slab:.2f} A",
                          "clip": f"clipped at z = {z0:.2f} A",
                          "none": "all particles"}[a.cut]
                       + "   (MD atoms on top, SPH particles below)")
@@ -189,4 +189,8 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    # Leave without the interpreter's teardown: under Xvfb, Debian's ParaView 5.11 fails a GLX
+    # MakeCurrent while destroying the render window after the image is written (exit 1).
+    rc = main()
+    sys.stdout.flush()
+    os._exit(rc)
