@@ -2,6 +2,7 @@
 # The visualisation scripts on tiny runs: viz/plot_von_mises_map.py and viz/plot_indent_history.py
 # (scenes/nanoindent.lua), viz/plot_rotation.py (scenes/rotating_cylinder.lua) and
 # viz/plot_calibration.py (tension_md, mdsph calibrate, tension_sph) must write non-empty PNG files;
+# viz/indent_elastic_fit.py and viz/lobe_angle.py must print their tables;
 # viz/paraview_von_mises.py (ParaView, not installed here) must at least compile.
 # usage: viz_scripts.sh PATH/TO/mdsph SOURCE_DIR      (Python: $PYTHON, default /usr/bin/python3,
 # which needs python3-vtk9, numpy and matplotlib)
@@ -35,6 +36,23 @@ check_png() {
   fi
 }
 
+# expect_output NAME PATTERN CMD...: CMD exits 0 and prints PATTERN (else show its output).
+expect_output() {
+  local name=$1 pattern=$2 out
+  shift 2
+  if ! out=$("$@" 2>&1); then
+    echo "FAIL: $name exited non-zero:"
+    echo "$out"
+    fail=1
+  elif ! grep -q -- "$pattern" <<<"$out"; then
+    echo "FAIL: $name printed no '$pattern':"
+    echo "$out"
+    fail=1
+  else
+    echo "ok: $name"
+  fi
+}
+
 [[ -x $mdsph ]] || die "mdsph binary '$mdsph' not found or not executable"
 [[ -f $src/scenes/nanoindent.lua ]] || die "no $src/scenes/nanoindent.lua"
 "$py" -c "import vtk, numpy, matplotlib" 2>/dev/null || die "$py lacks vtk (python3-vtk9), numpy or matplotlib"
@@ -62,6 +80,13 @@ if ! out=$("$py" "$src/viz/plot_von_mises_map.py" "$run" "$d/map_t.png" --times 
   fail=1
 fi
 check_png "$d/map_t.png"
+
+expect_output "indent_elastic_fit.py" "^run  *C\[eV/A^2.5\]" \
+  "$py" "$src/viz/indent_elastic_fit.py" "$run" "$run" --dmin 0 --dmax 1
+for mode in section cross axisymmetric; do
+  expect_output "lobe_angle.py --mode $mode" "largest mean von Mises at" \
+    "$py" "$src/viz/lobe_angle.py" "$run" --mode "$mode" --radius 6 --r 0 6
+done
 
 if ! out=$("$py" "$src/viz/plot_indent_history.py" "$run" "$d/hist" 2>&1); then
   echo "FAIL: plot_indent_history.py exited non-zero:"

@@ -37,6 +37,8 @@ def main():
     ap.add_argument("--dmin", type=float, default=0.5, help="depth window start (Å)")
     ap.add_argument("--dmax", type=float, default=3.0, help="depth window end (Å)")
     a = ap.parse_args()
+    if not 0 <= a.dmin < a.dmax:
+        ap.error(f"need 0 <= --dmin < --dmax (Å), got {a.dmin}, {a.dmax}")
     ref = None
     print(f"elastic branch P = C d^1.5 over {a.dmin} <= d <= {a.dmax} Å")
     print(f"{'run':<28} {'C[eV/A^2.5]':>12} {'vs ref':>8} {'Pmax[eV/A]':>11} {'at d[A]':>8}")

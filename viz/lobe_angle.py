@@ -2,12 +2,17 @@
 """Angular profile of the von Mises stress under the indenter (the 45° lobes of the paper's Fig. 5).
 
 usage: /usr/bin/python3 viz/lobe_angle.py RUN_DIR [--time T] [--slab 2.0] [--r 4 14] [--radius 20]
+           [--mode section|cross|axisymmetric]
 
 Takes the VTU nearest to time T (ps; default the last) of RUN_DIR/particles.pvd, the particles of
 the x–y mid-section (|z − z_mid| < slab Å), and the indenter tip (x_mid, indenter_y − R) from
 RUN_DIR/history.csv at that time. For particles at distance r1 ≤ r ≤ r2 below the tip, it bins
 the angle θ from the downward vertical (|θ|, both sides folded, 10° bins) and prints the mean
 von Mises stress per bin and the angle of the largest mean. Prints only; no plot.
+--mode cross: the x-y section and the z-y section through the axis together (x and z are
+equivalent on the (010) surface, where the {111} slip traces in both sections run at +-45°), twice
+the particles; --mode axisymmetric: every particle, the polar angle from the downward indenter
+axis (distance from the axis in x-z against the depth below the tip).
 """
 import argparse
 import csv
@@ -27,6 +32,8 @@ def main():
     ap.add_argument("--slab", type=float, default=2.0, help="half thickness of the section (Å)")
     ap.add_argument("--r", type=float, nargs=2, default=[4.0, 14.0], help="ring r1 r2 (Å)")
     ap.add_argument("--radius", type=float, default=20.0, help="indenter radius R (Å)")
+    ap.add_argument("--mode", choices=["section", "cross", "axisymmetric"], default="section",
+                    help="x-y section; x-y and z-y sections; all particles (polar angle)")
     a = ap.parse_args()
     pvd = ET.parse(os.path.join(a.run, "particles.pvd")).getroot()
     files = [(float(d.get("timestep")), d.get("file")) for d in pvd.iter("DataSet")]
@@ -47,9 +54,15 @@ def main():
     zm = 0.5 * (x[:, 2].min() + x[:, 2].max())
     bins = [[0.0, 0] for _ in range(9)]
     for p, v in zip(x, vm):
-        if abs(p[2] - zm) >= a.slab:
+        if a.mode == "axisymmetric":
+            dx = math.hypot(p[0] - xm, p[2] - zm)
+        elif abs(p[2] - zm) < a.slab:
+            dx = p[0] - xm
+        elif a.mode == "cross" and abs(p[0] - xm) < a.slab:
+            dx = p[2] - zm
+        else:
             continue
-        dx, dy = p[0] - xm, p[1] - tip_y
+        dy = p[1] - tip_y
         rr = math.hypot(dx, dy)
         if dy >= 0 or not (a.r[0] <= rr <= a.r[1]):
             continue
@@ -57,7 +70,10 @@ def main():
         bins[k][0] += v
         bins[k][1] += 1
     print(f"{name}: t = {t:g} ps, tip at x = {xm:.2f}, y = {tip_y:.2f} Å, depth "
-          f"{float(row['indenter_depth[A]']):.2f} Å; ring {a.r[0]:g}-{a.r[1]:g} Å")
+          f"{float(row['indenter_depth[A]']):.2f} Å; ring {a.r[0]:g}-{a.r[1]:g} Å"
+          + {"axisymmetric": ", all particles (polar angle)",
+             "section": f", section |z - z_mid| < {a.slab:g} Å",
+             "cross": f", sections |z - z_mid| and |x - x_mid| < {a.slab:g} Å"}[a.mode])
     print("angle from vertical (deg)  particles  mean von Mises (GPa)")
     best = None
     for k, (s, n) in enumerate(bins):
