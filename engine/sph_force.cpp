@@ -22,6 +22,13 @@ ParamSchema SPHForce::schema() {
              "Gray-Monaghan artificial stress against tensile instability"),
       p_real("eps_as", 0.3, 0.0, 1.0, "", "artificial stress factor epsilon"),
       p_real("n_as", 4.0, 1.0, 10.0, "", "artificial stress exponent n of f_ij = W(r)/W(dp)"),
+      p_real("hourglass", 0.0, 0.0, {}, "1/ps",
+             "zero-energy-mode damping gamma (0 = off): each SPH pair gets -gamma mu w dv, with "
+             "dv = v_i - v_j - (L_i + L_j)/2 (x_i - x_j) the part of the relative velocity the "
+             "particles' velocity gradients do not explain, mu = m_i m_j/(m_i + m_j), w = "
+             "W(r)/W(dp). Zero for any linear velocity field (rigid rotation included) and for "
+             "quadratic ones at midpoint order; damps particle-scale (zig-zag) modes at about "
+             "13 gamma per ps. Keep gamma dt below 0.1. Equal and opposite."),
       p_bool("correction", false,
              "angular-momentum-conserving corrected form (PHYSICS §6.3): F_ij = V_i V_j (sigma_i "
              "B_i + sigma_j B_j) grad_i W_ij with the kernel correction B of SPHStress{correction "
@@ -38,6 +45,7 @@ SPHForce::SPHForce(const ParamTable& p)
       beta_(p.get_real("beta")),
       eps_as_(p.get_real("eps_as")),
       n_as_(p.get_real("n_as")),
+      hourglass_(p.get_real("hourglass")),
       artificial_stress_(p.get_bool("artificial_stress")),
       correction_(p.get_bool("correction")),
       guard_(p) {}
@@ -53,6 +61,10 @@ void SPHForce::declare(FieldAccess& access) const {
   access.reads("force");
   access.writes("force");
   if (correction_) access.reads("kernel_correction");
+  if (hourglass_ > 0) {
+    access.reads("strain_rate");
+    access.reads("spin");
+  }
 }
 
 void SPHForce::setup(Scene& scene) {
@@ -62,6 +74,11 @@ void SPHForce::setup(Scene& scene) {
         "SPHForce needs SPHStress earlier in the engine list (it sets the sound speed)");
   w_dp_ = kernel_.w(scene.sph.spacing);
   guard_.at_setup(scene, kernel_.h, name());
+  if (hourglass_ * scene.dt > 0.1)
+    throw ConfigError("SPHForce: hourglass = " + std::to_string(hourglass_) +
+                      " 1/ps with dt = " + std::to_string(scene.dt) +
+                      " ps damps zig-zag modes faster than the explicit step resolves (needs "
+                      "hourglass * dt <= 0.1)");
 }
 
 void SPHForce::step(Scene& scene) {
@@ -86,6 +103,20 @@ void SPHForce::step(Scene& scene) {
     r_[i] = as ? sph::artificial_stress(s, rho[i], eps_as_) : Mat3::Zero();
     tensile_[i] = r_[i].squaredNorm() > 0;  // the artificial stress term is zero otherwise
   }
+  const bool hg = hourglass_ > 0;
+  if (hg) {  // L = D + W from SPHStress's strain rate and spin
+    const auto& D = ps.get<Sym6>("strain_rate");
+    const auto& w = ps.get<Vec3>("spin");
+    L_.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (kind[i] != 1) continue;
+      Mat3 W;
+      W << 0, -w[i][2], w[i][1], w[i][2], 0, -w[i][0], -w[i][1], w[i][0], 0;
+      L_[i] = to_mat3(D[i]) + W;
+    }
+  }
+  const double gamma = hourglass_ / units::kFtm2v;  // force = gamma mu w dv (eV/Å)
   const int threads = omp_get_max_threads();
   const sph::KernelTable k(kernel_);
   const double rc2 = k.support() * k.support();
@@ -115,8 +146,12 @@ void SPHForce::step(Scene& scene) {
           return sph::momentum_pair_force(m[i], m[j], ai, aj, fn * (r_[i] + r_[j]), pi, g);
         };
         // Corrected (PHYSICS §6.3): V_i V_j (sigma_i B_i + sigma_j B_j) g, with a_ = sigma B / rho.
-        const Vec3 fij = corrected ? pair_force(Mat3(a_[i] / rho[j]), Mat3(a_[j] / rho[i]))
-                                   : pair_force(a_[i], a_[j]);
+        Vec3 fij = corrected ? pair_force(Mat3(a_[i] / rho[j]), Mat3(a_[j] / rho[i]))
+                             : pair_force(a_[i], a_[j]);
+        if (hg) {  // damp what the two velocity gradients do not explain
+          const Vec3 dv = v[i] - v[j] - 0.5 * ((L_[i] + L_[j]) * dx);
+          fij -= (gamma * m[i] * m[j] / (m[i] + m[j]) * k.w(r) / w_dp) * dv;
+        }
         if (pair_log) pair_log[e] = fij;
         Vec3* f = force.for_thread(t);
         f[i] += fij;

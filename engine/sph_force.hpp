@@ -19,7 +19,8 @@ class SPHForce : public Engine {
       "grad_i W_ij between SPH particles, equal and opposite. Artificial viscosity (alpha, beta; "
       "approaching pairs only) and artificial stress (eps_as, n_as) can be switched off. Stops "
       "the run (exit 3) when dt exceeds the SPH limit cfl h/(c_L + |v|) or 0.25 sqrt(h/|a|), "
-      "checked at setup and every check_every steps. Needs SPHStress earlier in the list.";
+      "checked at setup and every check_every steps. hourglass > 0 damps the non-affine part of "
+      "each pair's relative velocity (zero-energy modes). Needs SPHStress earlier in the list.";
   static ParamSchema schema();
   explicit SPHForce(const ParamTable& p);
 
@@ -28,14 +29,14 @@ class SPHForce : public Engine {
   void step(Scene& scene) override;
 
  private:
-  double alpha_, beta_, eps_as_, n_as_;
+  double alpha_, beta_, eps_as_, n_as_, hourglass_;
   bool artificial_stress_;
   bool correction_;
   sph::TimeStepGuard guard_;
   sph::Kernel kernel_;
-  double w_dp_ = 1.0;          // W(Δp)
-  std::vector<Mat3> a_, r_;    // per particle sigma/rho^2 and R
-  std::vector<char> tensile_;  // per particle: R != 0
+  double w_dp_ = 1.0;            // W(Δp)
+  std::vector<Mat3> a_, r_, L_;  // per particle sigma/rho^2, R and (hourglass) L = D + W
+  std::vector<char> tensile_;    // per particle: R != 0
 };
 
 }  // namespace mdsph

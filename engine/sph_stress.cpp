@@ -47,6 +47,8 @@ void SPHStress::declare(FieldAccess& access) const {
   access.writes("pressure");
   access.writes("stress");
   if (correction_) access.writes("kernel_correction");
+  access.provides("strain_rate");
+  access.provides("spin");
 }
 
 void SPHStress::setup(Scene& scene) {
@@ -55,6 +57,7 @@ void SPHStress::setup(Scene& scene) {
   scene.sph.cL = std::sqrt(units::kFtm2v * (mat_.K() + 4.0 * mat_.G() / 3.0) / scene.sph.rho0);
   atoms_ = false;
   for (int k : scene.particles.kind()) atoms_ = atoms_ || (couple_atoms_ && k == int(Kind::MD));
+  want_rate_ = scene.particles.has("strain_rate") ? scene.demand_flag("strain_rate") : nullptr;
 }
 
 void SPHStress::step(Scene& scene) {
@@ -137,6 +140,17 @@ void SPHStress::step(Scene& scene) {
     p[i] = tait_ ? material::pressure_tait(rho[i], rho0, K, tait_n_)
                  : material::pressure_linear(rho[i], rho0, K);
     sigma[i] = to_sym6(S - p[i] * Mat3::Identity());
+  }
+  if (want_rate_ && *want_rate_) {  // L = D + W, W x = w x x
+    auto& D = ps.get<Sym6>("strain_rate");
+    auto& w = ps.get<Vec3>("spin");
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (kind[i] != 1) continue;
+      const Mat3& L = L_[i];
+      D[i] = to_sym6(0.5 * (L + L.transpose()));
+      w[i] = 0.5 * Vec3(L(2, 1) - L(1, 2), L(0, 2) - L(2, 0), L(1, 0) - L(0, 1));
+    }
   }
 }
 

@@ -33,7 +33,8 @@ class SPHStress : public Engine {
  private:
   material::J2Material mat_;
   bool tait_ = false, correction_ = false, couple_atoms_ = true;
-  bool atoms_ = false;  // coupling on and the scene has MD atoms
+  bool atoms_ = false;               // coupling on and the scene has MD atoms
+  const bool* want_rate_ = nullptr;  // demand flag of strain_rate and spin (SPHForce hourglass)
   double tait_n_ = 7.0;
   sph::Kernel kernel_;
   // Per particle: sum V (x_j - x_i) (x) gradW, sum V (v_j - v_i) (x) gradW, and the result L.

@@ -36,6 +36,7 @@ local p = params {
   bridge_core = { 0.0, unit = "Å", doc = "hard core of MD-SPH pairs (0 = off, the paper's B; 2.5 lets the deep run to 40 ps finish, docs/results.md)" },
   ghost = { "none", doc = "ghost-force correction of the bridge: none (the paper's), initial (dead load that balances the unstrained interface) or current (force-based: transition atoms feel the SPH particles as atoms), docs/results.md" },
   material = { "saitoh2010", doc = "SPH material preset: saitoh2010 or lj_consistent" },
+  hourglass = { 0.0, unit = "1/ps", doc = "SPHForce zero-energy-mode damping (0 = off, the paper's; docs/results.md)" },
   cv_halfwidth = { 6.0, unit = "Å", doc = "half width in x and z of the control volumes" },
   cv_window = { 0, doc = "steps of the MD stress time average (0: history_every)" },
   vtk_every = { 0, doc = "steps between VTU files (0: demo 2000, paper 20000)" },
@@ -103,7 +104,7 @@ if p.sph_layers > 0 then
     SPHDensity {},
     SPHStress(m),
     BridgeForce { option = p.bridge, core = p.bridge_core, ghost_correction = p.ghost },
-    SPHForce {},
+    SPHForce { hourglass = p.hourglass },
   }
 end
 local every, window = p.history_every, math.min(p.cv_window, p.history_every)

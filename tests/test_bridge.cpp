@@ -3,11 +3,10 @@
 // uniform uniaxial strain, option A/C consistency, and a short indentation run.
 #include <doctest/doctest.h>
 
-#include "approx.hpp"
-
 #include <cmath>
 #include <random>
 
+#include "approx.hpp"
 #include "engine/bridge_force.hpp"
 #include "engine/units.hpp"
 #include "scene_util.hpp"

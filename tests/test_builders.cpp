@@ -2,10 +2,9 @@
 // Lua unit helpers.
 #include <doctest/doctest.h>
 
-#include "approx.hpp"
-
 #include <fstream>
 
+#include "approx.hpp"
 #include "engine/builders.hpp"
 #include "engine/errors.hpp"
 #include "engine/history.hpp"

@@ -4,11 +4,10 @@
 // loads in a scene.
 #include <doctest/doctest.h>
 
-#include "approx.hpp"
-
 #include <cmath>
 #include <fstream>
 
+#include "approx.hpp"
 #include "engine/calibration.hpp"
 #include "engine/constitutive.hpp"
 #include "engine/sph_stress.hpp"

@@ -3,8 +3,6 @@
 // hardening law, Jaumann objectivity (§2 test c) and the robustness of the return map.
 #include <doctest/doctest.h>
 
-#include "approx.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -12,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "approx.hpp"
 #include "engine/constitutive.hpp"
 #include "engine/units.hpp"
 

@@ -2,10 +2,9 @@
 // lattice constant, elastic constants by finite differences, uniaxial strain.
 #include <doctest/doctest.h>
 
-#include "approx.hpp"
-
 #include <cmath>
 
+#include "approx.hpp"
 #include "engine/builders.hpp"
 #include "engine/lj_pair.hpp"
 #include "engine/units.hpp"

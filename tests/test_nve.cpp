@@ -2,12 +2,11 @@
 // through the command line entry point.
 #include <doctest/doctest.h>
 
-#include "approx.hpp"
-
 #include <cmath>
 #include <numeric>
 #include <sstream>
 
+#include "approx.hpp"
 #include "engine/cli.hpp"
 #include "test_util.hpp"
 

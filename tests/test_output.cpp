@@ -1,8 +1,6 @@
 // VTKWriter and History outputs, read back with VTK's own reader.
 #include <doctest/doctest.h>
 
-#include "approx.hpp"
-
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -13,6 +11,7 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
+#include "approx.hpp"
 #include "engine/cli.hpp"
 #include "engine/units.hpp"
 #include "test_util.hpp"

@@ -2,12 +2,11 @@
 // (angular-momentum-conserving) pair force, the RigidDriver, and the rotating-cylinder scene.
 #include <doctest/doctest.h>
 
-#include "approx.hpp"
-
 #include <cmath>
 
 #include <Eigen/Geometry>
 
+#include "approx.hpp"
 #include "engine/errors.hpp"
 #include "engine/rigid_driver.hpp"
 #include "engine/scene.hpp"

@@ -3,12 +3,11 @@
 // the time-step guard, and scene-level wave speed, plate period and tension.
 #include <doctest/doctest.h>
 
-#include "approx.hpp"
-
 #include <fstream>
 #include <random>
 #include <sstream>
 
+#include "approx.hpp"
 #include "engine/cli.hpp"
 #include "engine/errors.hpp"
 #include "engine/sph_pair.hpp"
@@ -140,6 +139,100 @@ TEST_CASE("SPH: pair forces conserve linear momentum exactly") {
   }
   CHECK(scale > 0);
   CHECK(total.norm() < 1e-12 * scale);
+}
+
+TEST_CASE(
+    "SPHForce hourglass: no force for linear velocity fields, analytic damping of a zig-zag") {
+  // A free 10^3 block (spacing 2.5 Å), corrected velocity gradient (exact for linear fields, the
+  // surface included), no viscosity. The hourglass force is the difference of two runs that
+  // differ only in `hourglass` (it does not change the stresses).
+  const double gamma = 20.0;  // 1/ps
+  auto forces = [&](double hourglass, const std::string& velocity) {
+    Loaded s = load_text(
+        "hourglass",
+        "box { lo = {-20, -20, -20}, hi = {50, 50, 50}, periodic = {false, false, false} }\n"
+        "block { lo = {0, 0, 0}, hi = {25, 25, 25}, spacing = 2.5, density = 1.6 }\n"
+        "sph { spacing = 2.5, h_factor = 1.3, rho0 = 1.6 }\n"
+        "simulation { dt = 0.001, steps = 1 }\n"
+        "set_velocity { fn = " +
+            velocity +
+            " }\n"
+            "engines { ForceReset {}, CellBinner {}, SPHDensity {},\n"
+            "  SPHStress(with(materials.saitoh2010, { correction = true })),\n"
+            "  SPHForce { alpha = 0, beta = 0, hourglass = " +
+            std::to_string(hourglass) + " } }\n");
+    s.pipeline->run(*s.scene.scene, 0);  // the step-0 pass: forces of the initial state
+    return s;
+  };
+  SUBCASE("a linear field with rotation and translation: no hourglass force") {
+    const std::string lin =
+        "function(x, y, z) return 0.01 * x - 0.02 * y + 0.005 * z + 0.1, "
+        "0.02 * x + 0.003 * y - 0.01 * z, -0.004 * x + 0.01 * y + 0.002 * z - 0.05 end";
+    Loaded a = forces(0.0, lin), b = forces(gamma, lin);
+    const auto &fa = a.scene.scene->particles.f(), &fb = b.scene.scene->particles.f();
+    const auto& ps = b.scene.scene->particles;
+    double diff = 0, vmax = 0;
+    for (std::size_t i = 0; i < fa.size(); ++i)
+      diff = std::max(diff, (fb[i] - fa[i]).norm()), vmax = std::max(vmax, ps.v()[i].norm());
+    // Scale: the force the same gamma puts on a particle with vmax in a zig-zag mode (~7 w).
+    const double scale = gamma / units::kFtm2v * ps.m()[0] * 7.0 * vmax;
+    MESSAGE("linear field: max |F_hg| = " << diff << " eV/Å (zig-zag scale " << scale << ")");
+    CHECK(scale > 0);
+    CHECK(diff < 1e-12 * scale);
+  }
+  SUBCASE("a zig-zag shear mode (v_x alternating with the y layers)") {
+    // A zero-energy mode of the SPH gradient: inside the block L = 0, so no stress resists it.
+    // There the hourglass force is -gamma/FTM2V m v_i sum_(odd layer offsets) w_ij (to the
+    // 1e-4 of SPHForce's tabulated kernel).
+    const std::string zig =
+        "function(x, y, z) local k = math.floor(y / 2.5 + 0.5)\n"
+        "  return 0.01 * (k % 2 == 0 and 1 or -1), 0, 0 end";
+    Loaded a = forces(0.0, zig), b = forces(gamma, zig);
+    const auto& ps = b.scene.scene->particles;
+    const auto& fa = a.scene.scene->particles.f();
+    const sph::Kernel k{sph::KernelType::CubicSpline, 1.3 * 2.5};
+    double odd = 0;  // lattice sum of W(r)/W(dp) over neighbours an odd number of layers away
+    for (int i = -3; i <= 3; ++i)
+      for (int j = -3; j <= 3; ++j)
+        for (int l = -3; l <= 3; ++l) {
+          const double r = 2.5 * std::sqrt(double(i * i + j * j + l * l));
+          if (j % 2 != 0 && r < k.support()) odd += k.w(r) / k.w(2.5);
+        }
+    const double h = 1.3 * 2.5;
+    int interior = 0;
+    double worst = 0;
+    Vec3 total = Vec3::Zero();
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      const Vec3 fhg = ps.f()[i] - fa[i];
+      total += fhg;
+      const Vec3& x = ps.x()[i];
+      if ((x.array() < 2 * h).any() || (x.array() > 25 - 2 * h).any()) continue;
+      const Vec3 expected = -gamma / units::kFtm2v * ps.m()[i] * odd * ps.v()[i];
+      worst = std::max(worst, (fhg - expected).norm() / expected.norm());
+      ++interior;
+    }
+    MESSAGE("zig-zag: " << interior << " interior particles, worst relative error " << worst
+                        << ", lattice sum " << odd);
+    CHECK(ps.size() == 1000);  // 10^3 particles at 0, 2.5, ..., 22.5 Å
+    CHECK(interior == 64);     // more than 2h = 6.5 Å inside every face
+    CHECK(worst < 1e-3);
+    // Equal and opposite: the sum against the sum of magnitudes.
+    double sum = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) sum += (ps.f()[i] - fa[i]).norm();
+    CHECK(total.norm() < 1e-12 * sum);
+  }
+}
+
+TEST_CASE("SPHForce hourglass: hourglass * dt above 0.1 is a configuration error (exit 2)") {
+  const auto dir = test::temp_dir("sph_hourglass_dt");
+  const auto path = (dir / "hg.lua").string();
+  std::ofstream(path) << kBlock
+                      << "engines { ForceReset {}, CellBinner {}, SPHDensity {},\n"
+                         "  SPHStress(materials.saitoh2010), SPHForce { hourglass = 200 }, "
+                         "Integrator {} }\n";
+  std::ostringstream out, err;
+  CHECK(run_cli({"run", path, "--out", (dir / "o").string()}, out, err) == 2);
+  CHECK(err.str().find("hourglass * dt <= 0.1") != std::string::npos);
 }
 
 TEST_CASE("SPH: a time step above the CFL limit stops with status 3 naming the limit") {

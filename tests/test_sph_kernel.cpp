@@ -2,8 +2,6 @@
 // sums (correction matrix and Shepard sum), kernel names.
 #include <doctest/doctest.h>
 
-#include "approx.hpp"
-
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -11,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "approx.hpp"
 #include "engine/sph_kernel.hpp"
 #include "engine/tensor.hpp"
 

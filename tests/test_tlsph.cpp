@@ -4,11 +4,10 @@
 // as a numerical failure, and the plate period at coarse resolution.
 #include <doctest/doctest.h>
 
-#include "approx.hpp"
-
 #include <cmath>
 #include <random>
 
+#include "approx.hpp"
 #include "engine/errors.hpp"
 #include "engine/tlsph.hpp"
 #include "scene_util.hpp"
