@@ -37,6 +37,8 @@ local p = params {
   ghost = { "none", doc = "ghost-force correction of the bridge: none (the paper's), initial (dead load that balances the unstrained interface) or current (force-based: transition atoms feel the SPH particles as atoms), docs/results.md" },
   material = { "saitoh2010", doc = "SPH material preset: saitoh2010 or lj_consistent" },
   hourglass = { 0.0, unit = "1/ps", doc = "SPHForce zero-energy-mode damping (0 = off, the paper's; docs/results.md)" },
+  formulation = { "updated", doc = "SPH solver: updated (SPHDensity + SPHStress + SPHForce, the paper's) or total (TLSPH, total-Lagrangian with hourglass control)" },
+  tl_hourglass = { 10.0, doc = "hourglass-control coefficient of TLSPH (formulation = total)" },
   cv_halfwidth = { 6.0, unit = "Å", doc = "half width in x and z of the control volumes" },
   cv_window = { 0, doc = "steps of the MD stress time average (0: history_every)" },
   vtk_every = { 0, doc = "steps between VTU files (0: demo 2000, paper 20000)" },
@@ -99,13 +101,15 @@ end
 simulation { dt = p.dt, steps = math.floor(p.duration / p.dt + 0.5) }
 
 local coupled = {}
-if p.sph_layers > 0 then
-  coupled = {
-    SPHDensity {},
-    SPHStress(m),
-    BridgeForce { option = p.bridge, core = p.bridge_core, ghost_correction = p.ghost },
-    SPHForce { hourglass = p.hourglass },
-  }
+local bridge = BridgeForce { option = p.bridge, core = p.bridge_core, ghost_correction = p.ghost }
+if p.sph_layers > 0 and p.formulation == "updated" then
+  coupled = { SPHDensity {}, SPHStress(m), bridge, SPHForce { hourglass = p.hourglass } }
+elseif p.sph_layers > 0 and p.formulation == "total" then
+  -- TLSPH gives the SPH particles their stress, density and SPH-SPH forces; SPHDensity is kept
+  -- for the atoms' densities (their volumes in the bridge), TLSPH then overwrites the particles'.
+  coupled = { SPHDensity {}, TLSPH(with(m, { hourglass = p.tl_hourglass, alpha = 1.0, beta = 1.0 })), bridge }
+elseif p.sph_layers > 0 then
+  error("formulation must be updated or total, got '" .. p.formulation .. "'")
 end
 local every, window = p.history_every, math.min(p.cv_window, p.history_every)
 engines {

@@ -209,50 +209,55 @@ TEST_CASE("Bridge patch test: uniform uniaxial strain across the interface (lj_c
 }
 
 TEST_CASE("nanoindent scene: a short run makes contact, the force rises, both kinds carry stress") {
-  const auto dir = test::temp_dir("nanoindent_short");
-  std::ostringstream out, err;
-  const int rc = run_cli({"run",       test::source_path("scenes/nanoindent.lua"),
-                          "--out",     dir.string(),
-                          "--threads", "1",
-                          "--set",     "cells_x=4",
-                          "--set",     "cells_z=4",
-                          "--set",     "md_layers=6",
-                          "--set",     "sph_layers=6",
-                          "--set",     "fixed_layers=2",
-                          "--set",     "radius=8",
-                          "--set",     "gap=0.3",
-                          "--set",     "speed=1.0",
-                          "--set",     "duration=1.5",
-                          "--set",     "vtk_every=1500",
-                          "--set",     "history_every=50",
-                          "--set",     "cv_halfwidth=4",
-                          "--set",     "relax=0.2"},
-                         out, err);
-  REQUIRE_MESSAGE(rc == 0, err.str());
-  auto h = test::read_csv(dir / "history.csv");
-  const auto& d = h.at("indenter_depth[A]");
-  const auto& f = h.at("indenter_force[eV/A]");
-  REQUIRE(d.size() == 31);
-  for (const char* col : {"total[eV]", "indenter_force[eV/A]", "cv_md_yy[GPa]", "cv_sph_yy[GPa]",
-                          "cv_md_vm[GPa]", "cv_sph_vm[GPa]"})
-    for (double v : h.at(col)) REQUIRE(std::isfinite(v));
-  // Contact when the sphere (R = 8 Å) reaches the nearest surface atoms, a0/2 off its axis: at
-  // depth R - sqrt(R^2 - (a0/2)^2) = 0.26 Å (rows are 0.05 Å apart). The reaction then grows.
-  std::size_t first = 0;
-  while (first < f.size() && f[first] == 0.0) ++first;
-  REQUIRE(first < f.size());
-  const double touch = 8.0 - std::sqrt(64.0 - 2.02998 * 2.02998);
-  CHECK(d[first] > touch - 0.1);  // surface relaxation moves the top layer by < 0.1 Å
-  CHECK(d[first] < touch + 0.1);
-  CHECK(f.back() > 0);
-  CHECK(f.back() > f[(first + f.size()) / 2]);
-  CHECK(f[(first + f.size()) / 2] > 0);
-  // Under the indenter both control volumes are in compression at the end.
-  CHECK(h.at("cv_md_yy[GPa]").back() < 0);
-  CHECK(h.at("cv_sph_yy[GPa]").back() < 0);
-  CHECK(h.at("cv_md_vm[GPa]").back() > 0);
-  CHECK(h.at("cv_sph_vm[GPa]").back() > 0);
-  std::filesystem::remove_all(dir);
+  // The paper's updated-Lagrangian SPH and the total-Lagrangian one (TLSPH) on the SPH side.
+  for (const std::string formulation : {"updated", "total"}) {
+    INFO("formulation " << formulation);
+    const auto dir = test::temp_dir("nanoindent_short_" + formulation);
+    std::ostringstream out, err;
+    const int rc = run_cli({"run",       test::source_path("scenes/nanoindent.lua"),
+                            "--out",     dir.string(),
+                            "--threads", "1",
+                            "--set",     "cells_x=4",
+                            "--set",     "cells_z=4",
+                            "--set",     "md_layers=6",
+                            "--set",     "sph_layers=6",
+                            "--set",     "fixed_layers=2",
+                            "--set",     "radius=8",
+                            "--set",     "gap=0.3",
+                            "--set",     "speed=1.0",
+                            "--set",     "duration=1.5",
+                            "--set",     "vtk_every=1500",
+                            "--set",     "history_every=50",
+                            "--set",     "cv_halfwidth=4",
+                            "--set",     "relax=0.2",
+                            "--set",     "formulation=" + formulation},
+                           out, err);
+    REQUIRE_MESSAGE(rc == 0, err.str());
+    auto h = test::read_csv(dir / "history.csv");
+    const auto& d = h.at("indenter_depth[A]");
+    const auto& f = h.at("indenter_force[eV/A]");
+    REQUIRE(d.size() == 31);
+    for (const char* col : {"total[eV]", "indenter_force[eV/A]", "cv_md_yy[GPa]", "cv_sph_yy[GPa]",
+                            "cv_md_vm[GPa]", "cv_sph_vm[GPa]"})
+      for (double v : h.at(col)) REQUIRE(std::isfinite(v));
+    // Contact when the sphere (R = 8 Å) reaches the nearest surface atoms, a0/2 off its axis: at
+    // depth R - sqrt(R^2 - (a0/2)^2) = 0.26 Å (rows are 0.05 Å apart). The reaction then grows.
+    std::size_t first = 0;
+    while (first < f.size() && f[first] == 0.0) ++first;
+    REQUIRE(first < f.size());
+    const double touch = 8.0 - std::sqrt(64.0 - 2.02998 * 2.02998);
+    CHECK(d[first] > touch - 0.1);  // surface relaxation moves the top layer by < 0.1 Å
+    CHECK(d[first] < touch + 0.1);
+    CHECK(f.back() > 0);
+    CHECK(f.back() > f[(first + f.size()) / 2]);
+    CHECK(f[(first + f.size()) / 2] > 0);
+    // Under the indenter both control volumes are in compression at the end.
+    CHECK(h.at("cv_md_yy[GPa]").back() < 0);
+    CHECK(h.at("cv_sph_yy[GPa]").back() < 0);
+    CHECK(h.at("cv_md_vm[GPa]").back() > 0);
+    CHECK(h.at("cv_sph_vm[GPa]").back() > 0);
+    std::filesystem::remove_all(dir);
+  }
 }
 
 TEST_CASE("nanoindent scene: sph_layers = 0, md_layers = 26 is the hybrid slab in full MD") {

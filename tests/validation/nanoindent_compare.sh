@@ -5,6 +5,7 @@
 #   b         hybrid, bridge B, saitoh2010 (the paper's Table 1; the README's main job)
 #   a, c      hybrid, bridge A and C, saitoh2010
 #   b_cur, b_ljc_cur   b and b_ljc with the force-based ghost-force correction (ghost=current)
+#   b_tl, b_ljc_tl     the same with the SPH side total-Lagrangian (formulation=total, TLSPH)
 # then prints each run's cost and writes the comparison plots with viz/.
 # usage: [THREADS=2] [CASES="md b_ljc b a c"] bash tests/validation/nanoindent_compare.sh [BUILD_DIR] [OUT_DIR] [--set k=v ...]
 # About 12 minutes on 2 cores at the demo size.
@@ -25,6 +26,8 @@ declare -A sets=(
   [c]="--set bridge=C"
   [b_cur]="--set bridge=B --set ghost=current"
   [b_ljc_cur]="--set bridge=B --set material=lj_consistent --set ghost=current"
+  [b_tl]="--set bridge=B --set ghost=current --set formulation=total"
+  [b_ljc_tl]="--set bridge=B --set material=lj_consistent --set ghost=current --set formulation=total"
 )
 for c in ${CASES:-md b_ljc b a c}; do
   # shellcheck disable=SC2086
@@ -40,5 +43,6 @@ plot a b option_a_vs_b "option A" "option B"
 plot c b option_c_vs_b "option C" "option B"
 plot b_ljc_cur md hybrid_current_vs_md "hybrid (B + ghost=current, lj_consistent)" "full MD"
 plot b_cur b current_vs_b "B + ghost=current" "option B"
+plot b_ljc_tl md hybrid_tl_vs_md "hybrid (B + ghost=current, TLSPH, lj_consistent)" "full MD"
 [[ -d $out/b ]] && /usr/bin/python3 "$root/viz/plot_von_mises_map.py" "$out/b" "$out/von_mises_b.png" || true
 echo "plots in $out"
