@@ -101,15 +101,17 @@ end
 simulation { dt = p.dt, steps = math.floor(p.duration / p.dt + 0.5) }
 
 local coupled = {}
-local bridge = BridgeForce { option = p.bridge, core = p.bridge_core, ghost_correction = p.ghost }
-if p.sph_layers > 0 and p.formulation == "updated" then
-  coupled = { SPHDensity {}, SPHStress(m), bridge, SPHForce { hourglass = p.hourglass } }
-elseif p.sph_layers > 0 and p.formulation == "total" then
+local function bridge()
+  return BridgeForce { option = p.bridge, core = p.bridge_core, ghost_correction = p.ghost }
+end
+if p.formulation ~= "updated" and p.formulation ~= "total" then
+  error("formulation must be updated or total, got '" .. p.formulation .. "'")
+elseif p.sph_layers > 0 and p.formulation == "updated" then
+  coupled = { SPHDensity {}, SPHStress(m), bridge(), SPHForce { hourglass = p.hourglass } }
+elseif p.sph_layers > 0 then
   -- TLSPH gives the SPH particles their stress, density and SPH-SPH forces; SPHDensity is kept
   -- for the atoms' densities (their volumes in the bridge), TLSPH then overwrites the particles'.
-  coupled = { SPHDensity {}, TLSPH(with(m, { hourglass = p.tl_hourglass, alpha = 1.0, beta = 1.0 })), bridge }
-elseif p.sph_layers > 0 then
-  error("formulation must be updated or total, got '" .. p.formulation .. "'")
+  coupled = { SPHDensity {}, TLSPH(with(m, { hourglass = p.tl_hourglass, alpha = 1.0, beta = 1.0 })), bridge() }
 end
 local every, window = p.history_every, math.min(p.cv_window, p.history_every)
 engines {
