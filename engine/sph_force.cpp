@@ -26,9 +26,11 @@ ParamSchema SPHForce::schema() {
              "zero-energy-mode damping gamma (0 = off): each SPH pair gets -gamma mu w dv, with "
              "dv = v_i - v_j - (L_i + L_j)/2 (x_i - x_j) the part of the relative velocity the "
              "particles' velocity gradients do not explain, mu = m_i m_j/(m_i + m_j), w = "
-             "W(r)/W(dp). Zero for any linear velocity field (rigid rotation included) and for "
-             "quadratic ones at midpoint order; damps particle-scale (zig-zag) modes at about "
-             "13 gamma per ps. Keep gamma dt below 0.1. Equal and opposite."),
+             "W(r)/W(dp). Zero for any linear velocity field (rigid rotation included), higher "
+             "order for smooth ones; a zig-zag mode decays at gamma times the sum of w over the "
+             "counter-moving neighbours (6.8 gamma on a simple cubic lattice, h = 1.3 dp). "
+             "Damps dynamic zero-energy modes; does not hold a statically loaded one (docs/"
+             "results.md). Needs hourglass * dt <= 0.1. Equal and opposite."),
       p_bool("correction", false,
              "angular-momentum-conserving corrected form (PHYSICS §6.3): F_ij = V_i V_j (sigma_i "
              "B_i + sigma_j B_j) grad_i W_ij with the kernel correction B of SPHStress{correction "
