@@ -21,8 +21,15 @@ namespace {
 // lattice a0, 2 x 2 cells across; `periodic` in x and z or an isolated block.
 std::string column(int md, int sph, bool periodic, const std::string& material,
                    const std::string& bridge = "B", const std::string& viscosity = "",
-                   const std::string& ghost = "none") {
+                   const std::string& ghost = "none", bool total = false) {
   const std::string visc = viscosity.empty() ? "" : ", " + viscosity;
+  // The SPH side by SPHStress + SPHForce (updated Lagrangian) or by TLSPH (`total`).
+  const std::string bridge_engine = "BridgeForce { option = \"" + bridge +
+                                    "\", ghost_correction = \"" + ghost + "\"" + visc + " }";
+  const std::string sph_side =
+      total ? "  SPHDensity {}, TLSPH(materials." + material + "), " + bridge_engine + " }\n"
+            : "  SPHDensity {}, SPHStress(materials." + material + "), " + bridge_engine +
+                  ",\n  SPHForce { " + viscosity + " } }\n";
   const int cells_y = (md + sph) / 2;
   const std::string per = periodic ? "true" : "false";
   const std::string pad = periodic ? "0" : "20";
@@ -36,13 +43,8 @@ std::string column(int md, int sph, bool periodic, const std::string& material,
          "sph { spacing = al.spacing, h_factor = 1.3, rho0 = al.rho0 }\n"
          "simulation { dt = 0.001, steps = 1 }\n" +
          "local engines_list = { ForceReset {}, CellBinner { skin = 1.0 },\n"
-         "  LJForce { epsilon = al.epsilon, sigma = al.sigma, cutoff = al.cutoff },\n"
-         "  SPHDensity {}, SPHStress(materials." +
-         material + "), BridgeForce { option = \"" + bridge + "\", ghost_correction = \"" + ghost +
-         "\"" + visc +
-         " },\n"
-         "  SPHForce { " +
-         viscosity + " } }\n";
+         "  LJForce { epsilon = al.epsilon, sigma = al.sigma, cutoff = al.cutoff },\n" +
+         sph_side;
 }
 
 Vec3 total_momentum(const ParticleStore& ps, double* scale = nullptr) {
@@ -59,11 +61,12 @@ Vec3 total_momentum(const ParticleStore& ps, double* scale = nullptr) {
 }  // namespace
 
 TEST_CASE("Bridge: an isolated coupled slab keeps its linear momentum over 10^4 steps") {
-  for (const std::string option : {"B", "C", "B+initial", "B+current"}) {
+  for (const std::string option : {"B", "C", "B+initial", "B+current", "B+current+TL"}) {
     INFO("option " << option);
-    const std::string ghost = option.size() > 2 ? option.substr(2) : "none";
-    Loaded s = load_text("bridge_momentum_" + option.substr(0, 1) + ghost,
-                         column(8, 8, false, "saitoh2010", option.substr(0, 1), "", ghost) +
+    const bool tl = option == "B+current+TL";
+    const std::string ghost = tl ? "current" : option.size() > 2 ? option.substr(2) : "none";
+    Loaded s = load_text("bridge_momentum_" + option.substr(0, 1) + ghost + (tl ? "_tl" : ""),
+                         column(8, 8, false, "saitoh2010", option.substr(0, 1), "", ghost, tl) +
                              "set_velocity { fn = function(x, y, z) return 0.05 * math.sin(x), "
                              "0.04 * math.cos(y + z), 0.03 * math.sin(x * z) end }\n"
                              "engines { engines_list, Integrator {} }\n");
@@ -98,16 +101,18 @@ TEST_CASE("Bridge patch test: uniform uniaxial strain across the interface (lj_c
   // ghost-force correction (ghost_correction = "initial") takes the atoms from 124 % to 11.5 %,
   // with the ghost force of every step removed ("current", force-based) to 3.2 %. Then a damped
   // dynamic relaxation with the ends held compares the bulk stresses. See docs/results.md.
-  for (const std::string option : {"A", "B", "C", "B+initial", "B+current"}) {
+  for (const std::string option : {"A", "B", "C", "B+initial", "B+current", "B+current+TL"}) {
     INFO("option " << option);
-    const std::string ghost = option.size() > 2 ? option.substr(2) : "none";
-    const std::string text = column(12, 12, true, "lj_consistent", option.substr(0, 1), "", ghost) +
-                             "select { layers = {0, 23}, group = \"col\" }\n"
-                             "set_velocity { fn = function(x, y, z) return 0, 0.05 * (y - 23.35), "
-                             "0 end }\n"
-                             "engines { engines_list, Integrator { moving = {\"col\"}, "
-                             "damping = 10, damping_until = 100 } }\n";
-    Loaded s = load_text("bridge_patch_" + option.substr(0, 1) + ghost, text);
+    const bool tl = option == "B+current+TL";
+    const std::string ghost = tl ? "current" : option.size() > 2 ? option.substr(2) : "none";
+    const std::string text =
+        column(12, 12, true, "lj_consistent", option.substr(0, 1), "", ghost, tl) +
+        "select { layers = {0, 23}, group = \"col\" }\n"
+        "set_velocity { fn = function(x, y, z) return 0, 0.05 * (y - 23.35), "
+        "0 end }\n"
+        "engines { engines_list, Integrator { moving = {\"col\"}, "
+        "damping = 10, damping_until = 100 } }\n";
+    Loaded s = load_text("bridge_patch_" + option.substr(0, 1) + ghost + (tl ? "_tl" : ""), text);
     Scene& sc = *s.scene.scene;
     auto& ps = sc.particles;
     s.pipeline->run(sc, 100);  // 0.05/ps for 0.1 ps: strain 0.5 % (damping acts on free ones)
@@ -121,7 +126,7 @@ TEST_CASE("Bridge patch test: uniform uniaxial strain across the interface (lj_c
     const std::vector<Vec3> f_lj = only("LJForce");
     const std::vector<Sym6> s_lj = ps.get<Sym6>("stress");
     const std::vector<Vec3> f_b = only("BridgeForce");
-    const std::vector<Vec3> f_sph = only("SPHForce");
+    const std::vector<Vec3> f_sph = only(tl ? "TLSPH" : "SPHForce");
     const double interface = 23.35 + 1.005 * (11.5 * 4.05996 / 2 - 23.35);
     double worst[2] = {0, 0}, syy[2] = {0, 0};
     int n[2] = {0, 0}, c[2] = {0, 0};
@@ -152,10 +157,13 @@ TEST_CASE("Bridge patch test: uniform uniaxial strain across the interface (lj_c
     }
     // The ghost force of every step removed (force-based coupling): the atoms see the SPH
     // particles as atoms, so the atom side is balanced up to the spread pair imbalance.
-    if (ghost == "current") {
-      CHECK(worst[0] < 0.05);
-      CHECK(worst[1] < 0.05);
-    }
+    if (ghost == "current") CHECK(worst[0] < 0.05);
+    // With the TLSPH side the interface particles are a free surface to TLSPH, which puts the
+    // whole cut traction on the top SPH layer (-0.110, +0.003, +0.016 eV/Å on the three layers)
+    // while the bridge spreads it over three (+0.064, +0.019, +0.0002): the layers do not balance
+    // one by one (measured r_sph 8.2 on the second layer, where TLSPH's own force is small),
+    // though the sums do, and after relaxation the bulk stresses agree within 0.1 % (below).
+    if (ghost == "current" && !tl) CHECK(worst[1] < 0.05);
     REQUIRE(c[0] > 0);
     REQUIRE(c[1] > 0);
     // Bulk sigma_yy of the two sides agree (the LJ virial uses the unstrained atomic volume,
@@ -203,8 +211,9 @@ TEST_CASE("Bridge patch test: uniform uniaxial strain across the interface (lj_c
     // strain next to the interface and the bulk, PHYSICS §7 (b) not met by the paper's bridge);
     // B+initial 1.625 vs 1.698 (4.3 %), B+current 1.611 vs 1.686 (4.4 %). The rest is the SPH
     // lattice sum: a relaxed SPH block carries its stress through a plane ~4 % less effectively.
+    // B+current with the TLSPH side: 1.6466 vs 1.6452 (0.09 %).
     const double gap = std::abs(md_r - sph_r) / std::abs(sph_r);
-    CHECK(gap < (ghost == "none" ? 0.08 : 0.05));
+    CHECK(gap < (ghost == "none" ? 0.08 : tl ? 0.01 : 0.05));
   }
 }
 
@@ -295,7 +304,9 @@ TEST_CASE("Bridge: a compressive pulse crosses the interface with the impedance 
   // as a thin compliant layer (docs/results.md).
   auto run = [&](double v0, const std::string& ghost) {
     const std::string text =
-        column(80, 40, true, "saitoh2010", "B", "", ghost) + "local yi = 39.5 * a / 2\n" +
+        column(80, 40, true, "saitoh2010", "B", "", ghost.substr(0, ghost.find('+')),
+               ghost.find("+TL") != std::string::npos) +
+        "local yi = 39.5 * a / 2\n" +
         "set_velocity { fn = function(x, y, z) local u = (y - yi - 40 * a / 2) / (12 * a / 2)\n"
         "  return 0, -" +
         std::to_string(v0) +
@@ -318,7 +329,8 @@ TEST_CASE("Bridge: a compressive pulse crosses the interface with the impedance 
     REQUIRE(sc.observables[4].name == "sph_y[A/ps]");
     return std::make_pair(md, sph);
   };
-  for (const std::string ghost : {"none", "current"}) {
+  // ghost_correction none and current; current+TL: with the TLSPH side.
+  for (const std::string ghost : {"none", "current", "current+TL"}) {
     INFO("ghost_correction " << ghost);
     const auto [md0, sph0] = run(0.0, ghost);
     const auto [md1, sph1] = run(0.5, ghost);
