@@ -116,6 +116,9 @@ TEST_CASE("Bridge patch test: uniform uniaxial strain across the interface (lj_c
     Scene& sc = *s.scene.scene;
     auto& ps = sc.particles;
     s.pipeline->run(sc, 100);  // 0.05/ps for 0.1 ps: strain 0.5 % (damping acts on free ones)
+    // Forces "without motion": stop every particle, so no viscous term enters and an engine
+    // stepped again below (TLSPH, SPHStress) adds no stress increment.
+    for (auto& v : ps.v()) v = Vec3::Zero();
     auto only = [&](const std::string& name) {
       for (auto& f : ps.f()) f = Vec3::Zero();
       for (auto& e : s.pipeline->engines())
@@ -161,8 +164,8 @@ TEST_CASE("Bridge patch test: uniform uniaxial strain across the interface (lj_c
     // With the TLSPH side the interface particles are a free surface to TLSPH, which puts the
     // whole cut traction on the top SPH layer (-0.110, +0.003, +0.016 eV/Å on the three layers)
     // while the bridge spreads it over three (+0.064, +0.019, +0.0002): the layers do not balance
-    // one by one (measured r_sph 8.2 on the second layer, where TLSPH's own force is small),
-    // though the sums do, and after relaxation the bulk stresses agree within 0.1 % (below).
+    // one by one (measured r_sph 8.17 on the second layer, where TLSPH's own force is small),
+    // though the sums do, and after relaxation the bulk stresses agree within 0.08 % (below).
     if (ghost == "current" && !tl) CHECK(worst[1] < 0.05);
     REQUIRE(c[0] > 0);
     REQUIRE(c[1] > 0);
@@ -184,7 +187,6 @@ TEST_CASE("Bridge patch test: uniform uniaxial strain across the interface (lj_c
     double ylo = 1e30, yhi = -1e30;
     for (const auto& xi : ps.x()) ylo = std::min(ylo, xi[1]), yhi = std::max(yhi, xi[1]);
     for (std::size_t i = 0; i < ps.size(); ++i) {
-      ps.v()[i] = Vec3::Zero();
       const double y = ps.x()[i][1];
       if (y > ylo + 3.0 && y < yhi - 3.0) ps.group()[i] &= ~col;  // released
     }
@@ -207,11 +209,11 @@ TEST_CASE("Bridge patch test: uniform uniaxial strain across the interface (lj_c
     MESSAGE("relaxed (max |v| " << vmax << " Å/ps): sigma_yy MD " << md_r << " GPa, SPH " << sph_r
                                 << " GPa");
     CHECK(vmax < 2e-3);
-    // Measured: B 1.440 vs 1.536 GPa (6.3 %: the interface atoms' free-surface forces relax the
+    // Measured: B 1.431 vs 1.528 GPa (6.3 %: the interface atoms' free-surface forces relax the
     // strain next to the interface and the bulk, PHYSICS §7 (b) not met by the paper's bridge);
-    // B+initial 1.625 vs 1.698 (4.3 %), B+current 1.611 vs 1.686 (4.4 %). The rest is the SPH
+    // B+initial 1.616 vs 1.689 (4.3 %), B+current 1.603 vs 1.677 (4.5 %). The rest is the SPH
     // lattice sum: a relaxed SPH block carries its stress through a plane ~4 % less effectively.
-    // B+current with the TLSPH side: 1.6466 vs 1.6452 (0.09 %).
+    // B+current with the TLSPH side: 1.6420 vs 1.6406 (0.08 %).
     const double gap = std::abs(md_r - sph_r) / std::abs(sph_r);
     CHECK(gap < (ghost == "none" ? 0.08 : tl ? 0.01 : 0.05));
   }
