@@ -106,6 +106,8 @@ local function bridge()
 end
 if p.formulation ~= "updated" and p.formulation ~= "total" then
   error("formulation must be updated or total, got '" .. p.formulation .. "'")
+elseif p.formulation == "total" and p.hourglass > 0 then
+  error("hourglass (SPHForce damping) applies to formulation = updated; TLSPH takes tl_hourglass")
 elseif p.sph_layers > 0 and p.formulation == "updated" then
   coupled = { SPHDensity {}, SPHStress(m), bridge(), SPHForce { hourglass = p.hourglass } }
 elseif p.sph_layers > 0 then

@@ -7,7 +7,7 @@
 #   b_cur, b_ljc_cur   b and b_ljc with the force-based ghost-force correction (ghost=current)
 #   b_tl, b_ljc_tl     the same with the SPH side total-Lagrangian (formulation=total, TLSPH)
 # then prints each run's cost and writes the comparison plots with viz/.
-# usage: [THREADS=2] [CASES="md b_ljc b a c"] bash tests/validation/nanoindent_compare.sh [BUILD_DIR] [OUT_DIR] [--set k=v ...]
+# usage: [THREADS=2] [CASES="md b_ljc b a c"] (CASES="" only redraws the plots) bash tests/validation/nanoindent_compare.sh [BUILD_DIR] [OUT_DIR] [--set k=v ...]
 # About 12 minutes on 2 cores at the demo size.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -29,7 +29,8 @@ declare -A sets=(
   [b_tl]="--set bridge=B --set ghost=current --set formulation=total"
   [b_ljc_tl]="--set bridge=B --set material=lj_consistent --set ghost=current --set formulation=total"
 )
-for c in ${CASES:-md b_ljc b a c}; do
+for c in ${CASES-md b_ljc b a c}; do
+  [[ -v "sets[$c]" ]] || { echo "unknown case '$c'; valid: ${!sets[*]}" >&2; exit 2; }
   # shellcheck disable=SC2086
   "$mdsph" run "$root/scenes/nanoindent.lua" --out "$out/$c" --threads "${THREADS:-2}" ${sets[$c]} "$@" \
     >"$out/$c.log" 2>&1 || { echo "case $c failed (exit $?): see $out/$c.log"; tail -3 "$out/$c.log"; continue; }
@@ -45,4 +46,7 @@ plot b_ljc_cur md hybrid_current_vs_md "hybrid (B + ghost=current, lj_consistent
 plot b_cur b current_vs_b "B + ghost=current" "option B"
 plot b_ljc_tl md hybrid_tl_vs_md "hybrid (B + ghost=current, TLSPH, lj_consistent)" "full MD"
 [[ -d $out/b ]] && /usr/bin/python3 "$root/viz/plot_von_mises_map.py" "$out/b" "$out/von_mises_b.png" || true
+runs=()
+for c in md b_ljc b_ljc_cur b_ljc_tl b b_cur b_tl a c; do [[ -f $out/$c/history.csv ]] && runs+=("$out/$c"); done
+[[ -f $out/md/history.csv ]] && /usr/bin/python3 "$root/viz/indent_elastic_fit.py" "${runs[@]}" || true
 echo "plots in $out"
