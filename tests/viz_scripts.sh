@@ -3,7 +3,8 @@
 # (scenes/nanoindent.lua), viz/plot_rotation.py (scenes/rotating_cylinder.lua) and
 # viz/plot_calibration.py (tension_md, mdsph calibrate, tension_sph) must write non-empty PNG files;
 # viz/indent_elastic_fit.py, viz/lobe_angle.py and viz/nonaffine.py must print their tables;
-# viz/paraview_von_mises.py (ParaView, not installed here) must at least compile.
+# viz/paraview_von_mises.py must at least compile (ParaView conflicts with the build packages;
+# it was run by hand with ParaView 5.11, docs/results.md).
 # usage: viz_scripts.sh PATH/TO/mdsph SOURCE_DIR      (Python: $PYTHON, default /usr/bin/python3,
 # which needs python3-vtk9, numpy and matplotlib)
 set -uo pipefail
