@@ -37,7 +37,8 @@ check_png() {
   fi
 }
 
-# expect_output NAME PATTERN CMD...: CMD exits 0 and prints PATTERN (else show its output).
+# expect_output NAME PATTERN CMD...: CMD exits 0 and prints PATTERN (else show its output and
+# mark the script failed); expect_ok NAME CMD...: CMD exits 0.
 expect_output() {
   local name=$1 pattern=$2 out
   shift 2
@@ -52,6 +53,11 @@ expect_output() {
   else
     echo "ok: $name"
   fi
+}
+expect_ok() {
+  local name=$1
+  shift
+  expect_output "$name" "" "$@"
 }
 
 [[ -x $mdsph ]] || die "mdsph binary '$mdsph' not found or not executable"
@@ -69,17 +75,10 @@ if ! out=$("$mdsph" run "$src/scenes/nanoindent.lua" --out "$run" --threads 1 --
 fi
 [[ -f $run/particles.pvd && -f $run/history.csv ]] || die "the run wrote no particles.pvd or history.csv in $run"
 
-if ! out=$("$py" "$src/viz/plot_von_mises_map.py" "$run" "$d/map.png" 2>&1); then
-  echo "FAIL: plot_von_mises_map.py (default times) exited non-zero:"
-  echo "$out"
-  fail=1
-fi
+expect_ok "plot_von_mises_map.py (default times)" "$py" "$src/viz/plot_von_mises_map.py" "$run" "$d/map.png"
 check_png "$d/map.png"
-if ! out=$("$py" "$src/viz/plot_von_mises_map.py" "$run" "$d/map_t.png" --times 0.2 0.6 --slab 1.5 --vmax 3 2>&1); then
-  echo "FAIL: plot_von_mises_map.py --times 0.2 0.6 --slab 1.5 --vmax 3 exited non-zero:"
-  echo "$out"
-  fail=1
-fi
+expect_ok "plot_von_mises_map.py --times 0.2 0.6 --slab 1.5 --vmax 3" \
+  "$py" "$src/viz/plot_von_mises_map.py" "$run" "$d/map_t.png" --times 0.2 0.6 --slab 1.5 --vmax 3
 check_png "$d/map_t.png"
 
 expect_output "indent_elastic_fit.py" "^run  *C\[eV/A^2.5\]" \
@@ -90,22 +89,11 @@ for mode in section cross axisymmetric; do
     "$py" "$src/viz/lobe_angle.py" "$run" --mode "$mode" --radius 6 --r 0 6
 done
 
-if ! out=$("$py" "$src/viz/plot_indent_history.py" "$run" "$d/hist" 2>&1); then
-  echo "FAIL: plot_indent_history.py exited non-zero:"
-  echo "$out"
-  fail=1
-elif ! grep -q "max depth" <<<"$out"; then
-  echo "FAIL: plot_indent_history.py printed no summary:"
-  echo "$out"
-  fail=1
-fi
+expect_output "plot_indent_history.py" "max depth" "$py" "$src/viz/plot_indent_history.py" "$run" "$d/hist"
 check_png "$d/hist_stress.png"
 check_png "$d/hist_force.png"
-if ! out=$("$py" "$src/viz/plot_indent_history.py" "$run" "$d/cmp" --compare "$run" --label A --other-label B 2>&1); then
-  echo "FAIL: plot_indent_history.py --compare exited non-zero:"
-  echo "$out"
-  fail=1
-fi
+expect_ok "plot_indent_history.py --compare" \
+  "$py" "$src/viz/plot_indent_history.py" "$run" "$d/cmp" --compare "$run" --label A --other-label B
 check_png "$d/cmp_stress.png"
 check_png "$d/cmp_force.png"
 
@@ -121,15 +109,7 @@ for c in driven_std_scale free_corrected; do
     exit 1
   fi
 done
-if ! out=$("$py" "$src/viz/plot_rotation.py" "$rot" "$d/rotfig" 2>&1); then
-  echo "FAIL: plot_rotation.py exited non-zero:"
-  echo "$out"
-  fail=1
-elif ! grep -q "| driven_std_scale |" <<<"$out"; then
-  echo "FAIL: plot_rotation.py printed no table row for driven_std_scale:"
-  echo "$out"
-  fail=1
-fi
+expect_output "plot_rotation.py" "| driven_std_scale |" "$py" "$src/viz/plot_rotation.py" "$rot" "$d/rotfig"
 for f in rotation_lz_drift rotation_von_mises rotation_ring_omega rotation_snapshots; do
   check_png "$d/rotfig/$f.png"
 done
@@ -143,22 +123,14 @@ if ! out=$("$mdsph" run "$src/scenes/tension_md.lua" --out "$cal/md" --threads 1
   echo "$out"
   exit 1
 fi
-if ! out=$("$py" "$src/viz/plot_calibration.py" "$cal/md" "$cal/sph" "$d/cal.png" --material "$cal/m.lua" 2>&1); then
-  echo "FAIL: plot_calibration.py exited non-zero:"
-  echo "$out"
-  fail=1
-fi
+expect_ok "plot_calibration.py" \
+  "$py" "$src/viz/plot_calibration.py" "$cal/md" "$cal/sph" "$d/cal.png" --material "$cal/m.lua"
 check_png "$d/cal.png"
 
 # Compile only (ParaView is not importable here); the byte code goes to the temp dir.
-if ! out=$("$py" -c 'import py_compile, sys; py_compile.compile(sys.argv[1], cfile=sys.argv[2], doraise=True)' \
-  "$src/viz/paraview_von_mises.py" "$d/paraview_von_mises.pyc" 2>&1); then
-  echo "FAIL: viz/paraview_von_mises.py does not compile:"
-  echo "$out"
-  fail=1
-else
-  echo "ok: paraview_von_mises.py compiles"
-fi
+expect_ok "paraview_von_mises.py compiles" "$py" -c \
+  'import py_compile, sys; py_compile.compile(sys.argv[1], cfile=sys.argv[2], doraise=True)' \
+  "$src/viz/paraview_von_mises.py" "$d/paraview_von_mises.pyc"
 
 if [[ $fail -ne 0 ]]; then
   echo "viz scripts: FAILED"
