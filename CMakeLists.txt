@@ -34,8 +34,9 @@ file(READ ${CMAKE_SOURCE_DIR}/lua/prelude.lua MDSPH_PRELUDE_LUA)
 configure_file(${CMAKE_SOURCE_DIR}/lua/prelude.cpp.in ${CMAKE_BINARY_DIR}/generated/prelude.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lua/prelude.lua)
 
-file(GLOB MDSPH_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/engine/*.cpp)
-list(REMOVE_ITEM MDSPH_ENGINE_SOURCES ${CMAKE_SOURCE_DIR}/engine/main.cpp)
+# engine/<physics>/*.cpp: every folder of engine/ is part of the library except the main().
+file(GLOB_RECURSE MDSPH_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/engine/*.cpp)
+list(REMOVE_ITEM MDSPH_ENGINE_SOURCES ${CMAKE_SOURCE_DIR}/engine/app/main.cpp)
 file(GLOB MDSPH_LUA_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lua/*.cpp)
 
 add_library(mdsph_core STATIC ${MDSPH_ENGINE_SOURCES} ${MDSPH_LUA_SOURCES}
@@ -45,7 +46,7 @@ target_compile_definitions(mdsph_core PUBLIC MDSPH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(mdsph_core PUBLIC Eigen3::Eigen ${VTK_LIBRARIES} Boost::program_options
                       OpenMP::OpenMP_CXX PkgConfig::LUA)
 
-add_executable(mdsph engine/main.cpp)
+add_executable(mdsph engine/app/main.cpp)
 target_link_libraries(mdsph PRIVATE mdsph_core)
 set_target_properties(mdsph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

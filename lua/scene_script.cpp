@@ -18,9 +18,9 @@ extern "C" {
 #include <lualib.h>
 }
 
-#include "engine/builders.hpp"
-#include "engine/errors.hpp"
-#include "engine/registry.hpp"
+#include "engine/build/builders.hpp"
+#include "engine/core/errors.hpp"
+#include "engine/core/registry.hpp"
 
 namespace mdsph::lua {
 extern const char* const kPreludeSource;

@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/engine.hpp"
-#include "engine/params.hpp"
-#include "engine/scene.hpp"
+#include "engine/core/engine.hpp"
+#include "engine/core/params.hpp"
+#include "engine/core/scene.hpp"
 
 namespace mdsph {
 

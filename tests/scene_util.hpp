@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/cli.hpp"
-#include "engine/pipeline.hpp"
+#include "engine/app/cli.hpp"
+#include "engine/core/pipeline.hpp"
 #include "lua/scene_script.hpp"
 #include "test_util.hpp"
 

@@ -1,4 +1,4 @@
-// MD-SPH force bridging (engine/bridge_force.hpp, docs/PHYSICS.md §7) and the nanoindentation
+// MD-SPH force bridging (engine/coupling/bridge_force.hpp, docs/PHYSICS.md §7) and the nanoindentation
 // scene: exact linear momentum of an isolated coupled slab, the interface patch test under
 // uniform uniaxial strain, option A/C consistency, and a short indentation run.
 #include <doctest/doctest.h>
@@ -7,8 +7,8 @@
 #include <random>
 
 #include "approx.hpp"
-#include "engine/bridge_force.hpp"
-#include "engine/units.hpp"
+#include "engine/coupling/bridge_force.hpp"
+#include "engine/core/units.hpp"
 #include "scene_util.hpp"
 
 using namespace mdsph;

@@ -5,10 +5,10 @@
 #include <fstream>
 
 #include "approx.hpp"
-#include "engine/builders.hpp"
-#include "engine/errors.hpp"
-#include "engine/history.hpp"
-#include "engine/units.hpp"
+#include "engine/build/builders.hpp"
+#include "engine/core/errors.hpp"
+#include "engine/io/history.hpp"
+#include "engine/core/units.hpp"
 #include "lua/scene_script.hpp"
 #include "test_util.hpp"
 

@@ -1,4 +1,4 @@
-// Calibration of the SPH material to tension curves (engine/calibration.hpp, PHYSICS §5.2, §8):
+// Calibration of the SPH material to tension curves (engine/app/calibration.hpp, PHYSICS §5.2, §8):
 // the 0 K LJ uniaxial-strain curve gives the paper's Table 1 E, nu, sigma_y; a curve made by the
 // SPH constitutive update itself is fitted back to its own constants; the written material file
 // loads in a scene.
@@ -8,10 +8,10 @@
 #include <fstream>
 
 #include "approx.hpp"
-#include "engine/calibration.hpp"
-#include "engine/constitutive.hpp"
-#include "engine/sph_stress.hpp"
-#include "engine/units.hpp"
+#include "engine/app/calibration.hpp"
+#include "engine/material/constitutive.hpp"
+#include "engine/sph/sph_stress.hpp"
+#include "engine/core/units.hpp"
 #include "scene_util.hpp"
 
 using namespace mdsph;

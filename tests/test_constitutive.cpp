@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "approx.hpp"
-#include "engine/constitutive.hpp"
-#include "engine/units.hpp"
+#include "engine/material/constitutive.hpp"
+#include "engine/core/units.hpp"
 
 using namespace mdsph;
 using namespace mdsph::material;

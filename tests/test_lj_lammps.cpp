@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "engine/builders.hpp"
+#include "engine/build/builders.hpp"
 #include "test_util.hpp"
 
 using namespace mdsph;

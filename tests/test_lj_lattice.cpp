@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "approx.hpp"
-#include "engine/builders.hpp"
-#include "engine/lj_pair.hpp"
-#include "engine/units.hpp"
+#include "engine/build/builders.hpp"
+#include "engine/md/lj_pair.hpp"
+#include "engine/core/units.hpp"
 #include "test_util.hpp"
 
 using namespace mdsph;

@@ -7,7 +7,7 @@
 #include <set>
 #include <tuple>
 
-#include "engine/neighbor_list.hpp"
+#include "engine/neighbor/neighbor_list.hpp"
 
 using namespace mdsph;
 

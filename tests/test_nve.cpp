@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "approx.hpp"
-#include "engine/cli.hpp"
+#include "engine/app/cli.hpp"
 #include "test_util.hpp"
 
 using namespace mdsph;

@@ -12,8 +12,8 @@
 #include <vtkXMLUnstructuredGridReader.h>
 
 #include "approx.hpp"
-#include "engine/cli.hpp"
-#include "engine/units.hpp"
+#include "engine/app/cli.hpp"
+#include "engine/core/units.hpp"
 #include "test_util.hpp"
 
 using namespace mdsph;

@@ -7,9 +7,9 @@
 #include <regex>
 #include <sstream>
 
-#include "engine/cli.hpp"
-#include "engine/errors.hpp"
-#include "engine/registry.hpp"
+#include "engine/app/cli.hpp"
+#include "engine/core/errors.hpp"
+#include "engine/core/registry.hpp"
 #include "test_util.hpp"
 
 using namespace mdsph;
@@ -44,7 +44,8 @@ TEST_CASE("every Engine subclass under engine/ is registered under its class nam
   const auto names = Registry::instance().names();
   const std::regex engine_class(R"(class\s+(\w+)\s*(?:final\s*)?:\s*public\s+Engine\b)");
   std::size_t found = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(test::source_path("engine"))) {
+  for (const auto& entry :
+       std::filesystem::recursive_directory_iterator(test::source_path("engine"))) {
     if (entry.path().extension() != ".hpp") continue;
     std::ifstream in(entry.path());
     std::stringstream ss;

@@ -7,10 +7,10 @@
 #include <Eigen/Geometry>
 
 #include "approx.hpp"
-#include "engine/errors.hpp"
-#include "engine/rigid_driver.hpp"
-#include "engine/scene.hpp"
-#include "engine/torque_scaling.hpp"
+#include "engine/core/errors.hpp"
+#include "engine/drive/rigid_driver.hpp"
+#include "engine/core/scene.hpp"
+#include "engine/sph/torque_scaling.hpp"
 #include "scene_util.hpp"
 
 using namespace mdsph;

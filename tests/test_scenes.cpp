@@ -5,8 +5,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "engine/cli.hpp"
-#include "engine/errors.hpp"
+#include "engine/app/cli.hpp"
+#include "engine/core/errors.hpp"
 #include "lua/scene_script.hpp"
 #include "test_util.hpp"
 

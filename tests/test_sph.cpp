@@ -8,11 +8,11 @@
 #include <sstream>
 
 #include "approx.hpp"
-#include "engine/cli.hpp"
-#include "engine/errors.hpp"
-#include "engine/sph_pair.hpp"
-#include "engine/sph_stress.hpp"
-#include "engine/units.hpp"
+#include "engine/app/cli.hpp"
+#include "engine/core/errors.hpp"
+#include "engine/sph/sph_pair.hpp"
+#include "engine/sph/sph_stress.hpp"
+#include "engine/core/units.hpp"
 #include "lua/scene_script.hpp"
 #include "scene_util.hpp"
 #include "test_util.hpp"

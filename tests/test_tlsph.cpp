@@ -1,4 +1,4 @@
-// Total-Lagrangian SPH (engine/tlsph.hpp) against exact answers: the deformation gradient and the
+// Total-Lagrangian SPH (engine/sph/tlsph.hpp) against exact answers: the deformation gradient and the
 // velocity gradient of linear motions on every particle (surface included), zero stress and force
 // under rigid rotation, the uniaxial-strain modulus, exact linear and angular momentum, det F <= 0
 // as a numerical failure, and the plate period at coarse resolution.
@@ -8,8 +8,8 @@
 #include <random>
 
 #include "approx.hpp"
-#include "engine/errors.hpp"
-#include "engine/tlsph.hpp"
+#include "engine/core/errors.hpp"
+#include "engine/sph/tlsph.hpp"
 #include "scene_util.hpp"
 
 using namespace mdsph;

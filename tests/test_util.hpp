@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/pipeline.hpp"
-#include "engine/registry.hpp"
-#include "engine/scene.hpp"
+#include "engine/core/pipeline.hpp"
+#include "engine/core/registry.hpp"
+#include "engine/core/scene.hpp"
 
 namespace mdsph::test {
 

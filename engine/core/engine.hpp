@@ -1,0 +1,85 @@
+// The Engine interface. A simulation step is one pass over the scene's ordered list of engines.
+//
+//   declare()   states the particle fields the engine reads, writes, or provides on demand, and
+//               the neighbour cutoff it needs; the pipeline checks the order and allocates.
+//   setup()     once, after allocation: resolve fields to typed references, check the scene.
+//   pre_step()  at the start of every step, for every engine in list order (the integrator's
+//               half kick and drift); most engines leave it empty.
+//   step()      when the engine's trigger fires (default: every step), in list order.
+//   finish()    once after the last step (flush files).
+//
+// Parameters are validated against the engine's schema before construction (registry.hpp).
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/core/params.hpp"
+#include "engine/core/trigger.hpp"
+
+namespace mdsph {
+
+struct Scene;
+
+// What an engine does to the field store, recorded by declare().
+class FieldAccess {
+ public:
+  void reads(std::string_view field) { reads_.emplace_back(field); }
+  // Read if some earlier engine provides it; otherwise the engine works without it.
+  void reads_if_available(std::string_view field) { optional_reads_.emplace_back(field); }
+  // Read on the engine's own steps, and every earlier engine that provides the field on demand
+  // computes its part then, even when other engines write the rest (e.g. atom stresses from
+  // LJForce next to SPH stresses from SPHStress). Outputs (Probe, ControlVolume) sample.
+  void samples(std::string_view field) {
+    reads_.emplace_back(field);
+    samples_.emplace_back(field);
+  }
+  void writes(std::string_view field) { writes_.emplace_back(field); }
+  // An optional output, computed only on steps where an engine that reads it runs.
+  void provides(std::string_view field) { provides_.emplace_back(field); }
+  void needs_neighbors(double cutoff) { cutoff_ = cutoff > cutoff_ ? cutoff : cutoff_; }
+
+  const std::vector<std::string>& reads() const { return reads_; }
+  const std::vector<std::string>& optional_reads() const { return optional_reads_; }
+  const std::vector<std::string>& sampled() const { return samples_; }
+  const std::vector<std::string>& writes() const { return writes_; }
+  const std::vector<std::string>& provides() const { return provides_; }
+  double neighbor_cutoff() const { return cutoff_; }
+
+ private:
+  std::vector<std::string> reads_, optional_reads_, samples_, writes_, provides_;
+  double cutoff_ = 0.0;
+};
+
+class Engine {
+ public:
+  virtual ~Engine() = default;
+  Engine() = default;
+  Engine(const Engine&) = delete;
+  Engine& operator=(const Engine&) = delete;
+
+  const std::string& name() const { return name_; }
+  virtual void declare(FieldAccess& access) const = 0;
+  virtual void setup(Scene&) {}
+  virtual void pre_step(Scene&) {}
+  virtual void step(Scene& scene) = 0;
+  virtual void finish(Scene&) {}
+
+  const Trigger& trigger() const { return trigger_; }
+  const ParamTable& params() const { return params_; }
+  const std::string& origin() const { return origin_; }
+  void set_origin(std::string origin) { origin_ = std::move(origin); }
+
+ protected:
+  explicit Engine(const ParamTable& params) : params_(params) {}
+  Trigger trigger_;
+
+ private:
+  friend class Registry;
+  std::string name_;
+  ParamTable params_;
+  std::string origin_;  // scene file:line that created the engine, for messages
+};
+
+}  // namespace mdsph

@@ -1,0 +1,207 @@
+#include "engine/core/pipeline.hpp"
+
+#include <algorithm>
+#include <iomanip>
+#include <ostream>
+#include <set>
+#include <sstream>
+
+#include "engine/core/errors.hpp"
+
+namespace mdsph {
+
+namespace {
+
+std::string located(const Engine& e) {
+  return e.origin().empty() ? e.name() : e.name() + " (" + e.origin() + ")";
+}
+
+bool contains(const std::vector<std::string>& v, const std::string& s) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
+
+}  // namespace
+
+Pipeline::Pipeline(std::vector<std::unique_ptr<Engine>> engines) : engines_(std::move(engines)) {
+  access_.resize(engines_.size());
+  resolved_optional_.resize(engines_.size());
+  timing_.resize(engines_.size());
+  for (std::size_t k = 0; k < engines_.size(); ++k) engines_[k]->declare(access_[k]);
+}
+
+void Pipeline::setup(Scene& scene) {
+  if (engines_.empty()) throw ConfigError("the scene lists no engines (call engines{...})");
+  std::set<std::string> available;
+  for (const auto& f : field_catalogue())
+    if (f.initial) available.insert(f.name);
+  std::set<std::string> provided;  // optional outputs of earlier engines
+  std::set<std::string> used;      // fields some engine reads or writes
+  std::map<std::string, std::vector<std::size_t>> readers;
+
+  for (std::size_t k = 0; k < engines_.size(); ++k) {
+    const Engine& e = *engines_[k];
+    FieldAccess& acc = access_[k];
+    for (const auto& f : acc.reads()) {
+      if (available.count(f) || provided.count(f)) continue;
+      std::string later;
+      for (std::size_t l = k + 1; l < engines_.size(); ++l)
+        if (contains(access_[l].writes(), f) || contains(access_[l].provides(), f)) {
+          later = located(*engines_[l]);
+          break;
+        }
+      if (!later.empty())
+        throw ConfigError(e.name() + " reads '" + f + "', which is written only by " + later +
+                              ", listed after it; move " + engines_[k]->name() + " after it",
+                          e.origin());
+      throw ConfigError(e.name() + " reads '" + f +
+                            "', which neither the scene nor any engine in the list writes",
+                        e.origin());
+    }
+    std::vector<std::string> reads = acc.reads();
+    resolved_optional_[k].clear();
+    for (const auto& f : acc.optional_reads())
+      if (available.count(f) || provided.count(f)) {
+        reads.push_back(f);
+        resolved_optional_[k].push_back(f);
+      }
+    // A provided field is demanded by readers that have no other source for it, and by
+    // samplers and optional readers (outputs), which want every provider's part.
+    for (const auto& f : reads) {
+      used.insert(f);
+      const bool output = contains(acc.sampled(), f) || contains(resolved_optional_[k], f);
+      if (provided.count(f) && (!available.count(f) || output)) readers[f].push_back(k);
+    }
+    for (const auto& f : acc.writes()) available.insert(f), used.insert(f);
+    for (const auto& f : acc.provides()) provided.insert(f);
+    if (acc.neighbor_cutoff() > 0)
+      scene.neighbors.cutoff = std::max(scene.neighbors.cutoff, acc.neighbor_cutoff());
+  }
+  // Optional outputs are allocated and computed only when an engine reads them.
+  for (const auto& f : used) {
+    const FieldInfo* info = find_field(f);
+    if (!info) throw std::logic_error("engine declared unknown field '" + f + "'");
+    if (info->type != FieldType::Resource) scene.particles.allocate(f);
+  }
+  consumers_.clear();
+  for (auto& [f, ks] : readers) {
+    consumers_.emplace_back(f, ks);
+    scene.demand_flag(f);
+  }
+  for (auto& e : engines_) {
+    try {
+      e->setup(scene);
+    } catch (const ConfigError& err) {
+      if (!err.where().empty()) throw;
+      throw ConfigError(e->name() + ": " + err.what(), e->origin());
+    }
+  }
+}
+
+void Pipeline::update_demand(Scene& scene) {
+  for (const auto& [f, ks] : consumers_) {
+    bool due = false;
+    for (std::size_t k : ks) due = due || engines_[k]->trigger().fires(scene.step);
+    scene.demand[f] = due;
+  }
+}
+
+void Pipeline::pass(Scene& scene, bool pre) {
+  using clock = std::chrono::steady_clock;
+  if (pre) {
+    for (std::size_t k = 0; k < engines_.size(); ++k) {
+      const auto t0 = clock::now();
+      engines_[k]->pre_step(scene);
+      timing_[k].ns += std::chrono::duration<double, std::nano>(clock::now() - t0).count();
+    }
+  }
+  update_demand(scene);
+  for (std::size_t k = 0; k < engines_.size(); ++k) {
+    if (!engines_[k]->trigger().fires(scene.step)) continue;
+    const auto t0 = clock::now();
+    engines_[k]->step(scene);
+    timing_[k].ns += std::chrono::duration<double, std::nano>(clock::now() - t0).count();
+    ++timing_[k].calls;
+  }
+}
+
+void Pipeline::initialize(Scene& scene) {
+  if (initial_done_) return;
+  scene.initial_pass = true;
+  pass(scene, false);  // forces and outputs of the initial state
+  scene.initial_pass = false;
+  initial_done_ = true;
+}
+
+void Pipeline::run(Scene& scene, long steps, const std::function<void(const Scene&)>& progress) {
+  initialize(scene);
+  scene.last_step = scene.step + steps;
+  for (long s = 0; s < steps; ++s) {
+    ++scene.step;
+    scene.time += scene.dt;
+    pass(scene, true);
+    if (progress) progress(scene);
+  }
+  for (auto& e : engines_) e->finish(scene);
+}
+
+void Pipeline::print_plan(std::ostream& os, const Scene& scene) const {
+  os << "engines, in the order each step runs them:\n";
+  for (std::size_t k = 0; k < engines_.size(); ++k) {
+    const Engine& e = *engines_[k];
+    const FieldAccess& a = access_[k];
+    os << "  " << k + 1 << ". " << e.name();
+    if (!e.origin().empty()) os << "   [" << e.origin() << "]";
+    os << "\n     runs: " << e.trigger().describe() << "\n";
+    for (const auto& [key, value] : e.params().values())
+      os << "     " << key << " = " << to_string(value) << "\n";
+    auto list = [&](const char* label, const std::vector<std::string>& v) {
+      if (v.empty()) return;
+      os << "     " << label << ":";
+      for (const auto& f : v) os << " " << f;
+      os << "\n";
+    };
+    list("reads", a.reads());
+    list("reads (optional, present in this scene)", resolved_optional_[k]);
+    list("writes", a.writes());
+    list("provides on demand", a.provides());
+    if (a.neighbor_cutoff() > 0) os << "     neighbour cutoff: " << a.neighbor_cutoff() << " Å\n";
+  }
+  if (scene.neighbors.cutoff > 0)
+    os << "neighbour list: cutoff " << scene.neighbors.cutoff << " Å + skin "
+       << scene.neighbors.skin << " Å\n";
+  if (scene.sph.defined)
+    os << "SPH: kernel " << scene.sph.kernel << ", spacing " << scene.sph.spacing << " Å, h "
+       << scene.sph.h << " Å (support " << scene.sph.support() << " Å), rho0 " << scene.sph.rho0
+       << " amu/Å³\n";
+  if (!scene.observables.empty()) {
+    os << "history observables:";
+    for (const auto& o : scene.observables) os << " " << o.name;
+    os << "\n";
+  }
+  os << "particle fields allocated:";
+  for (const auto& f : scene.particles.allocated()) os << " " << f;
+  os << "\n";
+}
+
+void Pipeline::print_timing(std::ostream& os) const {
+  double total = 0;
+  for (const auto& t : timing_) total += t.ns;
+  os << "\nper-engine timing\n";
+  os << std::left << std::setw(14) << "engine" << std::right << std::setw(10) << "calls"
+     << std::setw(12) << "seconds" << std::setw(12) << "ms/call" << std::setw(9) << "share"
+     << "\n";
+  for (std::size_t k = 0; k < engines_.size(); ++k) {
+    const auto& t = timing_[k];
+    std::ostringstream share;
+    share << std::fixed << std::setprecision(1) << (total > 0 ? 100.0 * t.ns / total : 0.0) << "%";
+    os << std::left << std::setw(14) << engines_[k]->name() << std::right << std::setw(10)
+       << t.calls << std::setw(12) << std::fixed << std::setprecision(3) << t.ns * 1e-9
+       << std::setw(12) << std::setprecision(4) << (t.calls ? t.ns * 1e-6 / t.calls : 0.0)
+       << std::setw(9) << share.str() << "\n";
+  }
+  os << std::left << std::setw(14) << "total" << std::right << std::setw(10) << "" << std::setw(12)
+     << std::fixed << std::setprecision(3) << total * 1e-9 << "\n";
+  os.unsetf(std::ios::floatfield);
+}
+
+}  // namespace mdsph

@@ -1,0 +1,53 @@
+// Pipeline: the scene's ordered engine list, checked and run.
+//
+// setup() checks that every field an engine reads is written earlier in the list (or by the
+// scene when it built the particles), allocates exactly the fields that are used, collects the
+// neighbour cutoff, and sets up each engine. run() is the step loop; per-engine timing is
+// always on.
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <iosfwd>
+#include <memory>
+#include <vector>
+
+#include "engine/core/engine.hpp"
+#include "engine/core/scene.hpp"
+
+namespace mdsph {
+
+class Pipeline {
+ public:
+  explicit Pipeline(std::vector<std::unique_ptr<Engine>> engines);
+
+  void setup(Scene& scene);  // throws ConfigError
+  // Compute the initial state (the step-0 pass: forces, first outputs). run() calls it if needed.
+  void initialize(Scene& scene);
+  // Advance `steps` steps, then let every engine finish. `progress` is called after every step.
+  void run(Scene& scene, long steps, const std::function<void(const Scene&)>& progress = {});
+
+  void print_plan(std::ostream& os, const Scene& scene) const;
+  void print_timing(std::ostream& os) const;
+
+  const std::vector<std::unique_ptr<Engine>>& engines() const { return engines_; }
+  double seconds(std::size_t engine) const { return timing_[engine].ns * 1e-9; }
+
+ private:
+  struct Timing {
+    long calls = 0;
+    double ns = 0;
+  };
+  void pass(Scene& scene, bool pre);
+  void update_demand(Scene& scene);
+
+  std::vector<std::unique_ptr<Engine>> engines_;
+  std::vector<FieldAccess> access_;
+  std::vector<std::vector<std::string>> resolved_optional_;  // optional reads found at setup
+  std::vector<Timing> timing_;
+  // For each provided field: the engines that read it (indices), to set demand flags per step.
+  std::vector<std::pair<std::string, std::vector<std::size_t>>> consumers_;
+  bool initial_done_ = false;
+};
+
+}  // namespace mdsph

@@ -1,0 +1,32 @@
+#include "engine/core/scene.hpp"
+
+#include "engine/core/errors.hpp"
+
+namespace mdsph {
+
+std::uint32_t Scene::group_bit(const std::string& name) {
+  if (name == "all") throw ConfigError("group name 'all' is reserved (it means every particle)");
+  for (std::size_t k = 0; k < group_names.size(); ++k)
+    if (group_names[k] == name) return 1u << k;
+  if (group_names.size() >= 32) throw ConfigError("at most 32 groups can be defined");
+  group_names.push_back(name);
+  return 1u << (group_names.size() - 1);
+}
+
+std::size_t Scene::register_observable(const std::string& name) {
+  for (const auto& o : observables)
+    if (o.name == name) throw ConfigError("two engines report the observable '" + name + "'");
+  observables.push_back({name, 0.0});
+  return observables.size() - 1;
+}
+
+std::uint32_t Scene::find_group(const std::string& name) const {
+  if (name == "all") return 0;
+  for (std::size_t k = 0; k < group_names.size(); ++k)
+    if (group_names[k] == name) return 1u << k;
+  std::string valid = "all";
+  for (const auto& g : group_names) valid += ", " + g;
+  throw ConfigError("unknown group '" + name + "'; defined groups: " + valid);
+}
+
+}  // namespace mdsph

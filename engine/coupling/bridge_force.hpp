@@ -1,0 +1,77 @@
+// BridgeForce: MD atom <-> SPH particle forces across the transition region (docs/PHYSICS.md §7,
+// seed §4.1 eqs. 4-5). MD-MD pairs stay with LJForce, SPH-SPH pairs with SPHForce; this engine
+// handles only the mixed pairs, each once, equal and opposite:
+//   option B (default): the SPH pair term (seed eq. 3) with the atom's stress and density,
+//   option A: LJ across the interface, option C: the mean of A and B.
+// Atoms with an SPH particle within 2h (the transition atoms) get a stress each step (§7.3):
+//   virtual_sites (default): sigma_i = -(1/(2 Omega_i)) sum_j x_ij (x) f_ij over LJ neighbours
+//     within rc, SPH particles included as virtual atoms (for the stress only, never a force);
+//   interpolate: the Shepard average of the SPH neighbours' stresses.
+// Omega_i = m_i/rho_i with rho_i from SPHDensity (atom_volume = "density") or m_i/rho0
+// ("constant"). The atom stress is written to `stress` (read by outputs and control volumes).
+// ghost_correction = "initial" subtracts the first step's ghost forces of the transition atoms
+// (bridge minus LJ across) as dead loads, so the unstrained interface is in equilibrium;
+// "current" subtracts this step's ghost forces (force-based coupling: the atoms feel LJ across,
+// the SPH particles the bridge force, the pair imbalance spread over the transition atoms).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "engine/core/engine.hpp"
+#include "engine/md/lj_pair.hpp"
+#include "engine/sph/sph_kernel.hpp"
+#include "engine/core/tensor.hpp"
+
+namespace mdsph {
+
+class BridgeForce : public Engine {
+ public:
+  static constexpr const char* kDoc =
+      "MD-SPH force bridging (PHYSICS §7): forces between MD atoms and SPH particles within 2h, "
+      "each pair once, equal and opposite. option B (default): the SPH pair term with the "
+      "atom's virial stress and summation density; A: LJ across the interface; C: mean of A "
+      "and B. Transition atoms (an SPH particle within 2h) get their stress each step "
+      "(atom_stress = virtual_sites: LJ virial with SPH particles as virtual atoms; "
+      "interpolate: Shepard average of SPH neighbours). Needs SPHDensity and SPHStress earlier.";
+  static ParamSchema schema();
+  explicit BridgeForce(const ParamTable& p);
+
+  void declare(FieldAccess& access) const override;
+  void setup(Scene& scene) override;
+  void step(Scene& scene) override;
+
+  // Number of MD-SPH pairs within 2h and of transition atoms at the last step (for tests/logs).
+  std::size_t pairs() const { return pa_.size(); }
+  std::size_t transition_atoms() const { return n_transition_; }
+
+ private:
+  void refresh_candidates(const Scene& scene);
+  void correct_ghost_forces(std::vector<Vec3>& f, const std::vector<Vec3>& before);
+
+  struct ListedPair {
+    std::int32_t i, j, image;  // a neighbour-list entry: x_j + shift[image] is the partner
+  };
+  enum class Option { A, B, C };
+  Option option_ = Option::B;
+  bool virtual_sites_ = true, density_volume_ = true, artificial_stress_ = true;
+  double alpha_, beta_, eps_as_, n_as_, cutoff_, core_;
+  enum class Ghost { None, Initial, Current };
+  Ghost ghost_ = Ghost::None;
+  bool ghost_recorded_ = false;
+  std::vector<std::int32_t> ghost_index_;  // particles corrected, and their dead loads (eV/Å)
+  std::vector<Vec3> ghost_force_;
+  LJPair lj_;
+  sph::Kernel kernel_;
+  double w_dp_ = 1.0;
+  // MD-SPH pairs within max(2h, rc) of this step: atom, SPH particle, x_atom - x_sph, r^2.
+  std::vector<std::int32_t> pa_, ps_;
+  std::vector<Vec3> dx_;
+  std::vector<double> r2_;
+  std::vector<ListedPair> mixed_, md_md_;  // candidates since the last list build
+  long built_ = -1;                        // NeighborList::builds() they were taken from
+  std::vector<char> transition_;           // per particle: atom with an SPH particle within 2h
+  std::size_t n_transition_ = 0;
+};
+
+}  // namespace mdsph

@@ -1,0 +1,117 @@
+#include "engine/drive/integrator.hpp"
+
+#include <cmath>
+
+#include "engine/core/errors.hpp"
+#include "engine/core/scene.hpp"
+#include "engine/core/units.hpp"
+
+namespace mdsph {
+
+ParamSchema Integrator::schema() {
+  return {p_list("fixed", {}, "groups whose particles keep position and velocity"),
+          p_list("moving", {},
+                 "groups whose particles keep their velocity and move with it "
+                 "(prescribed motion, e.g. driven grips)"),
+          p_real("damping", 0.0, 0.0, {}, "1/ps",
+                 "viscous damping gamma: free particles' velocities are scaled by exp(-gamma dt) "
+                 "each step while time < damping_until (relaxing a structure before loading)"),
+          p_real("damping_until", 0.0, 0.0, {}, "ps", "time at which damping stops")};
+}
+
+Integrator::Integrator(const ParamTable& p)
+    : Engine(p), damping_(p.get_real("damping")), damping_until_(p.get_real("damping_until")) {
+  if (damping_ > 0 && !(damping_until_ > 0))
+    throw ConfigError(
+        "Integrator: damping needs damping_until > 0 (ps), the end of the relaxation");
+}
+
+void Integrator::declare(FieldAccess& access) const {
+  access.reads("position");
+  access.reads("velocity");
+  access.reads("force");
+  access.reads("mass");
+  access.reads("group");
+  access.writes("position");
+  access.writes("velocity");
+}
+
+void Integrator::setup(Scene& scene) {
+  fixed_mask_ = moving_mask_ = 0;
+  for (const auto& g : params().get_list("fixed")) {
+    const std::uint32_t bit = scene.find_group(g);
+    if (bit == 0) throw ConfigError("Integrator: fixing group 'all' would freeze everything");
+    fixed_mask_ |= bit;
+  }
+  for (const auto& g : params().get_list("moving")) {
+    const std::uint32_t bit = scene.find_group(g);
+    if (bit == 0) throw ConfigError("Integrator: group 'all' cannot be 'moving'");
+    moving_mask_ |= bit;
+  }
+  if (fixed_mask_ & moving_mask_)
+    throw ConfigError("Integrator: a group cannot be both fixed and moving");
+  const auto& m = scene.particles.m();
+  for (std::size_t i = 0; i < m.size(); ++i)
+    if (!(m[i] > 0))
+      throw ConfigError("Integrator: particle id " + std::to_string(scene.particles.id()[i]) +
+                        " has mass " + std::to_string(m[i]) + " amu; masses must be positive");
+}
+
+// Second half kick, with a check that every velocity is finite (one pass over memory).
+double Integrator::kick(Scene& scene) {
+  auto& ps = scene.particles;
+  auto& v = ps.v();
+  const auto& f = ps.f();
+  const auto& m = ps.m();
+  const auto& g = ps.group();
+  const double half = 0.5 * scene.dt * units::kFtm2v;
+  const std::size_t n = v.size();
+  const std::uint32_t mask = fixed_mask_ | moving_mask_;
+  // Viscous damping during the relaxation phase (scene.time is already the end of this step).
+  const double scale = damping_ > 0 && scene.time <= damping_until_ + 0.5 * scene.dt
+                           ? std::exp(-damping_ * scene.dt)
+                           : 1.0;
+  double sum = 0.0;
+#pragma omp parallel for reduction(+ : sum) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(g[i] & mask)) v[i] = scale * (v[i] + (half / m[i]) * f[i]);
+    sum += v[i].squaredNorm();
+  }
+  return sum;
+}
+
+void Integrator::pre_step(Scene& scene) {
+  auto& ps = scene.particles;
+  auto& x = ps.x();
+  auto& v = ps.v();
+  const auto& f = ps.f();
+  const auto& m = ps.m();
+  const auto& g = ps.group();
+  const double half = 0.5 * scene.dt * units::kFtm2v;
+  const double dt = scene.dt;
+  const std::size_t n = x.size();
+  const std::uint32_t fixed = fixed_mask_, moving = moving_mask_;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (g[i] & fixed) continue;
+    if (!(g[i] & moving)) v[i] += (half / m[i]) * f[i];
+    x[i] += dt * v[i];
+  }
+  kicked_ = true;
+}
+
+void Integrator::step(Scene& scene) {
+  if (!kicked_) return;  // the initial pass (step 0) only computes forces
+  kicked_ = false;
+  if (std::isfinite(kick(scene))) return;
+  const auto& v = scene.particles.v();
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!v[i].allFinite() || !scene.particles.x()[i].allFinite())
+      throw NumericalError(name(), scene.step, scene.particles.id()[i],
+                           "velocity is not finite (force " +
+                               std::to_string(scene.particles.f()[i].norm()) +
+                               " eV/Å); the time step may be too large or particles overlap");
+  throw NumericalError(name(), scene.step, -1, "kinetic energy overflowed");
+}
+
+}  // namespace mdsph

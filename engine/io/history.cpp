@@ -1,0 +1,101 @@
+#include "engine/io/history.hpp"
+
+#include <cstdio>
+#include <cstring>
+#include <string_view>
+
+#include "engine/core/errors.hpp"
+#include "engine/core/scene.hpp"
+#include "engine/core/units.hpp"
+
+namespace mdsph {
+
+GlobalSums global_sums(const Scene& scene, const std::vector<double>* pe) {
+  const auto& ps = scene.particles;
+  const std::size_t n = ps.size();
+  GlobalSums g;
+  double mass = 0, twice_ke = 0;
+  Vec3 mx = Vec3::Zero();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double m = ps.m()[i];
+    const Vec3& v = ps.v()[i];
+    mass += m;
+    mx += m * ps.x()[i];
+    g.momentum += m * v;
+    twice_ke += m * v.squaredNorm();
+    if (pe) g.potential += (*pe)[i];
+  }
+  g.kinetic = 0.5 * twice_ke * units::kMvv2e;
+  if (n > 1) g.temperature = 2.0 * g.kinetic / ((3.0 * double(n) - 3.0) * units::kBoltzmann);
+  if (mass > 0) {
+    const Vec3 com = mx / mass;
+    const Vec3 vcom = g.momentum / mass;
+    for (std::size_t i = 0; i < n; ++i)
+      g.angular_momentum += ps.m()[i] * (ps.x()[i] - com).cross(ps.v()[i] - vcom);
+  }
+  return g;
+}
+
+ParamSchema History::schema() {
+  return {
+      p_int("every", 10, 0, {}, "steps", "write a row every N steps (0 = never); step 0 included"),
+      p_string("file", std::string("history.csv"), "file name inside the output folder"),
+  };
+}
+
+History::History(const ParamTable& p) : Engine(p), file_(p.get_string("file")) {
+  trigger_.every = p.get_int("every");
+  if (file_.empty() || file_.find('/') != std::string::npos)
+    throw ConfigError("History: file must be a non-empty file name without '/'");
+}
+
+const char* History::header() {
+  return "step,time[ps],kinetic[eV],potential[eV],total[eV],temperature[K],px[amu*A/ps],"
+         "py[amu*A/ps],pz[amu*A/ps],Lx[amu*A^2/ps],Ly[amu*A^2/ps],Lz[amu*A^2/ps]";
+}
+
+void History::declare(FieldAccess& access) const {
+  access.reads("position");
+  access.reads("velocity");
+  access.reads("mass");
+  access.reads_if_available("potential_energy");
+}
+
+void History::setup(Scene& scene) {
+  has_pe_ = scene.particles.has("potential_energy");
+  if (scene.dry_run) return;
+  const auto path = scene.output_dir / file_;
+  out_.open(path, std::ios::trunc);
+  if (!out_) throw ConfigError("History: cannot write " + path.string());
+  header_written_ = false;  // written at the first row: engines listed later add observables
+}
+
+void History::step(Scene& scene) {
+  if (!header_written_) {
+    out_ << header();
+    for (const auto& o : scene.observables) out_ << "," << o.name;
+    out_ << "\n";
+    header_written_ = true;
+  }
+  const GlobalSums g =
+      global_sums(scene, has_pe_ ? &scene.particles.get<double>("potential_energy") : nullptr);
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "%ld,%.10g,%.15g,%.15g,%.15g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n",
+                scene.step, scene.time, g.kinetic, g.potential, g.kinetic + g.potential,
+                g.temperature, g.momentum[0], g.momentum[1], g.momentum[2], g.angular_momentum[0],
+                g.angular_momentum[1], g.angular_momentum[2]);
+  out_ << std::string_view(line, std::strlen(line) - 1);
+  for (const auto& o : scene.observables) {
+    std::snprintf(line, sizeof line, ",%.12g", o.value);
+    out_ << line;
+  }
+  out_ << "\n";
+  out_.flush();
+}
+
+void History::finish(Scene&) {
+  out_.flush();
+}
+
+}  // namespace mdsph

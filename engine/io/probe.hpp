@@ -1,0 +1,35 @@
+// Probe: the mean (sum, maximum) of a particle field over a group, reported as history observables.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/core/engine.hpp"
+
+namespace mdsph {
+
+class Probe : public Engine {
+ public:
+  static constexpr const char* kDoc =
+      "Averages (or sums, or takes the maximum of) a particle field over a group every `every` "
+      "steps and reports it as "
+      "history columns NAME_<component>[unit]: position, velocity, force (3 components), stress "
+      "(6, GPa), von_mises (GPa), density, pressure (GPa), plastic_strain, potential_energy (1). "
+      "With window > 1 each report is the mean over the last `window` steps (control volumes).";
+  static ParamSchema schema();
+  explicit Probe(const ParamTable& p);
+
+  void declare(FieldAccess& access) const override;
+  void setup(Scene& scene) override;
+  void step(Scene& scene) override;
+
+ private:
+  std::string name_, field_, group_;
+  std::string reduce_;  // mean | sum | max
+  std::uint32_t mask_ = 0;
+  std::vector<std::size_t> slots_;  // observable indices
+  std::vector<double> running_;     // sums over the current window
+  long samples_ = 0;
+};
+
+}  // namespace mdsph

@@ -1,0 +1,42 @@
+// VTKWriter: one binary, zlib-compressed VTU file per output step (points with vertex cells and
+// one point array per field) and one PVD collection listing every file with its simulated time,
+// so ParaView opens the series at once. Stress is written in GPa; von_mises is derived from it.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/core/engine.hpp"
+#include "engine/core/tensor.hpp"
+
+namespace mdsph {
+
+class VTKWriter : public Engine {
+ public:
+  static constexpr const char* kDoc =
+      "Writes PREFIX_NNNNNN.vtu (binary, zlib) every `every` steps and PREFIX.pvd listing them "
+      "with their simulated times (ps). Arrays: id, kind, group, velocity (Å/ps), force (eV/Å), "
+      "density (amu/Å³), pressure (GPa), plastic_strain, "
+      "mass (amu), potential_energy (eV), stress (GPa, xx yy zz xy yz xz, tension positive), "
+      "von_mises (GPa), as the scene's engines provide them.";
+  static ParamSchema schema();
+  explicit VTKWriter(const ParamTable& p);
+
+  void declare(FieldAccess& access) const override;
+  void setup(Scene& scene) override;
+  void step(Scene& scene) override;
+
+  // Array names a writer can be asked for.
+  static std::vector<std::string> valid_arrays();
+
+ private:
+  std::string prefix_;
+  std::vector<std::string> requested_;                   // empty = everything available
+  std::vector<std::string> arrays_;                      // resolved at setup
+  std::vector<std::pair<double, std::string>> written_;  // (time, file name)
+  std::vector<Sym6> sum_, mean_;                         // stress window sum and mean
+  long samples_ = 0;
+};
+
+}  // namespace mdsph

@@ -1,0 +1,39 @@
+// LJForce: Lennard-Jones forces between MD atoms (kind 0). Per-atom potential energy and per-atom
+// virial stress are optional outputs, computed only on steps where an engine reads them.
+#pragma once
+
+#include "engine/core/engine.hpp"
+#include "engine/md/lj_pair.hpp"
+
+namespace mdsph {
+
+class LJForce : public Engine {
+ public:
+  static constexpr const char* kDoc =
+      "Lennard-Jones 12-6 forces between MD atoms, truncated at the cutoff, optional energy "
+      "shift (forces unchanged). Provides per-atom potential_energy (eV, half of each pair) and "
+      "per-atom virial stress (sigma_i = -1/(2 Omega) sum_j x_ij (x) f_ij, tension positive) on "
+      "demand.";
+  static ParamSchema schema();
+  explicit LJForce(const ParamTable& p);
+
+  void declare(FieldAccess& access) const override;
+  void setup(Scene& scene) override;
+  void step(Scene& scene) override;
+
+  const LJPair& pair() const { return pair_; }
+
+ private:
+  template <bool kEnergy, bool kVirial, bool kFilter>
+  void compute(Scene& scene);
+  void check_finite(const Scene& scene) const;
+
+  LJPair pair_;
+  double cutoff_, volume_;
+  std::size_t atoms_ = 0;  // number of MD atoms (for atomic_volume = 0)
+  bool filter_ = false;    // some particles are not MD atoms
+  const bool* want_energy_ = nullptr;
+  const bool* want_stress_ = nullptr;
+};
+
+}  // namespace mdsph

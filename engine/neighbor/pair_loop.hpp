@@ -1,0 +1,138 @@
+// The pair loop, kept apart from pair physics: engines supply only a small kernel.
+//
+//   for_each_pair(list, x, rc2, threads, body)  calls body(thread, i, j, dx, r2) for every listed
+//   pair with r2 < rc2, where dx = x_i - (x_j + shift). Rows are split over OpenMP threads in
+//   contiguous ranges. A body that scatters to particle j (Newton's third law) must write through
+//   a ScatterBuffer, which gives each thread beyond the first a private copy and sums them after.
+#pragma once
+
+#include <vector>
+
+#include <omp.h>
+
+#include "engine/neighbor/neighbor_list.hpp"
+
+namespace mdsph {
+
+// for_each_listed_pair is the same loop with the list entry k of each pair passed too,
+// body(thread, k, i, j, dx, r2), for engines that keep per-pair data (SPHForce's pair forces for
+// TorqueScaling); for_each_pair is written on it.
+template <class Body>
+void for_each_listed_pair(const NeighborList& list, const std::vector<Vec3>& x, double rc2,
+                          int threads, Body&& body) {
+  const std::size_t n = list.rows();
+  const std::int32_t* partner = list.partner.data();
+  const std::int32_t* image = list.image.data();
+  const std::size_t* row = list.row.data();
+  const Vec3* shift = list.shift.data();
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num();
+    const int nt = omp_get_num_threads();
+    const std::size_t i0 = n * t / nt, i1 = n * (t + 1) / nt;
+    for (std::size_t i = i0; i < i1; ++i) {
+      const Vec3 xi = x[i];
+      for (std::size_t k = row[i]; k < row[i + 1]; ++k) {
+        const std::size_t j = std::size_t(partner[k]);
+        const Vec3 dx = xi - x[j] - shift[image[k]];
+        const double r2 = dx.squaredNorm();
+        if (r2 < rc2) body(t, k, i, j, dx, r2);
+      }
+    }
+  }
+}
+
+template <class Body>
+void for_each_pair(const NeighborList& list, const std::vector<Vec3>& x, double rc2, int threads,
+                   Body&& body) {
+  for_each_listed_pair(list, x, rc2, threads,
+                       [&](int t, std::size_t, std::size_t i, std::size_t j, const Vec3& dx,
+                           double r2) { body(t, i, j, dx, r2); });
+}
+
+// Per-thread accumulation into a particle array. Thread 0 writes into the target directly.
+template <class T>
+class ScatterBuffer {
+ public:
+  ScatterBuffer(std::vector<T>& target, int threads) : target_(target), extra_(threads - 1) {
+    for (auto& e : extra_) e.assign(target.size(), zero());
+  }
+  T* for_thread(int t) { return t == 0 ? target_.data() : extra_[t - 1].data(); }
+  void reduce() {
+    const std::size_t n = target_.size();
+    for (auto& e : extra_) {
+#pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) target_[i] += e[i];
+    }
+  }
+
+ private:
+  static T zero() {
+    if constexpr (std::is_arithmetic_v<T>)
+      return T(0);
+    else
+      return T::Zero();
+  }
+  std::vector<T>& target_;
+  std::vector<std::vector<T>> extra_;
+};
+
+// Central pair forces f_ij = fpair(i, j, r2) * dx with Newton's third law, the common case of
+// pair potentials. The force on i is kept in registers over its row; `extra(t, i, j, dx, r2, fp)`
+// adds optional per-pair outputs (energy, virial) and is empty when none is asked for.
+// Pass as `extra` when a pair loop needs no per-pair outputs.
+struct NoExtra {
+  void operator()(int, std::size_t, std::size_t, const Vec3&, double, double) const {}
+};
+
+template <class Fpair, class Extra>
+void central_pair_forces(const NeighborList& list, const std::vector<Vec3>& x, double rc2,
+                         int threads, ScatterBuffer<Vec3>& force, Fpair&& fpair, Extra&& extra) {
+  const std::size_t n = list.rows();
+  const std::int32_t* partner = list.partner.data();
+  const std::int32_t* image = list.image.data();
+  const std::size_t* row = list.row.data();
+  const std::size_t* shifted = list.shifted.data();
+  const Vec3* shift = list.shift.data();
+  const Vec3* xp = x.data();
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num();
+    const int nt = omp_get_num_threads();
+    const std::size_t i0 = n * t / nt, i1 = n * (t + 1) / nt;
+    Vec3* f = force.for_thread(t);
+    for (std::size_t i = i0; i < i1; ++i) {
+      double fx = 0, fy = 0, fz = 0;
+      auto pair = [&](std::size_t j, double dx, double dy, double dz) {
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        if (r2 >= rc2) return;
+        const double fp = fpair(i, j, r2);
+        fx += fp * dx;
+        fy += fp * dy;
+        fz += fp * dz;
+        f[j][0] -= fp * dx;
+        f[j][1] -= fp * dy;
+        f[j][2] -= fp * dz;
+        if constexpr (!std::is_same_v<std::decay_t<Extra>, NoExtra>)
+          extra(t, i, j, Vec3(dx, dy, dz), r2, fp);
+      };
+      const double xi = xp[i][0], yi = xp[i][1], zi = xp[i][2];
+      // Unshifted partners (almost all pairs in a large box), then partners seen through a
+      // periodic image.
+      for (std::size_t k = row[i]; k < shifted[i]; ++k) {
+        const std::size_t j = std::size_t(partner[k]);
+        pair(j, xi - xp[j][0], yi - xp[j][1], zi - xp[j][2]);
+      }
+      for (std::size_t k = shifted[i]; k < row[i + 1]; ++k) {
+        const std::size_t j = std::size_t(partner[k]);
+        const Vec3& s = shift[image[k]];
+        pair(j, xi - xp[j][0] - s[0], yi - xp[j][1] - s[1], zi - xp[j][2] - s[2]);
+      }
+      f[i][0] += fx;
+      f[i][1] += fy;
+      f[i][2] += fz;
+    }
+  }
+}
+
+}  // namespace mdsph

@@ -1,0 +1,102 @@
+#include "engine/sph/sph_density.hpp"
+
+#include <omp.h>
+
+#include "engine/core/errors.hpp"
+#include "engine/neighbor/pair_loop.hpp"
+#include "engine/core/scene.hpp"
+#include "engine/sph/sph_setup.hpp"
+
+namespace mdsph {
+
+ParamSchema SPHDensity::schema() {
+  return {p_choice("mode", "continuity", {"continuity", "summation"},
+                   "continuity equation or summation density"),
+          p_bool("atoms", true,
+                 "MD-SPH coupling (PHYSICS §7.2-7.3): MD atoms count as neighbours of SPH "
+                 "particles, and atoms get a summation density normalised to rho0 on the "
+                 "initial configuration. Only acts when the scene has both kinds.")};
+}
+
+SPHDensity::SPHDensity(const ParamTable& p)
+    : Engine(p),
+      summation_(p.get_string("mode") == "summation"),
+      couple_atoms_(p.get_bool("atoms")) {}
+
+void SPHDensity::declare(FieldAccess& access) const {
+  access.reads("position");
+  access.reads("velocity");
+  access.reads("mass");
+  access.reads("kind");
+  access.reads("neighbors");
+  access.writes("density");
+}
+
+void SPHDensity::setup(Scene& scene) {
+  kernel_ = sph::scene_kernel(scene, name());
+  auto& rho = scene.particles.get<double>("density");
+  const auto& kind = scene.particles.kind();
+  bool md = false, sph = false;
+  for (std::size_t i = 0; i < rho.size(); ++i) {
+    md = md || kind[i] == int(Kind::MD);
+    sph = sph || kind[i] == int(Kind::SPH);
+    rho[i] = scene.sph.rho0;  // atoms too: their first summation sets the normalisation
+  }
+  atoms_ = couple_atoms_ && md && sph;
+  atom_norm_.clear();
+}
+
+// SPH particles: continuity (or summation) over SPH neighbours and, with MD atoms in the scene
+// (atoms_), over atoms alike (atoms as points of mass m_j). Each atom then gets rho_i = (1/c_i)
+// sum_j m_j W_ij over all neighbours, self included, with c_i the same sum on the initial
+// configuration divided by rho0 (PHYSICS §7.3: c_lat = 1.0021 for the cubic spline at h = 1.3 dx in
+// the fcc bulk), so that rho_i = rho0 at t = 0.
+void SPHDensity::step(Scene& scene) {
+  if (!summation_ && !atoms_ && scene.initial_pass) return;  // no time has elapsed
+  auto& ps = scene.particles;
+  auto& rho = ps.get<double>("density");
+  const auto& m = ps.m();
+  const auto& v = ps.v();
+  const int* kind = ps.kind().data();
+  const int threads = omp_get_max_threads();
+  const double rc2 = kernel_.support() * kernel_.support();
+  const sph::KernelTable k(kernel_);
+  const std::size_t n = ps.size();
+  const bool continuity = !summation_;
+  std::vector<double> acc(n, 0.0);  // SPH: drho/dt or sum m W; atoms: sum m W
+  ScatterBuffer<double> buf(acc, threads);
+  for_each_pair(scene.neighbors, ps.x(), rc2, threads,
+                [&](int t, std::size_t i, std::size_t j, const Vec3& dx, double r2) {
+                  const bool si = kind[i] == 1, sj = kind[j] == 1;
+                  if (!(si && sj) && !atoms_) return;
+                  const double r = std::sqrt(r2);
+                  double* a = buf.for_thread(t);
+                  double w = 0, term = 0;
+                  if (!si || !sj || !continuity) w = k.w(r);
+                  // (v_i - v_j).grad_i W_ij is the same for i and j (both factors flip).
+                  if (continuity && (si || sj)) term = (v[i] - v[j]).dot(k.grad(dx, r));
+                  a[i] += m[j] * (si && continuity ? term : w);
+                  a[j] += m[i] * (sj && continuity ? term : w);
+                });
+  buf.reduce();
+  const double w0 = k.w(0.0), rho0 = scene.sph.rho0, dt = scene.dt;
+  if (atoms_ && atom_norm_.size() != n) {
+    atom_norm_.assign(n, 1.0);
+    for (std::size_t i = 0; i < n; ++i)
+      if (kind[i] == 0) atom_norm_[i] = (acc[i] + m[i] * w0) / rho0;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (kind[i] == 0) {
+      if (!atoms_) continue;  // uncoupled atoms keep rho0
+      rho[i] = (acc[i] + m[i] * w0) / atom_norm_[i];
+    } else if (!continuity)
+      rho[i] = acc[i] + m[i] * w0;
+    else if (!scene.initial_pass)
+      rho[i] += dt * acc[i];
+    if (!(rho[i] > 0))
+      throw NumericalError(name(), scene.step, ps.id()[i],
+                           "density became " + std::to_string(rho[i]) + " amu/Å³");
+  }
+}
+
+}  // namespace mdsph

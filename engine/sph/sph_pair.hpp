@@ -1,0 +1,45 @@
+// SPH pair physics (docs/PHYSICS.md §2.2–§4), apart from any pair loop so that the MD–SPH
+// bridging of the coupling issue reuses exactly the same terms. Metal units.
+#pragma once
+
+#include <Eigen/Eigenvalues>
+
+#include "engine/core/tensor.hpp"
+#include "engine/core/units.hpp"
+
+namespace mdsph::sph {
+
+// Monaghan artificial viscosity Π_ij (Å⁵/(ps²·amu)), zero for receding pairs (v_ij·x_ij ≥ 0).
+// μ = h v_ij·x_ij / (r² + 0.01 h²); Π = (−α c̄ μ + β μ²) / ρ̄.
+inline double monaghan_viscosity(const Vec3& vij, const Vec3& xij, double r2, double h, double cbar,
+                                 double rhobar, double alpha, double beta) {
+  const double vx = vij.dot(xij);
+  if (vx >= 0.0) return 0.0;
+  const double mu = h * vx / (r2 + 0.01 * h * h);
+  return (-alpha * cbar * mu + beta * mu * mu) / rhobar;
+}
+
+// Gray–Monaghan artificial stress R_i (eV·Å³/amu²): −ε σ̄_a/ρ² on the tensile principal
+// directions of σ, zero on compressive ones.
+inline Mat3 artificial_stress(const Mat3& sigma, double rho, double eps) {
+  Eigen::SelfAdjointEigenSolver<Mat3> es;
+  es.computeDirect(sigma);
+  Eigen::Vector3d r = es.eigenvalues();
+  bool any = false;
+  for (int a = 0; a < 3; ++a) {
+    r[a] = r[a] > 0.0 ? -eps * r[a] / (rho * rho) : 0.0;
+    any = any || r[a] != 0.0;
+  }
+  if (!any) return Mat3::Zero();
+  return es.eigenvectors() * r.asDiagonal() * es.eigenvectors().transpose();
+}
+
+// Force on i from j (eV/Å), seed eq. 3: m_i m_j [ (σ_i/ρ_i² + σ_j/ρ_j² + (R_i + R_j) f^n)
+// − Π_ij I / FTM2V ] · ∇_i W_ij. `a_i` = σ_i/ρ_i², `a_j` = σ_j/ρ_j², `r_fn` = (R_i + R_j) f^n.
+// The force on j is exactly the opposite (∇_j W_ji = −∇_i W_ij).
+inline Vec3 momentum_pair_force(double mi, double mj, const Mat3& a_i, const Mat3& a_j,
+                                const Mat3& r_fn, double pi, const Vec3& grad_i) {
+  return (mi * mj) * ((a_i + a_j + r_fn) * grad_i - (units::kMvv2e * pi) * grad_i);
+}
+
+}  // namespace mdsph::sph

@@ -1,0 +1,63 @@
+#include "engine/sph/sph_setup.hpp"
+
+#include <sstream>
+
+#include "engine/core/units.hpp"
+
+namespace mdsph::sph {
+
+void check_time_step(const Scene& scene, double h, double cfl, bool with_forces,
+                     const std::string& engine) {
+  const auto& ps = scene.particles;
+  const double cL = scene.sph.cL;
+  double limit = 1e300;
+  std::size_t who = 0;
+  std::string why;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.kind()[i] != 1) continue;
+    const double v = ps.v()[i].norm();
+    const double dt_c = cfl * h / (cL + v);
+    if (dt_c < limit) {
+      limit = dt_c, who = i;
+      std::ostringstream os;
+      os << "cfl h/(c_L + |v|) with h = " << h << " Å, c_L = " << cL << " Å/ps, |v| = " << v
+         << " Å/ps";
+      why = os.str();
+    }
+    if (with_forces) {
+      const double a = units::kFtm2v * ps.f()[i].norm() / ps.m()[i];
+      const double dt_a = a > 0 ? 0.25 * std::sqrt(h / a) : 1e300;
+      if (dt_a < limit) {
+        limit = dt_a, who = i;
+        std::ostringstream os;
+        os << "0.25 sqrt(h/|a|) with h = " << h << " Å, |a| = " << a << " Å/ps²";
+        why = os.str();
+      }
+    }
+  }
+  if (scene.dt <= limit) return;
+  std::ostringstream os;
+  os << "time step " << scene.dt << " ps exceeds the SPH limit " << limit << " ps = " << why
+     << "; use dt <= " << limit << " ps";
+  throw NumericalError(engine, scene.step, ps.id()[who], os.str());
+}
+
+void TimeStepGuard::add_params(ParamSchema& schema) {
+  schema.push_back(p_real("cfl", 0.3, 0.01, 1.0, "", "Courant factor of the time-step guard"));
+  schema.push_back(
+      p_int("check_every", 10, 0, {}, "steps", "time-step guard period (0 = only at setup)"));
+}
+
+TimeStepGuard::TimeStepGuard(const ParamTable& p)
+    : cfl(p.get_real("cfl")), every(p.get_int("check_every")) {}
+
+void TimeStepGuard::at_setup(const Scene& scene, double h, const std::string& engine) const {
+  check_time_step(scene, h, cfl, false, engine);
+}
+
+void TimeStepGuard::after_forces(const Scene& scene, double h, const std::string& engine) const {
+  if (every > 0 && !scene.initial_pass && scene.step % every == 0)
+    check_time_step(scene, h, cfl, true, engine);
+}
+
+}  // namespace mdsph::sph

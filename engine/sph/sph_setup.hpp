@@ -1,0 +1,44 @@
+// Set-up shared by the SPH engines: the scene's SPH settings must exist; the kernel they define;
+// the neighbour cutoff raised to the kernel support; the time-step guard.
+#pragma once
+
+#include <algorithm>
+#include <string>
+
+#include "engine/core/errors.hpp"
+#include "engine/core/params.hpp"
+#include "engine/core/scene.hpp"
+#include "engine/sph/sph_kernel.hpp"
+
+namespace mdsph::sph {
+
+inline Kernel scene_kernel(Scene& scene, const std::string& engine) {
+  if (!scene.sph.defined)
+    throw ConfigError(engine + " needs the SPH settings: call sph{ spacing = ..., rho0 = ... }");
+  KernelType type{};
+  if (!kernel_from_name(scene.sph.kernel, type))
+    throw ConfigError(engine + ": unknown kernel '" + scene.sph.kernel + "'");
+  const Kernel k{type, scene.sph.h};
+  scene.neighbors.cutoff = std::max(scene.neighbors.cutoff, k.support());
+  return k;
+}
+
+// The SPH time-step guard (docs/PHYSICS.md §9.2): throws NumericalError (exit 3) naming `engine`,
+// the step and the particle when dt > cfl h/(c_L + |v_i|) for some SPH particle or, with
+// `with_forces`, dt > 0.25 sqrt(h/|a_i|). The message gives the limit and what set it.
+void check_time_step(const Scene& scene, double h, double cfl, bool with_forces,
+                     const std::string& engine);
+
+// The guard's parameters (cfl, check_every) and schedule, shared by SPHForce and TLSPH: check at
+// setup, then every `every` steps after the forces (not on the initial pass).
+struct TimeStepGuard {
+  double cfl = 0.3;
+  long every = 10;
+
+  static void add_params(ParamSchema& schema);
+  explicit TimeStepGuard(const ParamTable& p);
+  void at_setup(const Scene& scene, double h, const std::string& engine) const;
+  void after_forces(const Scene& scene, double h, const std::string& engine) const;
+};
+
+}  // namespace mdsph::sph

@@ -1,0 +1,157 @@
+#include "engine/sph/sph_stress.hpp"
+
+#include <cmath>
+#include <type_traits>
+
+#include <omp.h>
+
+#include "engine/core/errors.hpp"
+#include "engine/material/material_params.hpp"
+#include "engine/neighbor/pair_loop.hpp"
+#include "engine/core/scene.hpp"
+#include "engine/sph/sph_setup.hpp"
+#include "engine/core/units.hpp"
+
+namespace mdsph {
+
+ParamSchema SPHStress::schema() {
+  ParamSchema s = material::j2_schema();
+  s.push_back(
+      p_bool("correction", false,
+             "first-order kernel gradient correction (Randles-Libersky) of the velocity gradient"));
+  s.push_back(
+      p_bool("atoms", true,
+             "MD-SPH coupling (PHYSICS §7.2): MD atoms count as neighbours in the velocity "
+             "gradient (volume m/rho from SPHDensity). Only acts when the scene has atoms"));
+  return s;
+}
+
+SPHStress::SPHStress(const ParamTable& p)
+    : Engine(p),
+      mat_(material::j2_from_params(p, "SPHStress")),
+      tait_(p.get_string("eos") == "tait"),
+      correction_(p.get_bool("correction")),
+      couple_atoms_(p.get_bool("atoms")),
+      tait_n_(p.get_real("tait_n")) {}
+
+void SPHStress::declare(FieldAccess& access) const {
+  access.reads("position");
+  access.reads("velocity");
+  access.reads("mass");
+  access.reads("kind");
+  access.reads("density");
+  access.reads("neighbors");
+  access.writes("deviatoric_stress");
+  access.writes("plastic_strain");
+  access.writes("yielded");
+  access.writes("pressure");
+  access.writes("stress");
+  if (correction_) access.writes("kernel_correction");
+  access.provides("strain_rate");
+  access.provides("spin");
+}
+
+void SPHStress::setup(Scene& scene) {
+  kernel_ = sph::scene_kernel(scene, name());
+  scene.sph.c0 = std::sqrt(units::kFtm2v * mat_.K() / scene.sph.rho0);
+  scene.sph.cL = std::sqrt(units::kFtm2v * (mat_.K() + 4.0 * mat_.G() / 3.0) / scene.sph.rho0);
+  atoms_ = false;
+  for (int k : scene.particles.kind()) atoms_ = atoms_ || (couple_atoms_ && k == int(Kind::MD));
+  want_rate_ = scene.particles.has("strain_rate") ? scene.demand_flag("strain_rate") : nullptr;
+}
+
+void SPHStress::step(Scene& scene) {
+  auto& ps = scene.particles;
+  const std::size_t n = ps.size();
+  const auto& m = ps.m();
+  const auto& v = ps.v();
+  const auto& rho = ps.get<double>("density");
+  const int* kind = ps.kind().data();
+  const int threads = omp_get_max_threads();
+  const sph::KernelTable k(kernel_);
+  const double rc2 = k.support() * k.support();
+  const bool atoms = atoms_;
+
+  // Pass 1: for each pair, grad_i W_ij = g; both partners get -(v_ij g^T) V_partner in the raw
+  // velocity gradient and, with the correction, -(x_ij g^T) V_partner in the moment matrix.
+  grad_.assign(n, Mat3::Zero());
+  if (correction_) moment_.assign(n, Mat3::Zero());
+  auto pass1 = [&](auto with_moment) {
+    constexpr bool kMoment = decltype(with_moment)::value;
+    ScatterBuffer<Mat3> grd(grad_, threads);
+    ScatterBuffer<Mat3> mom(kMoment ? moment_ : grad_, kMoment ? threads : 1);
+    for_each_pair(scene.neighbors, ps.x(), rc2, threads,
+                  [&](int t, std::size_t i, std::size_t j, const Vec3& dx, double r2) {
+                    // SPH particles sum over SPH neighbours, and over atoms when coupled.
+                    const bool si = kind[i] == 1, sj = kind[j] == 1;
+                    if (!(si && sj) && !(atoms && (si || sj))) return;
+                    const Vec3 g = k.grad(dx, std::sqrt(r2));
+                    const double vi = m[i] / rho[i], vj = m[j] / rho[j];
+                    const Mat3 vg = (v[i] - v[j]) * g.transpose();
+                    Mat3* gr = grd.for_thread(t);
+                    if (si) gr[i] -= vj * vg;
+                    if (sj) gr[j] -= vi * vg;
+                    if constexpr (kMoment) {
+                      const Mat3 xg = dx * g.transpose();
+                      Mat3* mo = mom.for_thread(t);
+                      if (si) mo[i] -= vj * xg;
+                      if (sj) mo[j] -= vi * xg;
+                    }
+                  });
+    grd.reduce();
+    if constexpr (kMoment) mom.reduce();
+  };
+  if (correction_)
+    pass1(std::true_type{});
+  else
+    pass1(std::false_type{});
+
+  // Pass 2: per particle, corrected gradient, constitutive update, stress.
+  auto& S6 = ps.get<Sym6>("deviatoric_stress");
+  auto& eps_p = ps.get<double>("plastic_strain");
+  auto& yielded = ps.get<int>("yielded");
+  auto& p = ps.get<double>("pressure");
+  auto& sigma = ps.get<Sym6>("stress");
+  const double rho0 = scene.sph.rho0, K = mat_.K(), dt = scene.dt;
+  const bool advance = !scene.initial_pass;
+  std::vector<Sym6>* correction = correction_ ? &ps.get<Sym6>("kernel_correction") : nullptr;
+  L_.assign(n, Mat3::Zero());
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (kind[i] != 1) continue;
+    Mat3 L = grad_[i];
+    if (correction_) {
+      // Fall back to the uncorrected gradient where the neighbourhood is too incomplete.
+      const double det = moment_[i].determinant();
+      Mat3 B = Mat3::Identity();
+      if (std::abs(det) > 1e-3) B = moment_[i].inverse();
+      L = L * B;
+      (*correction)[i] = to_sym6(B);
+    }
+    L_[i] = L;
+    Mat3 S = to_mat3(S6[i]);
+    if (advance) {
+      const material::ReturnResult r = material::j2_update(S, eps_p[i], L, dt, mat_);
+      S = r.S;
+      eps_p[i] += r.d_eps_p;
+      yielded[i] = r.yielded ? 1 : 0;
+      S6[i] = to_sym6(S);
+    }
+    p[i] = tait_ ? material::pressure_tait(rho[i], rho0, K, tait_n_)
+                 : material::pressure_linear(rho[i], rho0, K);
+    sigma[i] = to_sym6(S - p[i] * Mat3::Identity());
+  }
+  if (want_rate_ && *want_rate_) {  // L = D + W, W x = w x x
+    auto& D = ps.get<Sym6>("strain_rate");
+    auto& w = ps.get<Vec3>("spin");
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (kind[i] != 1) continue;
+      const Mat3& L = L_[i];
+      D[i] = to_sym6(0.5 * (L + L.transpose()));
+      w[i] = 0.5 * Vec3(L(2, 1) - L(1, 2), L(0, 2) - L(2, 0), L(1, 0) - L(0, 1));
+    }
+  }
+}
+
+}  // namespace mdsph

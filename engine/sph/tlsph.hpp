@@ -1,0 +1,72 @@
+// TLSPH: total-Lagrangian SPH solid (Vignjevic et al. 2006; Ganzenmüller 2015 — the formulation of
+// LAMMPS MACHDYN smd/tlsph), an alternative to SPHDensity + SPHStress + SPHForce for solids that
+// stay coherent. Neighbours, kernel gradients and the gradient correction are taken once, in the
+// reference (initial) configuration X; per step, for each SPH particle i:
+//
+//   M_i = sum_j V_j (X_j - X_i) (x) grad_i W(X_ij),  corrected gradient G_ij = M_i^-T grad_i
+//   W(X_ij) F_i = sum_j V_j (x_j - x_i) (x) G_ij     (deformation gradient, exact for linear
+//   motions) Fdot_i likewise with v;  L_i = Fdot_i F_i^-1;  J_i = det F_i;  rho_i = rho0 / J_i S_i:
+//   Jaumann Hooke + J2 radial return (the same pure functions as SPHStress), p_i = EOS(rho_i) P_i =
+//   J_i sigma_i F_i^-T  (first Piola-Kirchhoff) f_i = sum_j V_i V_j (P_i G_ij - P_j G_ji)   (equal
+//   and opposite per pair; G_ji = -M_j^-T grad_i W)
+//
+// plus Ganzenmüller's hourglass control
+// (a pair force on the part of x_ij that F_i X_ij does not explain) and optional Monaghan
+// viscosity on the current pair separation. Reference kernels have no tensile instability
+// (Belytschko et al. 2000): no artificial stress is needed. Pairs are fixed at setup, so the body
+// must not fracture or flow far from its reference state.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "engine/material/constitutive.hpp"
+#include "engine/core/engine.hpp"
+#include "engine/sph/sph_kernel.hpp"
+#include "engine/sph/sph_setup.hpp"
+#include "engine/core/tensor.hpp"
+
+namespace mdsph {
+
+class TLSPH : public Engine {
+ public:
+  static constexpr const char* kDoc =
+      "Total-Lagrangian SPH solid (stress and forces in one engine, instead of SPHDensity + "
+      "SPHStress + SPHForce): deformation gradient F from reference-configuration neighbours "
+      "with the kernel gradient correction, Jaumann Hooke + J2 radial return on L = dF/dt F^-1, "
+      "forces from the first Piola-Kirchhoff stress, hourglass control (hourglass, "
+      "Ganzenmueller 2015) and optional Monaghan viscosity (alpha, beta). Takes the material "
+      "table of SPHStress. Writes density = rho0/det F, pressure, stress. Stops with exit 3 when "
+      "det F <= 0 or dt exceeds the SPH limit.";
+  static ParamSchema schema();
+  explicit TLSPH(const ParamTable& p);
+
+  void declare(FieldAccess& access) const override;
+  void setup(Scene& scene) override;
+  void step(Scene& scene) override;
+
+  const material::J2Material& material() const { return mat_; }
+  // Deformation gradient and velocity gradient (1/ps) of each particle at the last step, for tests.
+  const std::vector<Mat3>& deformation_gradient() const { return F_; }
+  const std::vector<Mat3>& velocity_gradient() const { return L_; }
+  std::size_t reference_pairs() const { return pi_.size(); }
+
+ private:
+  void build_reference(Scene& scene);
+
+  material::J2Material mat_;
+  bool tait_ = false, midpoint_ = true;
+  double tait_n_ = 7.0, hourglass_ = 0.0, alpha_ = 0.0, beta_ = 0.0;
+  sph::TimeStepGuard guard_;
+  sph::Kernel kernel_;
+  // Reference pairs (i < j or images), each once: X = X_j + image shift - X_i (Å), grad_i W(X)
+  // (1/Å⁴), W(X) (1/Å³).
+  std::vector<std::int32_t> pi_, pj_;
+  std::vector<Vec3> X_, g_;
+  std::vector<double> w_;
+  // Per particle: reference volume (Å³), B = M^-1, F, dF/dt, L, and A = P B^T (so P G = A grad W).
+  std::vector<double> V0_;
+  std::vector<Mat3> B_, F_, Fdot_, L_, A_;
+};
+
+}  // namespace mdsph

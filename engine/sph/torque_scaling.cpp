@@ -1,0 +1,198 @@
+#include "engine/sph/torque_scaling.hpp"
+
+#include <cmath>
+
+#include <Eigen/Dense>
+
+#include "engine/core/errors.hpp"
+#include "engine/core/scene.hpp"
+
+namespace mdsph {
+
+namespace {
+
+// fn(k, i, j, x_ij) for every listed pair with both partners in the body and a nonzero SPH pair
+// force (x_ij = x_i - x_j - image shift): the pairs whose torque TorqueScaling works on.
+template <class Fn>
+void for_each_body_pair(const Scene& scene, const std::vector<char>& in_body,
+                        const std::vector<Vec3>& pair_f, Fn&& fn) {
+  const NeighborList& list = scene.neighbors;
+  const auto& x = scene.particles.x();
+  for (std::size_t i = 0; i < list.rows(); ++i) {
+    if (!in_body[i]) continue;
+    for (std::size_t k = list.row[i]; k < list.row[i + 1]; ++k) {
+      const std::size_t j = std::size_t(list.partner[k]);
+      if (!in_body[j] || pair_f[k].isZero(0.0)) continue;
+      fn(k, i, j, Vec3(x[i] - x[j] - list.shift[list.image[k]]));
+    }
+  }
+}
+
+}  // namespace
+
+ParamSchema TorqueScaling::schema() {
+  return {
+      p_choice("torque_fix", "scale", {"scale", "gauss"},
+               "scale: T1, pairwise scaling of the non-central pair forces; gauss: T2, global "
+               "Gaussian correction"),
+      p_string("group", std::string("all"), "the deformable body (its SPH particles)"),
+      p_list("exclude", {},
+             "groups left out of the body (rigid driver, fixed layers): their pairs keep their "
+             "torque"),
+      p_choice("axis", "all", {"all", "x", "y", "z"},
+               "torque components to remove: all three, or the one about x, y or z (plane "
+               "rotation; use the periodic axis of a periodic body)"),
+  };
+}
+
+TorqueScaling::TorqueScaling(const ParamTable& p)
+    : Engine(p), gauss_(p.get_string("torque_fix") == "gauss") {
+  const std::string& a = p.get_string("axis");
+  axis_ = a == "x" ? 0 : a == "y" ? 1 : a == "z" ? 2 : -1;
+}
+
+void TorqueScaling::declare(FieldAccess& access) const {
+  access.reads("position");
+  access.reads("mass");
+  access.reads("kind");
+  access.reads("group");
+  access.reads("neighbors");
+  access.reads("force");
+  access.writes("force");
+}
+
+void TorqueScaling::setup(Scene& scene) {
+  group_ = scene.find_group(params().get_string("group"));
+  exclude_ = 0;
+  for (const auto& g : params().get_list("exclude")) {
+    const std::uint32_t bit = scene.find_group(g);
+    if (bit == 0) throw ConfigError("TorqueScaling: excluding group 'all' leaves no body");
+    exclude_ |= bit;
+  }
+  scene.sph_pair_forces.keep = true;
+  obs_ = scene.register_observable(name() + "_torque[eV]");
+}
+
+// Internal torque of the body, sum over body pairs of x_ij x F_ij (origin-independent).
+Vec3 TorqueScaling::body_torque(const Scene& scene, const std::vector<Vec3>& pair_f) const {
+  Vec3 gamma = Vec3::Zero();
+  for_each_body_pair(
+      scene, in_body_, pair_f,
+      [&](std::size_t k, std::size_t, std::size_t, const Vec3& d) { gamma += d.cross(pair_f[k]); });
+  return gamma;
+}
+
+void TorqueScaling::step(Scene& scene) {
+  auto& ps = scene.particles;
+  const std::size_t n = ps.size();
+  if (scene.sph_pair_forces.f.size() != scene.neighbors.pairs())
+    throw ConfigError(
+        "TorqueScaling needs SPHForce earlier in the engine list (it works on its pair forces)");
+  in_body_.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t g = ps.group()[i];
+    in_body_[i] = ps.kind()[i] == 1 && (group_ == 0 || (g & group_)) && !(g & exclude_);
+  }
+  if (gauss_)
+    gauss(scene);
+  else
+    scale_pairs(scene);
+  scene.observables[obs_].value = before_;
+}
+
+double TorqueScaling::torque_after(const Scene& scene) const {
+  // T1 changed the pair forces; T2 added forces of torque gauss_torque_.
+  const Vec3 left = body_torque(scene, scene.sph_pair_forces.f);
+  return measure(gauss_ ? Vec3(left + gauss_torque_) : left);
+}
+
+// T1: F_ij <- F_c + s F_nc on the body pairs, s = s+ where the pair torque is along the net
+// torque e and s- where it is against, s+ = sqrt(|G-|/G+), s- = 1/s+: then s+ G+ + s- G- = 0.
+// About one axis this is exact in one pass; for all three components it is repeated (<= 3).
+void TorqueScaling::scale_pairs(Scene& scene) {
+  auto& f = scene.particles.f();
+  auto& pf = scene.sph_pair_forces.f;
+  const int passes = axis_ < 0 ? 3 : 1;
+  for (int pass = 0; pass < passes; ++pass) {
+    Vec3 gamma = Vec3::Zero();
+    double g_plus = 0, g_minus = 0, total = 0;
+    Vec3 e = Vec3::Zero();
+    // About an axis one sweep gives the net torque and its split along +axis (flipped below if
+    // the net torque is negative); for all components a second sweep splits along gamma.
+    if (axis_ >= 0) e[axis_] = 1.0;
+    for (int sweep = 0; sweep < (axis_ >= 0 ? 1 : 2); ++sweep) {
+      for_each_body_pair(scene, in_body_, pf,
+                         [&](std::size_t k, std::size_t, std::size_t, const Vec3& d) {
+                           const Vec3 tau = d.cross(pf[k]);
+                           if (sweep == 0) gamma += tau, total += tau.norm();
+                           if (sweep == 1 || axis_ >= 0) {
+                             const double t = tau.dot(e);
+                             (t > 0 ? g_plus : g_minus) += t;
+                           }
+                         });
+      if (sweep == 0) {
+        if (pass == 0) before_ = measure(gamma);
+        if (axis_ >= 0 && gamma[axis_] < 0) {
+          e = -e;
+          std::swap(g_plus, g_minus);
+          g_plus = -g_plus, g_minus = -g_minus;
+        } else if (axis_ < 0 && gamma.norm() > 0) {
+          e = gamma / gamma.norm();
+        }
+        if (!(std::abs(gamma.dot(e)) > 1e-14 * total)) return;  // nothing left to remove
+      }
+    }
+    // g_plus > 0 here (the net torque along e is positive).
+    const double s_plus = g_minus < 0 ? std::sqrt(-g_minus / g_plus) : 0.0;
+    const double s_minus = g_minus < 0 ? 1.0 / s_plus : 1.0;
+    for_each_body_pair(scene, in_body_, pf,
+                       [&](std::size_t k, std::size_t i, std::size_t j, const Vec3& d) {
+                         const Vec3 u = d.normalized();
+                         const Vec3 nc = pf[k] - pf[k].dot(u) * u;
+                         const double s = d.cross(pf[k]).dot(e) > 0 ? s_plus : s_minus;
+                         const Vec3 df = (s - 1.0) * nc;
+                         pf[k] += df;
+                         f[i] += df;
+                         f[j] -= df;
+                       });
+  }
+}
+
+// T2: dF_i = m_i alpha x r_i over the body, alpha = -I^-1 Gamma (or its component about the
+// axis), r_i = x_i - x_cm: sum dF_i = 0 and sum r_i x dF_i = I alpha = -Gamma.
+void TorqueScaling::gauss(Scene& scene) {
+  auto& ps = scene.particles;
+  const auto& x = ps.x();
+  const auto& m = ps.m();
+  auto& f = ps.f();
+  const Vec3 gamma = body_torque(scene, scene.sph_pair_forces.f);
+  before_ = measure(gamma);
+  double mass = 0;
+  Vec3 cm = Vec3::Zero();
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (in_body_[i]) mass += m[i], cm += m[i] * x[i];
+  gauss_torque_ = Vec3::Zero();
+  if (!(mass > 0)) return;
+  cm /= mass;
+  Mat3 inertia = Mat3::Zero();
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (in_body_[i]) {
+      const Vec3 r = x[i] - cm;
+      inertia += m[i] * (r.squaredNorm() * Mat3::Identity() - r * r.transpose());
+    }
+  Vec3 alpha = Vec3::Zero();
+  if (axis_ >= 0) {
+    if (inertia(axis_, axis_) > 0) alpha[axis_] = -gamma[axis_] / inertia(axis_, axis_);
+  } else {
+    alpha = -inertia.ldlt().solve(gamma);
+  }
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (in_body_[i]) {
+      const Vec3 r = x[i] - cm;
+      const Vec3 df = m[i] * alpha.cross(r);
+      f[i] += df;
+      gauss_torque_ += r.cross(df);
+    }
+}
+
+}  // namespace mdsph
