@@ -1,0 +1,110 @@
+// Internal header of the Lua binding (lua/*.cpp): the state of one scene load, the guard every C
+// function runs in, and the Lua value type. Not for engines: only lua/ includes it.
+//
+// Conventions of the binding:
+//  - every C function registered with Lua is wrapped in `guarded`, which turns C++ exceptions
+//    into Lua errors *after* the catch block has ended and all C++ locals are destroyed, so no
+//    exception and no destructor-owning frame is crossed by Lua's longjmp;
+//  - inside guarded bodies only non-raising Lua API calls are used (lua_type, lua_to*x,
+//    lua_rawget*, lua_next on plain tables), and errors are thrown as C++ exceptions;
+//  - error locations come from the innermost stack frame that belongs to the scene file.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+extern "C" {
+#include <lauxlib.h>
+#include <lua.h>
+#include <lualib.h>
+}
+
+#include "engine/core/engine.hpp"
+#include "engine/core/errors.hpp"
+#include "lua/scene_script.hpp"
+
+namespace mdsph::lua {
+
+inline constexpr const char* kEngineMeta = "mdsph.engine";
+
+// A Lua value converted to C++ (tables recursively: array part and string keys).
+struct LValue {
+  enum Type { Nil, Bool, Int, Real, String, Table, Other } type = Nil;
+  bool b = false;
+  std::int64_t i = 0;
+  double d = 0;
+  std::string s;
+  std::vector<LValue> array;
+  std::map<std::string, LValue> fields;
+  const char* type_name() const {
+    switch (type) {
+      case Nil:
+        return "nil";
+      case Bool:
+        return "a boolean";
+      case Int:
+        return "an integer";
+      case Real:
+        return "a number";
+      case String:
+        return "a string";
+      case Table:
+        return "a table";
+      default:
+        return "an unsupported value";
+    }
+  }
+  bool is_number() const { return type == Int || type == Real; }
+  double number() const { return type == Int ? double(i) : d; }
+};
+
+// Convert the Lua value at stack index idx (tables recursively, to depth 8).
+LValue to_value(lua_State* L, int idx, int depth = 0);
+
+// State of one scene load, reachable from every C function through the Lua registry.
+struct Loader {
+  std::string path;
+  const SceneOptions* options = nullptr;
+  LoadedScene* out = nullptr;
+  std::vector<std::unique_ptr<Engine>> created;  // by userdata index
+  std::vector<std::string> created_at;
+  std::map<std::string, bool> sets_used;
+  bool box_set = false, simulation_set = false, engines_set = false;
+  Vec3 layer_spacing = Vec3::Zero();  // from the last lattice built
+};
+
+// The Loader of the scene being loaded (kept in the Lua registry).
+Loader& loader(lua_State* L);
+
+// file:line of the innermost stack frame that runs scene code (skips C and prelude frames).
+std::string scene_location(lua_State* L);
+
+template <class Body>
+int guarded(lua_State* L, Body&& body) {
+  {
+    std::string message;
+    try {
+      return body();
+    } catch (const ConfigError& e) {
+      message = e.message();
+    } catch (const std::exception& e) {
+      message = e.what();
+    }
+    message = scene_location(L) + ": " + message;
+    lua_pushlstring(L, message.data(), message.size());
+  }  // every C++ local is gone before Lua unwinds
+  return lua_error(L);
+}
+
+// The single table argument of a scene function `fn{ ... }`.
+LValue table_arg(lua_State* L, const char* fn);
+
+// Registration of the scene functions, one group per file.
+void register_params(lua_State* L);    // params{}            (lua/scene_params.cpp)
+void register_builders(lua_State* L);  // box{}, fcc{}, ...   (lua/builder_functions.cpp)
+void register_engines(lua_State* L);   // engines{}, Name{}   (lua/engine_functions.cpp)
+
+}  // namespace mdsph::lua
