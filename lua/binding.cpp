@@ -53,6 +53,9 @@ LValue to_value(lua_State* L, int idx, int depth) {
       }
       break;
     }
+    case LUA_TUSERDATA:
+      v.type = luaL_testudata(L, idx, kUnsetMeta) ? LValue::Unset : LValue::Other;
+      break;
     default:
       v.type = LValue::Other;
       break;
@@ -83,6 +86,30 @@ LValue table_arg(lua_State* L, const char* fn) {
     throw ConfigError(std::string(fn) + " expects one table argument: " + fn +
                       "{ key = value, ... }");
   return to_value(L, 1);
+}
+
+ParamValue to_param_value(const LValue& v, const std::string& owner, const std::string& key) {
+  switch (v.type) {
+    case LValue::Bool:
+      return v.b;
+    case LValue::Int:
+      return v.i;
+    case LValue::Real:
+      return v.d;
+    case LValue::String:
+      return v.s;
+    case LValue::Table: {
+      std::vector<std::string> list;
+      for (const auto& e : v.array) {
+        if (e.type != LValue::String || !v.fields.empty())
+          throw ConfigError(owner + ": parameter '" + key + "' must be a list of strings");
+        list.push_back(e.s);
+      }
+      return list;
+    }
+    default:
+      throw ConfigError(owner + ": parameter '" + key + "' has an unsupported type");
+  }
 }
 
 }  // namespace mdsph::lua

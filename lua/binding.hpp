@@ -29,10 +29,12 @@ extern "C" {
 namespace mdsph::lua {
 
 inline constexpr const char* kEngineMeta = "mdsph.engine";
+// Metatable of the `unset` marker (params{}: a parameter without a default).
+inline constexpr const char* kUnsetMeta = "mdsph.unset";
 
 // A Lua value converted to C++ (tables recursively: array part and string keys).
 struct LValue {
-  enum Type { Nil, Bool, Int, Real, String, Table, Other } type = Nil;
+  enum Type { Nil, Bool, Int, Real, String, Table, Unset, Other } type = Nil;
   bool b = false;
   std::int64_t i = 0;
   double d = 0;
@@ -53,6 +55,8 @@ struct LValue {
         return "a string";
       case Table:
         return "a table";
+      case Unset:
+        return "unset";
       default:
         return "an unsupported value";
     }
@@ -64,6 +68,11 @@ struct LValue {
 // Convert the Lua value at stack index idx (tables recursively, to depth 8).
 LValue to_value(lua_State* L, int idx, int depth = 0);
 
+// A parameter value of `owner`'s key `key`: boolean, integer, number, string or list of strings.
+ParamValue to_param_value(const LValue& v, const std::string& owner, const std::string& key);
+
+const std::vector<SceneFunction>& all_scene_functions();
+
 // State of one scene load, reachable from every C function through the Lua registry.
 struct Loader {
   std::string path;
@@ -74,6 +83,7 @@ struct Loader {
   std::map<std::string, bool> sets_used;
   bool box_set = false, simulation_set = false, engines_set = false;
   Vec3 layer_spacing = Vec3::Zero();  // from the last lattice built
+  std::vector<int> params_tables;     // registry references of the tables params{} returned
 };
 
 // The Loader of the scene being loaded (kept in the Lua registry).
@@ -106,5 +116,7 @@ LValue table_arg(lua_State* L, const char* fn);
 void register_params(lua_State* L);    // params{}            (lua/scene_params.cpp)
 void register_builders(lua_State* L);  // box{}, fcc{}, ...   (lua/builder_functions.cpp)
 void register_engines(lua_State* L);   // engines{}, Name{}   (lua/engine_functions.cpp)
+// After the scene has run: copy the final values of the params{} tables into LoadedScene::params.
+void read_back_params(lua_State* L);
 
 }  // namespace mdsph::lua

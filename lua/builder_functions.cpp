@@ -13,126 +13,103 @@ namespace mdsph::lua {
 
 namespace {
 
-// Typed access to the argument table of a builder call; unknown keys are errors.
+// The argument table of a scene function, checked against the function's schema by
+// validate_params (the machinery of the engines' parameters): unknown keys, types, ranges and
+// choices, defaults. Lists of 3 numbers are checked here; Lua values (functions, tables of a
+// documented form) are read by the function itself. Every accessor names a key of the schema.
 class Args {
  public:
-  Args(std::string fn, LValue table) : fn_(std::move(fn)), t_(std::move(table)) {
+  Args(const SceneFunction& fn, LValue table) : fn_(fn), t_(std::move(table)) {
     if (t_.type != LValue::Table)
-      throw ConfigError(fn_ + " expects a table argument: " + fn_ + "{ key = value, ... }");
+      throw ConfigError(fn_.name + " expects a table argument: " + fn_.name +
+                        "{ key = value, ... }");
     if (!t_.array.empty())
-      throw ConfigError(fn_ + " takes named keys only (key = value), not a list");
+      throw ConfigError(fn_.name + " takes named keys only (key = value), not a list");
+    std::map<std::string, ParamValue> given;
+    for (const auto& [k, v] : t_.fields) {
+      const ParamSpec* s = find(k);
+      if (s && s->type == ParamType::Vec3) {
+        vec3_of(v, k);  // checks the form
+        given[k] = std::string("{...}");
+      } else if (s && s->type == ParamType::Lua) {
+        given[k] = std::string("(Lua value)");
+      } else {
+        given[k] = to_param_value(v, fn_.name, k);
+      }
+    }
+    values_ = validate_params(fn_.schema, given, fn_.name);
   }
-  bool has(const std::string& k) const { return t_.fields.count(k) > 0; }
-  const LValue* get(const std::string& k) {
-    used_.push_back(k);
+  bool has(const std::string& k) const {
+    spec(k);
+    return t_.fields.count(k) > 0;
+  }
+  double real(const std::string& k) const { return values_.get_real(present(k)); }
+  std::int64_t integer(const std::string& k) const { return values_.get_int(present(k)); }
+  bool boolean(const std::string& k) const { return values_.get_bool(present(k)); }
+  const std::string& string(const std::string& k) const { return values_.get_string(present(k)); }
+  const std::vector<std::string>& strings(const std::string& k) const {
+    return values_.get_list(present(k));
+  }
+  Vec3 vec3(const std::string& k) const {
+    const ParamSpec& s = spec(k);
+    if (auto it = t_.fields.find(k); it != t_.fields.end()) return vec3_of(it->second, k);
+    if (!s.fallback) throw std::logic_error(fn_.name + ": '" + k + "' has no default");
+    return vec3_text(std::get<std::string>(*s.fallback));
+  }
+  // A Lua value the function reads itself; nullptr when absent.
+  const LValue* lua(const std::string& k) const {
+    spec(k);
     auto it = t_.fields.find(k);
     return it == t_.fields.end() ? nullptr : &it->second;
-  }
-  double real(const std::string& k, std::optional<double> def = {}, const std::string& unit = "") {
-    const LValue* v = get(k);
-    if (!v) {
-      if (def) return *def;
-      throw ConfigError(fn_ + ": key '" + k + "' is required (a number" +
-                        (unit.empty() ? "" : " in " + unit) + ")");
-    }
-    if (!v->is_number() || !std::isfinite(v->number()))
-      throw ConfigError(fn_ + ": key '" + k + "' must be a number" +
-                        (unit.empty() ? "" : " in " + unit) + ", got " + v->type_name());
-    return v->number();
-  }
-  std::int64_t integer(const std::string& k, std::optional<std::int64_t> def = {}) {
-    const LValue* v = get(k);
-    if (!v) {
-      if (def) return *def;
-      throw ConfigError(fn_ + ": key '" + k + "' is required (an integer)");
-    }
-    if (v->type == LValue::Real && std::floor(v->d) == v->d) return std::int64_t(v->d);
-    if (v->type != LValue::Int)
-      throw ConfigError(fn_ + ": key '" + k + "' must be an integer, got " + v->type_name());
-    return v->i;
-  }
-  bool boolean(const std::string& k, bool def) {
-    const LValue* v = get(k);
-    if (!v) return def;
-    if (v->type != LValue::Bool)
-      throw ConfigError(fn_ + ": key '" + k + "' must be true or false, got " + v->type_name());
-    return v->b;
-  }
-  std::string string(const std::string& k, std::optional<std::string> def = {}) {
-    const LValue* v = get(k);
-    if (!v) {
-      if (def) return *def;
-      throw ConfigError(fn_ + ": key '" + k + "' is required (a string)");
-    }
-    if (v->type != LValue::String)
-      throw ConfigError(fn_ + ": key '" + k + "' must be a string, got " + v->type_name());
-    return v->s;
-  }
-  std::string choice(const std::string& k, const std::string& def,
-                     const std::vector<std::string>& valid) {
-    const std::string s = string(k, def);
-    if (std::find(valid.begin(), valid.end(), s) == valid.end()) {
-      std::string list;
-      for (const auto& c : valid) list += (list.empty() ? "" : ", ") + c;
-      throw ConfigError(fn_ + ": " + k + " = \"" + s + "\" is not valid; valid values: " + list);
-    }
-    return s;
-  }
-  std::vector<double> numbers(const std::string& k, std::size_t n, const std::string& unit) {
-    const LValue* v = get(k);
-    if (!v) throw ConfigError(fn_ + ": key '" + k + "' is required");
-    return numbers_of(*v, k, n, unit);
   }
   std::vector<double> numbers_of(const LValue& v, const std::string& k, std::size_t n,
                                  const std::string& unit) const {
     if (v.type != LValue::Table || v.array.size() != n || !v.fields.empty())
-      throw ConfigError(fn_ + ": " + k + " must be a list of " + std::to_string(n) + " numbers" +
-                        (unit.empty() ? "" : " (" + unit + ")") + ", got " + v.type_name());
+      throw ConfigError(fn_.name + ": " + k + " must be a list of " + std::to_string(n) +
+                        " numbers" + (unit.empty() ? "" : " (" + unit + ")") + ", got " +
+                        v.type_name());
     std::vector<double> out;
     for (const auto& e : v.array) {
       if (!e.is_number() || !std::isfinite(e.number()))
-        throw ConfigError(fn_ + ": " + k + " must contain numbers only");
+        throw ConfigError(fn_.name + ": " + k + " must contain numbers only");
       out.push_back(e.number());
     }
     return out;
   }
-  Vec3 vec3(const std::string& k, std::optional<Vec3> def, const std::string& unit) {
-    if (!has(k) && def) return get(k), *def;
-    auto v = numbers(k, 3, unit);
-    return Vec3(v[0], v[1], v[2]);
-  }
-  std::vector<std::string> strings(const std::string& k) {
-    const LValue* v = get(k);
-    if (!v) return {};
-    if (v->type == LValue::String) return {v->s};
-    if (v->type != LValue::Table || !v->fields.empty())
-      throw ConfigError(fn_ + ": " + k + " must be a string or a list of strings");
-    std::vector<std::string> out;
-    for (const auto& e : v->array) {
-      if (e.type != LValue::String)
-        throw ConfigError(fn_ + ": " + k + " must be a string or a list of strings");
-      out.push_back(e.s);
-    }
-    return out;
-  }
-  // Call after reading every key: anything left over is a typo or an unsupported option.
-  void finish() const {
-    std::vector<std::string> known(used_);
-    std::sort(known.begin(), known.end());
-    known.erase(std::unique(known.begin(), known.end()), known.end());
-    for (const auto& [k, v] : t_.fields)
-      if (!std::binary_search(known.begin(), known.end(), k)) {
-        std::string list;
-        for (const auto& u : known) list += (list.empty() ? "" : ", ") + u;
-        throw ConfigError(fn_ + ": unknown key '" + k + "'; valid keys: " + list);
-      }
-  }
-  const std::string& fn() const { return fn_; }
 
  private:
-  std::string fn_;
+  const ParamSpec* find(const std::string& k) const {
+    for (const auto& s : fn_.schema)
+      if (s.name == k) return &s;
+    return nullptr;
+  }
+  const ParamSpec& spec(const std::string& k) const {
+    const ParamSpec* s = find(k);
+    if (!s) throw std::logic_error(fn_.name + ": '" + k + "' is not in its schema");
+    return *s;
+  }
+  const std::string& present(const std::string& k) const {
+    const ParamSpec& s = spec(k);
+    if (s.optional && !t_.fields.count(k))
+      throw std::logic_error(fn_.name + ": optional '" + k + "' read without has()");
+    return s.name;
+  }
+  Vec3 vec3_of(const LValue& v, const std::string& k) const {
+    auto x = numbers_of(v, k, 3, spec(k).unit);
+    return Vec3(x[0], x[1], x[2]);
+  }
+  // A default written as "{a, b, c}" in the schema.
+  static Vec3 vec3_text(const std::string& text) {
+    Vec3 out = Vec3::Zero();
+    std::istringstream in(text);
+    char c = 0;
+    in >> c >> out[0] >> c >> out[1] >> c >> out[2];
+    return out;
+  }
+
+  const SceneFunction& fn_;
   LValue t_;
-  std::vector<std::string> used_;
+  ParamTable values_;
 };
 
 int axis_of(const std::string& s) {
@@ -149,16 +126,129 @@ std::uint32_t group_bits(Scene& scene, const std::vector<std::string>& names) {
   return bits;
 }
 
+// ---- the schemas: what `mdsph engines` documents under "Scene functions" ----------------------
+
+SceneFunction fn_box() {
+  return {"box",
+          "The simulation box: orthorhombic, from lo to hi (or lo + size), periodic per axis.",
+          {p_vec3("lo", "{0, 0, 0}", "Å", "lower corner"),
+           p_vec3("hi", "", "Å", "upper corner (give hi or size)", true),
+           p_vec3("size", "", "Å", "edge lengths (give hi or size)", true),
+           p_lua("periodic", "{true, true, true}", "periodicity along x, y, z: 3 booleans")}};
+}
+SceneFunction fn_simulation() {
+  return {"simulation",
+          "The time step and the number of steps of the run (--steps overrides).",
+          {p_real("dt", {}, 0.0, 1.0, "ps", "time step, in (0, 1]"),
+           p_int("steps", {}, 0.0, {}, "", "number of steps")}};
+}
+SceneFunction fn_fcc() {
+  return {"fcc",
+          "A block of fcc lattice sites, 4 per conventional cell, x[100] y[010] z[001]; returns "
+          "the number of particles added.",
+          {p_real("a", {}, 1e-6, {}, "Å", "lattice constant"),
+           p_lua("cells", "", "conventional cells: n (n x n x n) or {nx, ny, nz}"),
+           p_vec3("origin", "{0, 0, 0}", "Å", "corner of the block"),
+           p_real("mass", {}, 1e-12, {}, "amu", "mass of each particle"),
+           p_choice("kind", "md", {"md", "sph"}, "MD atoms or SPH particles"),
+           p_choice("orient", "x[100] y[010] z[001]", {"x[100] y[010] z[001]"},
+                    "crystal orientation (only the cube orientation for now)"),
+           p_list("group", {}, "groups the particles join")}};
+}
+SceneFunction fn_sph() {
+  return {
+      "sph",
+      "The SPH discretisation shared by every SPH engine of the scene (call once): kernel, "
+      "particle spacing, smoothing length h = h_factor spacing, reference density.",
+      {p_choice("kernel", "cubic_spline", {"cubic_spline", "wendland_c2"}, "SPH kernel"),
+       p_real("spacing", {}, 0.0, {}, "Å", "initial particle spacing (> 0)"),
+       p_real("h_factor", 1.3, {}, {}, "",
+              "h / spacing: 1.2-1.5 (cubic_spline) or 1.3-2.0 (wendland_c2), docs/physics.md §1"),
+       p_real("rho0", {}, 0.0, {}, "amu/Å³", "reference density (> 0)")}};
+}
+SceneFunction fn_block() {
+  return {"block",
+          "A simple cubic block of particles from lo to hi, spacing dx, the first at lo + dx/2, "
+          "mass = density dx³; with `where`, only the sites where it returns true. Returns the "
+          "number added.",
+          {p_vec3("lo", "", "Å", "lower corner"), p_vec3("hi", "", "Å", "upper corner"),
+           p_real("spacing", {}, 0.0, {}, "Å", "lattice spacing (> 0)"),
+           p_real("density", {}, 0.0, {}, "amu/Å³", "density, gives the particle mass (> 0)"),
+           p_choice("kind", "sph", {"md", "sph"}, "MD atoms or SPH particles"),
+           p_list("group", {}, "groups the particles join"),
+           p_lua("where", "", "function(x, y, z) returning true for the sites to fill", true)}};
+}
+SceneFunction fn_set_velocity() {
+  return {"set_velocity",
+          "Set the velocity of a group: uniform (v) or a function of the position (fn). Returns "
+          "the number of particles set.",
+          {p_string("group", "all", "the group"),
+           p_vec3("v", "", "Å/ps", "uniform velocity (give v or fn)", true),
+           p_lua("fn", "", "function(x, y, z) returning vx, vy, vz in Å/ps (give v or fn)", true)}};
+}
+SceneFunction fn_select() {
+  ParamSpec kind{"kind",
+                 ParamType::Choice,
+                 "",
+                 std::nullopt,
+                 {},
+                 {},
+                 {"md", "sph"},
+                 "make the selected particles MD atoms or SPH particles",
+                 true};
+  ParamSpec spacing = p_real("spacing", {}, 0.0, {}, "Å",
+                             "layer spacing (default: that of the last lattice built)");
+  spacing.optional = true;
+  return {"select",
+          "Select particles by atomic layers, a region and/or a function, then change their kind "
+          "and/or add them to groups. Returns the number selected.",
+          {p_choice("axis", "y", {"x", "y", "z"}, "axis along which layers are counted"),
+           p_lua("layers", "", "{from, to}: layer indices along axis, the lowest layer = 0", true),
+           spacing, p_lua("region", "", "{ lo = {x, y, z}, hi = {x, y, z} } in Å", true),
+           p_lua("where", "", "function(x, y, z) returning true for the particles to select", true),
+           kind, p_list("group", {}, "groups the selected particles join")}};
+}
+SceneFunction fn_velocities() {
+  return {"velocities",
+          "Random velocities of a group at temperature T: Gaussian, zero total momentum, scaled "
+          "to T exactly; reproducible with the seed.",
+          {p_real("temperature", {}, 0.0, {}, "K", "temperature"),
+           p_int("seed", {}, 0.0, {}, "", "random seed"), p_string("group", "all", "the group")}};
+}
+SceneFunction fn_read_xyz() {
+  return {"read_xyz",
+          "Read particles from an extended-XYZ file (box and periodicity from its header: "
+          "Lattice=, pbc=); returns the number read. Do not call box{} as well.",
+          {p_string("file", {}, "the file (relative to the working directory)"),
+           p_choice("kind", "md", {"md", "sph"}, "MD atoms or SPH particles"),
+           p_lua("masses", "", "{ species = mass in amu, ... } for species without a built-in mass",
+                 true)}};
+}
+
+// The spec table of each function, built once.
+const SceneFunction& spec_of(SceneFunction (*make)()) {
+  static std::map<SceneFunction (*)(), SceneFunction> cache;
+  auto it = cache.find(make);
+  if (it == cache.end()) it = cache.emplace(make, make()).first;
+  return it->second;
+}
+
+Args args_of(lua_State* L, SceneFunction (*make)()) {
+  const SceneFunction& fn = spec_of(make);
+  return Args(fn, table_arg(L, fn.name.c_str()));
+}
+
+// ---- the functions -----------------------------------------------------------------------------
+
 int l_box(lua_State* L) {
   return guarded(L, [&] {
     Loader& ld = loader(L);
-    Args a("box", table_arg(L, "box"));
+    Args a = args_of(L, fn_box);
     Box& b = ld.out->scene->box;
-    b.lo = a.vec3("lo", Vec3::Zero(), "Å");
+    b.lo = a.vec3("lo");
     if (a.has("size") == a.has("hi")) throw ConfigError("box: give exactly one of hi or size (Å)");
-    b.hi = a.has("size") ? Vec3(b.lo + a.vec3("size", {}, "Å")) : a.vec3("hi", {}, "Å");
-    if (a.has("periodic")) {
-      const LValue* p = a.get("periodic");
+    b.hi = a.has("size") ? Vec3(b.lo + a.vec3("size")) : a.vec3("hi");
+    if (const LValue* p = a.lua("periodic")) {
       if (p->type != LValue::Table || p->array.size() != 3)
         throw ConfigError("box: periodic must be a list of 3 booleans, e.g. {true, true, false}");
       for (int k = 0; k < 3; ++k) {
@@ -166,10 +256,7 @@ int l_box(lua_State* L) {
           throw ConfigError("box: periodic must be a list of 3 booleans");
         b.periodic[k] = p->array[k].b;
       }
-    } else {
-      a.get("periodic");
     }
-    a.finish();
     for (int k = 0; k < 3; ++k)
       if (!(b.hi[k] > b.lo[k])) throw ConfigError("box: hi must exceed lo along every axis");
     ld.box_set = true;
@@ -180,14 +267,11 @@ int l_box(lua_State* L) {
 int l_simulation(lua_State* L) {
   return guarded(L, [&] {
     Loader& ld = loader(L);
-    Args a("simulation", table_arg(L, "simulation"));
-    const double dt = a.real("dt", {}, "ps");
-    const std::int64_t steps = a.integer("steps");
-    a.finish();
-    if (!(dt > 0) || dt > 1.0) throw ConfigError("simulation: dt must be in (0, 1] ps");
-    if (steps < 0) throw ConfigError("simulation: steps must be >= 0");
+    Args a = args_of(L, fn_simulation);
+    const double dt = a.real("dt");
+    if (!(dt > 0)) throw ConfigError("simulation: dt must be in (0, 1] ps");
     ld.out->scene->dt = dt;
-    ld.out->steps = steps;
+    ld.out->steps = a.integer("steps");
     ld.simulation_set = true;
     return 0;
   });
@@ -196,11 +280,10 @@ int l_simulation(lua_State* L) {
 int l_fcc(lua_State* L) {
   return guarded(L, [&] {
     Loader& ld = loader(L);
-    Args a("fcc", table_arg(L, "fcc"));
+    Args a = args_of(L, fn_fcc);
     FccSpec s;
-    s.a = a.real("a", {}, "Å");
-    const LValue* c = a.get("cells");
-    if (!c) throw ConfigError("fcc: cells is required: a number or {nx, ny, nz}");
+    s.a = a.real("a");
+    const LValue* c = a.lua("cells");
     if (c->type == LValue::Int)
       s.cells = {int(c->i), int(c->i), int(c->i)};
     else {
@@ -210,12 +293,10 @@ int l_fcc(lua_State* L) {
         s.cells[k] = int(v[k]);
       }
     }
-    s.origin = a.vec3("origin", Vec3::Zero(), "Å");
-    s.mass = a.real("mass", {}, "amu");
-    s.kind = kind_of(a.choice("kind", "md", {"md", "sph"}));
-    a.choice("orient", "x[100] y[010] z[001]", {"x[100] y[010] z[001]"});
+    s.origin = a.vec3("origin");
+    s.mass = a.real("mass");
+    s.kind = kind_of(a.string("kind"));
     s.groups = group_bits(*ld.out->scene, a.strings("group"));
-    a.finish();
     const std::size_t n = build_fcc(*ld.out->scene, s);
     ld.layer_spacing = Vec3::Constant(0.5 * s.a);
     lua_pushinteger(L, lua_Integer(n));
@@ -228,20 +309,19 @@ int l_sph(lua_State* L) {
     Loader& ld = loader(L);
     SPHSettings& sph = ld.out->scene->sph;
     if (sph.defined) throw ConfigError("sph{...} may be called only once");
-    Args a("sph", table_arg(L, "sph"));
-    sph.kernel = a.choice("kernel", "cubic_spline", {"cubic_spline", "wendland_c2"});
-    sph.spacing = a.real("spacing", {}, "Å");
+    Args a = args_of(L, fn_sph);
+    sph.kernel = a.string("kernel");
+    sph.spacing = a.real("spacing");
     const double lo = sph.kernel == "cubic_spline" ? 1.2 : 1.3;
     const double hi = sph.kernel == "cubic_spline" ? 1.5 : 2.0;
-    const double factor = a.real("h_factor", 1.3);
-    sph.rho0 = a.real("rho0", {}, "amu/Å³");
-    a.finish();
+    const double factor = a.real("h_factor");
+    sph.rho0 = a.real("rho0");
     if (!(sph.spacing > 0)) throw ConfigError("sph: spacing must be positive (Å)");
     if (!(sph.rho0 > 0)) throw ConfigError("sph: rho0 must be positive (amu/Å³)");
     if (factor < lo || factor > hi) {
       std::ostringstream os;
       os << "sph: h_factor = " << factor << " is outside the admissible range [" << lo << ", " << hi
-         << "] of the " << sph.kernel << " kernel (docs/PHYSICS.md §1.3)";
+         << "] of the " << sph.kernel << " kernel (docs/physics.md §1)";
       throw ConfigError(os.str());
     }
     sph.h = factor * sph.spacing;
@@ -250,8 +330,6 @@ int l_sph(lua_State* L) {
   });
 }
 
-// The optional `where = function(x, y, z) return boolean end` of the table at stack index 1:
-// true when absent. Used by block{} (which particles to create) and select{} (which to pick).
 bool where_holds(lua_State* L, const char* owner, const Vec3& x) {
   lua_pushstring(L, "where");
   lua_rawget(L, 1);
@@ -281,19 +359,18 @@ bool where_holds(lua_State* L, const char* owner, const Vec3& x) {
 
 // A simple cubic block of particles: spacing dx, first particle at lo + dx/2, mass = density dx³;
 // with `where`, only the lattice sites where it returns true (a cylinder, a ring, ...).
+
 int l_block(lua_State* L) {
   return guarded(L, [&] {
     Loader& ld = loader(L);
     Scene& scene = *ld.out->scene;
-    Args a("block", table_arg(L, "block"));
-    const Vec3 lo = a.vec3("lo", {}, "Å");
-    const Vec3 hi = a.vec3("hi", {}, "Å");
-    const double dx = a.real("spacing", {}, "Å");
-    const double density = a.real("density", {}, "amu/Å³");
-    const Kind kind = kind_of(a.choice("kind", "sph", {"md", "sph"}));
+    Args a = args_of(L, fn_block);
+    const Vec3 lo = a.vec3("lo");
+    const Vec3 hi = a.vec3("hi");
+    const double dx = a.real("spacing");
+    const double density = a.real("density");
+    const Kind kind = kind_of(a.string("kind"));
     const std::uint32_t groups = group_bits(scene, a.strings("group"));
-    a.get("where");
-    a.finish();
     if (!(dx > 0) || !(density > 0))
       throw ConfigError("block: spacing and density must be positive");
     std::array<long, 3> n{};
@@ -323,20 +400,17 @@ int l_block(lua_State* L) {
   });
 }
 
-// Set the velocity of a group (Å/ps): uniform (v = {vx, vy, vz}) or a Lua function of the
-// position (fn = function(x, y, z) return vx, vy, vz end).
 int l_set_velocity(lua_State* L) {
   return guarded(L, [&] {
     Loader& ld = loader(L);
     Scene& scene = *ld.out->scene;
-    Args a("set_velocity", table_arg(L, "set_velocity"));
-    const std::uint32_t mask = scene.find_group(a.string("group", "all"));
-    const bool has_fn = a.get("fn") != nullptr;
+    Args a = args_of(L, fn_set_velocity);
+    const std::uint32_t mask = scene.find_group(a.string("group"));
+    const bool has_fn = a.has("fn");
     const bool has_v = a.has("v");
     if (has_fn == has_v)
       throw ConfigError("set_velocity: give exactly one of v = {vx, vy, vz} or fn");
-    const Vec3 v = has_v ? a.vec3("v", {}, "Å/ps") : Vec3::Zero();
-    a.finish();
+    const Vec3 v = has_v ? a.vec3("v") : Vec3::Zero();
     if (has_fn) {
       lua_pushstring(L, "fn");
       lua_rawget(L, 1);
@@ -382,21 +456,18 @@ int l_select(lua_State* L) {
   return guarded(L, [&] {
     Loader& ld = loader(L);
     Scene& scene = *ld.out->scene;
-    Args a("select", table_arg(L, "select"));
+    Args a = args_of(L, fn_select);
     Selection sel;
-    sel.axis = axis_of(a.choice("axis", "y", {"x", "y", "z"}));
-    if (a.has("layers")) {
-      auto v = a.numbers("layers", 2, "layer indices, from the lowest layer = 0");
+    sel.axis = axis_of(a.string("axis"));
+    if (const LValue* layers = a.lua("layers")) {
+      auto v = a.numbers_of(*layers, "layers", 2, "layer indices, from the lowest layer = 0");
       sel.layers = std::array<int, 2>{int(v[0]), int(v[1])};
-      sel.spacing = a.real("spacing", ld.layer_spacing[sel.axis], "Å");
+      sel.spacing = a.has("spacing") ? a.real("spacing") : ld.layer_spacing[sel.axis];
       if (!(sel.spacing > 0))
         throw ConfigError(
             "select: layers need a spacing (Å); build a lattice first or give spacing");
-    } else {
-      a.get("spacing");
     }
-    if (a.has("region")) {
-      const LValue* r = a.get("region");
+    if (const LValue* r = a.lua("region")) {
       if (r->type != LValue::Table || !r->fields.count("lo") || !r->fields.count("hi") ||
           r->fields.size() != 2)
         throw ConfigError("select: region must be { lo = {x, y, z}, hi = {x, y, z} } (Å)");
@@ -405,15 +476,14 @@ int l_select(lua_State* L) {
       sel.region_lo = Vec3(lo[0], lo[1], lo[2]);
       sel.region_hi = Vec3(hi[0], hi[1], hi[2]);
     }
-    const bool has_where = a.get("where") != nullptr;
+    const bool has_where = a.has("where");
     if (!sel.layers && !sel.region_lo && !has_where)
       throw ConfigError(
           "select: give layers = {from, to}, region = {lo=..., hi=...} and/or where = "
           "function(x, y, z)");
     std::optional<Kind> kind;
-    if (a.has("kind")) kind = kind_of(a.choice("kind", "md", {"md", "sph"}));
-    const auto groups = a.strings("group");
-    a.finish();
+    if (a.has("kind")) kind = kind_of(a.string("kind"));
+    const auto& groups = a.strings("group");
     if (!kind && groups.empty())
       throw ConfigError("select: give kind = \"md\"|\"sph\" and/or group = \"name\"");
     const std::uint32_t bits = group_bits(scene, groups);
@@ -436,12 +506,11 @@ int l_select(lua_State* L) {
 int l_velocities(lua_State* L) {
   return guarded(L, [&] {
     Loader& ld = loader(L);
-    Args a("velocities", table_arg(L, "velocities"));
-    const double t = a.real("temperature", {}, "K");
+    Args a = args_of(L, fn_velocities);
+    const double t = a.real("temperature");
     const std::int64_t seed = a.integer("seed");
-    const std::string group = a.string("group", "all");
-    a.finish();
-    assign_velocities(*ld.out->scene, t, std::uint64_t(seed), ld.out->scene->find_group(group));
+    assign_velocities(*ld.out->scene, t, std::uint64_t(seed),
+                      ld.out->scene->find_group(a.string("group")));
     return 0;
   });
 }
@@ -449,11 +518,11 @@ int l_velocities(lua_State* L) {
 int l_read_xyz(lua_State* L) {
   return guarded(L, [&] {
     Loader& ld = loader(L);
-    Args a("read_xyz", table_arg(L, "read_xyz"));
+    Args a = args_of(L, fn_read_xyz);
     const std::string file = a.string("file");
-    const Kind kind = kind_of(a.choice("kind", "md", {"md", "sph"}));
+    const Kind kind = kind_of(a.string("kind"));
     std::map<std::string, double> masses;
-    if (const LValue* m = a.get("masses")) {
+    if (const LValue* m = a.lua("masses")) {
       if (m->type != LValue::Table || !m->array.empty())
         throw ConfigError(
             "read_xyz: masses must be a table species = mass (amu), e.g. {Al = 26.9815}");
@@ -463,7 +532,6 @@ int l_read_xyz(lua_State* L) {
         masses[sp] = v.number();
       }
     }
-    a.finish();
     if (ld.box_set)
       throw ConfigError("read_xyz sets the box from the file; do not call box{} as well");
     const std::size_t n = read_extended_xyz(*ld.out->scene, file, kind, masses);
@@ -474,6 +542,14 @@ int l_read_xyz(lua_State* L) {
 }
 
 }  // namespace
+
+const std::vector<SceneFunction>& all_scene_functions() {
+  static const std::vector<SceneFunction> all = {
+      spec_of(fn_box),        spec_of(fn_simulation), spec_of(fn_fcc),
+      spec_of(fn_block),      spec_of(fn_select),     spec_of(fn_set_velocity),
+      spec_of(fn_velocities), spec_of(fn_read_xyz),   spec_of(fn_sph)};
+  return all;
+}
 
 void register_builders(lua_State* L) {
   const std::pair<const char*, lua_CFunction> functions[] = {
@@ -488,3 +564,9 @@ void register_builders(lua_State* L) {
 }
 
 }  // namespace mdsph::lua
+
+namespace mdsph {
+const std::vector<SceneFunction>& scene_functions() {
+  return lua::all_scene_functions();
+}
+}  // namespace mdsph

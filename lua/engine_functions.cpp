@@ -61,34 +61,7 @@ int l_make_engine(lua_State* L) {
       LValue t = to_value(L, 1);
       if (!t.array.empty())
         throw ConfigError(name + ": parameters are named (key = value), not a list");
-      for (auto& [k, v] : t.fields) {
-        switch (v.type) {
-          case LValue::Bool:
-            given[k] = v.b;
-            break;
-          case LValue::Int:
-            given[k] = v.i;
-            break;
-          case LValue::Real:
-            given[k] = v.d;
-            break;
-          case LValue::String:
-            given[k] = v.s;
-            break;
-          case LValue::Table: {
-            std::vector<std::string> list;
-            for (const auto& e : v.array) {
-              if (e.type != LValue::String || !v.fields.empty())
-                throw ConfigError(name + ": parameter '" + k + "' must be a list of strings");
-              list.push_back(e.s);
-            }
-            given[k] = list;
-            break;
-          }
-          default:
-            throw ConfigError(name + ": parameter '" + k + "' has an unsupported type");
-        }
-      }
+      for (auto& [k, v] : t.fields) given[k] = to_param_value(v, name, k);
     }
     auto engine = Registry::instance().create(name, given);
     const std::string where = scene_location(L);

@@ -70,3 +70,63 @@ function load_material(name)
   error("unknown material '" .. tostring(name) .. "'; valid: " .. table.concat(valid, ", ") ..
         ", or a .lua file written by mdsph calibrate", 2)
 end
+
+-- The SPH engines of an elastic-plastic solid, one vocabulary for every scene (docs/user-guide.md,
+-- "Writing a scene"). Returns a list to splice into engines{...}:
+--   formulation = "updated"  SPHDensity, SPHStress, [BridgeForce], SPHForce (the paper's scheme)
+--               | "total"    [SPHDensity], TLSPH, [BridgeForce] (total-Lagrangian, hourglass control)
+--   material    the material table (materials.saitoh2010, load_material(...))
+--   hardening   replaces the material's hardening law ("none" runs elastic)
+--   correction  updated only: "none" (plain SPH), "gradient" (kernel-corrected velocity
+--               gradient) or "full" (also the corrected, angular-momentum-conserving force)
+--   alpha, beta artificial viscosity; artificial_stress (updated only, boolean)
+--   hourglass_stiffness   TLSPH's hourglass-control coefficient (total only)
+--   hourglass_damping     SPHForce's zero-energy-mode damping, 1/ps (updated only)
+--   skin        builds a CellBinner{ skin = skin } first (updated only; TLSPH needs no list)
+--   bridge      BridgeForce parameters: couple the solid to MD atoms (SPHDensity then also
+--               gives the atoms their densities)
+-- Keys left out take the engines' own defaults (mdsph engines).
+function sph_solid(o)
+  local keys = { "formulation", "material", "hardening", "correction", "alpha", "beta",
+                 "artificial_stress", "hourglass_stiffness", "hourglass_damping", "skin", "bridge" }
+  local known = {}
+  for _, k in ipairs(keys) do known[k] = true end
+  for k in pairs(o) do
+    if not known[k] then
+      error("sph_solid: unknown key '" .. tostring(k) .. "'; valid keys: " .. table.concat(keys, ", "), 2)
+    end
+  end
+  if type(o.material) ~= "table" then
+    error("sph_solid: material must be a material table (materials.saitoh2010, load_material(...))", 2)
+  end
+  local function only(formulation, key)
+    if o[key] ~= nil and o.formulation ~= formulation then
+      error("sph_solid: " .. key .. " applies to formulation = " .. formulation ..
+            ", not " .. tostring(o.formulation), 3)
+    end
+  end
+  local mat = with(o.material, { hardening = o.hardening })
+  local list = {}
+  local function add(e) list[#list + 1] = e end
+  if o.formulation == "total" then
+    for _, k in ipairs({ "correction", "artificial_stress", "hourglass_damping", "skin" }) do only("updated", k) end
+    if o.bridge ~= nil then add(SPHDensity {}) end
+    add(TLSPH(with(mat, { hourglass = o.hourglass_stiffness, alpha = o.alpha, beta = o.beta })))
+    if o.bridge ~= nil then add(BridgeForce(o.bridge)) end
+    return list
+  elseif o.formulation ~= "updated" then
+    error("sph_solid: formulation = " .. tostring(o.formulation) .. " is not valid; valid: updated, total", 2)
+  end
+  only("total", "hourglass_stiffness")
+  local corr = o.correction
+  if corr ~= "none" and corr ~= "gradient" and corr ~= "full" then
+    error("sph_solid: correction = " .. tostring(corr) .. " is not valid; valid: none, gradient, full", 2)
+  end
+  if o.skin ~= nil then add(CellBinner { skin = o.skin }) end
+  add(SPHDensity {})
+  add(SPHStress(with(mat, { correction = corr ~= "none" })))
+  if o.bridge ~= nil then add(BridgeForce(o.bridge)) end
+  add(SPHForce { alpha = o.alpha, beta = o.beta, artificial_stress = o.artificial_stress,
+                 correction = corr == "full", hourglass = o.hourglass_damping })
+  return list
+end

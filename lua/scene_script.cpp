@@ -78,6 +78,17 @@ LoadedScene load_scene(const std::string& path, const SceneOptions& options) {
   luaL_newmetatable(L, kEngineMeta);
   lua_pop(L, 1);
 
+  // The `unset` marker of params{} (a parameter declared without a default).
+  luaL_newmetatable(L, kUnsetMeta);
+  lua_pushcfunction(L, [](lua_State* S) -> int {
+    lua_pushliteral(S, "unset");
+    return 1;
+  });
+  lua_setfield(L, -2, "__tostring");
+  lua_pop(L, 1);
+  lua_newuserdatauv(L, 0, 0);
+  luaL_setmetatable(L, kUnsetMeta);
+  lua_setglobal(L, "unset");
   register_params(L);
   register_builders(L);
   register_engines(L);
@@ -100,6 +111,7 @@ LoadedScene load_scene(const std::string& path, const SceneOptions& options) {
     const char* msg = lua_tostring(L, -1);
     throw ConfigError(msg ? msg : "error in scene");
   }
+  read_back_params(L);
 
   // Whole-scene checks, reported at the scene file.
   for (const auto& [name, value] : options.sets)

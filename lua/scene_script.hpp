@@ -23,11 +23,17 @@ struct SceneOptions {
   std::optional<long> steps;                // --steps N
 };
 
+// A parameter the scene declared with params{}, with the value the run uses.
 struct DeclaredParam {
   std::string name;
-  ParamValue value;     // after --set
-  ParamValue fallback;  // the scene's default
+  ParamValue value;           // final value (valid when has_value)
+  ParamValue fallback;        // the scene's default (valid when has_fallback)
+  bool has_value = false;     // false: unset, the scene runs without it
+  bool has_fallback = false;  // false: declared without a default (unset)
   std::string unit, doc;
+  std::vector<std::string> choices;             // the valid values, when restricted
+  std::map<std::string, std::string> replaced;  // old value -> what to write instead
+  std::string source;  // where the value came from: default, --set, preset NAME=VALUE, scene, unset
 };
 
 struct LoadedScene {
@@ -38,5 +44,13 @@ struct LoadedScene {
 };
 
 LoadedScene load_scene(const std::string& path, const SceneOptions& options);
+
+// A scene-building function (box, fcc, select, ...): its table is validated against `schema` by
+// the same machinery as an engine's parameters, and `mdsph engines` documents it.
+struct SceneFunction {
+  std::string name, doc;
+  ParamSchema schema;
+};
+const std::vector<SceneFunction>& scene_functions();
 
 }  // namespace mdsph

@@ -16,7 +16,7 @@ local p = params {
   dt = { 0.004, unit = "ps", doc = "time step" },
   material = { "saitoh2010", doc = "material preset (run elastic)" },
   alpha = { 0.5, doc = "artificial viscosity alpha" },
-  formulation = { "updated", doc = "updated (SPHDensity + SPHStress + SPHForce) or total (TLSPH)" },
+  formulation = { "total", choices = { "updated", "total" }, doc = "total (TLSPH, total-Lagrangian, the formulation that converges on the plate) or updated (SPHDensity + SPHStress + SPHForce)" },
   vtk_every = { 0, doc = "steps between VTU files (0 = none)" },
   history_every = { 25, doc = "steps between history rows" },
 }
@@ -32,12 +32,10 @@ local gap = 1.0          -- Å between the sphere and the surface at t = 0
 simulation { dt = p.dt, steps = math.floor((p.max_depth + gap) / p.speed / p.dt + 0.5) }
 local solid
 if p.formulation == "total" then
-  solid = { TLSPH(with(m, { hardening = "none", alpha = p.alpha, beta = 0.0 })) }
-elseif p.formulation == "updated" then
-  solid = { CellBinner { skin = 0.5 }, SPHDensity {}, SPHStress(with(m, { hardening = "none" })),
-            SPHForce { alpha = p.alpha, beta = 0.0 } }
+  solid = sph_solid { formulation = "total", material = m, hardening = "none", alpha = p.alpha, beta = 0.0 }
 else
-  error("unknown formulation '" .. p.formulation .. "'; valid: updated, total")
+  solid = sph_solid { formulation = "updated", material = m, hardening = "none", skin = 0.5,
+                      correction = "none", alpha = p.alpha, beta = 0.0 }
 end
 engines {
   ForceReset {},

@@ -2,7 +2,7 @@
 -- mdsph run scenes/md_from_xyz.lua --set input=atoms.xyz --steps 0   (forces of the input only)
 local al = lj_aluminium
 local p = params {
-  input = { "", doc = "extended-XYZ file to read (required)" },
+  input = { unset, type = "string", doc = "extended-XYZ file to read (required)" },
   epsilon = { al.epsilon, unit = "eV", doc = "LJ well depth" },
   sigma = { al.sigma, unit = "Å", doc = "LJ length" },
   cutoff = { al.cutoff, unit = "Å", doc = "LJ cutoff" },
@@ -13,7 +13,7 @@ local p = params {
   skin = { 1.0, unit = "Å", doc = "Verlet skin" },
   vtk_every = { 1, doc = "steps between VTU files and history rows" },
 }
-if p.input == "" then error("give the input file: --set input=PATH") end
+if p.input == nil then error("give the input file: --set input=PATH") end
 
 read_xyz { file = p.input, kind = "md" }
 simulation { dt = p.dt, steps = p.steps }

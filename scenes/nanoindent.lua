@@ -1,4 +1,4 @@
--- Nanoindentation of an fcc Al slab, MD over SPH (the seed paper's §4.2; docs/PHYSICS.md §7, §10,
+-- Nanoindentation of an fcc Al slab, MD over SPH (Saitoh, Akagi, Okada; docs/physics.md §7, §10,
 -- §13). The (010) surface faces +y; counted from the bottom, sph_layers (010) atomic layers of SPH
 -- particles (the same fcc lattice, one particle per atom: mass 26.9815 amu, volume a0³/4) carry
 -- md_layers layers of LJ atoms; the bottom fixed_layers are fixed; periodic in x and z. A rigid
@@ -6,63 +6,74 @@
 -- through BridgeForce (option `bridge`). sph_layers = 0 with md_layers = 26 is the same slab in
 -- full MD.
 --
--- run = "demo" (default) is sized for a few minutes on 2 cores: 10 x 10 cells, 0.5 Å/ps (50 m/s),
--- 2 Å gap, 22 ps (the tip reaches ~9 Å, past the middle of the 16 Å MD region). The first
--- `relax` ps (before contact) are damped, so the free surface and the MD/SPH interface settle
--- before the load arrives. run = "paper" is
--- the paper's run: 20 x 20 cells, 5 m/s, 10 Å gap, 600 ps (hours). Any parameter given with
--- --set overrides the preset; 0 means "from the preset".
+-- Two presets, each filling only the parameters not given with --set (`mdsph plan` shows the
+-- values a run uses and where each came from):
+--   run = demo (default): 10 x 10 cells, 0.5 Å/ps (50 m/s), 2 Å gap, 22 ps, the first 3 ps damped
+--         (the free surface and the interface settle before contact); minutes on 2 cores.
+--         run = paper: the paper's run, 20 x 20 cells, 5 m/s, 10 Å gap, 600 ps (hours).
+--   scheme = recommended (default): the force-based ghost correction (ghost = current), the
+--         total-Lagrangian SPH side (formulation = total) and the SPH material matched to the LJ
+--         crystal (lj_consistent): it follows full MD within 5 % in the elastic branch on the demo
+--         slab and on a 20 x 20 slab under R = 30 Å, and stays a clean continuum under deep
+--         indentation (docs/results.md). scheme = paper: the paper's options exactly (bridge B,
+--         no ghost correction, updated-Lagrangian SPH, Table 1 material saitoh2010).
 --
 -- History: indenter_y, indenter_depth [A], indenter_force [eV/A]; control volumes under the
 -- axis, 3 layers thick, above (MD) and below (SPH) the interface: cv_md_*, cv_sph_* [GPa]
 -- (stress components and von Mises; MD averaged over `cv_window` steps).
 local al = lj_aluminium
 local p = params {
-  run = { "demo", doc = "demo (minutes) or paper (the full paper-length run, hours)" },
-  cells_x = { 0, doc = "fcc cells along x (0: demo 10, paper 20)" },
-  cells_z = { 0, doc = "fcc cells along z (0: demo 10, paper 20)" },
+  run = { "demo", choices = { "demo", "paper" }, doc = "problem size: demo (minutes) or paper (the paper's run, hours)" },
+  scheme = { "recommended", choices = { "recommended", "paper" }, doc = "recommended (ghost = current, formulation = total, material = lj_consistent) or paper (bridge B, ghost none, updated SPH, saitoh2010)" },
+  cells_x = { unset, type = "integer", doc = "fcc cells along x (run: demo 10, paper 20)" },
+  cells_z = { unset, type = "integer", doc = "fcc cells along z (run: demo 10, paper 20)" },
   md_layers = { 8, doc = "(010) atomic layers of MD atoms on top" },
   sph_layers = { 18, doc = "(010) layers of SPH particles below (0 = full MD)" },
   fixed_layers = { 4, doc = "bottom layers held fixed" },
   radius = { 20.0, unit = "Å", doc = "indenter radius R" },
-  speed = { 0.0, unit = "Å/ps", doc = "indenter speed (0: demo 0.5, paper 0.05 = 5 m/s)" },
-  gap = { 0.0, unit = "Å", doc = "initial gap between sphere and surface (0: demo 2, paper 10)" },
+  speed = { unset, type = "number", unit = "Å/ps", doc = "indenter speed (run: demo 0.5, paper 0.05 = 5 m/s)" },
+  gap = { unset, type = "number", unit = "Å", doc = "initial gap between sphere and surface (run: demo 2, paper 10)" },
   K = { 10.0, unit = "eV/Å³", doc = "indenter force constant" },
-  duration = { 0.0, unit = "ps", doc = "simulated time (0: demo 22, paper 600)" },
+  duration = { unset, type = "number", unit = "ps", doc = "simulated time (run: demo 22, paper 600)" },
   dt = { 0.001, unit = "ps", doc = "time step" },
-  relax = { 0.0, unit = "ps", doc = "damped relaxation of the free surface and the interface before contact (0: demo 3, paper 150)" },
-  damping = { 2.0, unit = "1/ps", doc = "viscous damping during the relaxation (0 = no relaxation)" },
-  bridge = { "B", doc = "MD-SPH bridging option: A (LJ across), B (SPH form), C (mean)" },
-  bridge_core = { 0.0, unit = "Å", doc = "hard core of MD-SPH pairs (0 = off, the paper's B; 2.5 lets the deep run to 40 ps finish, docs/results.md)" },
-  ghost = { "none", doc = "ghost-force correction of the bridge: none (the paper's), initial (dead load that balances the unstrained interface) or current (force-based: transition atoms feel the SPH particles as atoms), docs/results.md" },
-  material = { "saitoh2010", doc = "SPH material preset: saitoh2010 or lj_consistent" },
-  hourglass = { 0.0, unit = "1/ps", doc = "SPHForce zero-energy-mode damping (0 = off, the paper's; docs/results.md)" },
-  formulation = { "updated", doc = "SPH solver: updated (SPHDensity + SPHStress + SPHForce, the paper's) or total (TLSPH, total-Lagrangian with hourglass control)" },
-  tl_hourglass = { 10.0, doc = "hourglass-control coefficient of TLSPH (formulation = total)" },
+  relax = { unset, type = "number", unit = "ps", doc = "damped relaxation of the free surface and the interface before contact, 0 = none (run: demo 3, paper 150)" },
+  damping = { 2.0, unit = "1/ps", doc = "viscous damping rate during the relaxation" },
+  bridge = { unset, choices = { "A", "B", "C" }, doc = "MD-SPH bridging option: A (LJ across), B (SPH form), C (mean) (scheme: B)" },
+  bridge_core = { 0.0, unit = "Å", doc = "hard core of MD-SPH pairs (0 = off, the paper's B; 2.5 lets the deep updated-SPH run to 40 ps finish, docs/results.md)" },
+  ghost = { unset, choices = { "none", "initial", "current" }, doc = "ghost-force correction of the bridge: none (the paper's), initial (dead load that balances the unstrained interface) or current (force-based: transition atoms feel the SPH particles as atoms) (scheme: recommended current, paper none)" },
+  material = { unset, type = "string", doc = "SPH material: saitoh2010 (the paper's Table 1), lj_consistent (elastically matched to the LJ crystal) or a .lua file from mdsph calibrate (scheme: recommended lj_consistent, paper saitoh2010)" },
+  formulation = { unset, choices = { "updated", "total" }, doc = "SPH side: updated (SPHDensity + SPHStress + SPHForce, the paper's) or total (TLSPH, total-Lagrangian with hourglass control) (scheme: recommended total, paper updated)" },
+  hourglass_damping = { 0.0, unit = "1/ps", doc = "SPHForce zero-energy-mode damping (formulation = updated; 0 = off, the paper's)" },
+  hourglass_stiffness = { 10.0, doc = "TLSPH hourglass-control coefficient (formulation = total)" },
   cv_halfwidth = { 6.0, unit = "Å", doc = "half width in x and z of the control volumes" },
-  cv_window = { 0, doc = "steps of the MD stress time average (0: history_every)" },
-  vtk_every = { 0, doc = "steps between VTU files (0: demo 2000, paper 20000)" },
-  map_average = { 0, doc = "steps of the stress time average in each VTU file (0: demo 200, paper 1000)" },
-  history_every = { 0, doc = "steps between history rows (0: demo 100, paper 1000)" },
+  cv_window = { unset, type = "integer", doc = "steps of the MD stress time average (unset: history_every)" },
+  vtk_every = { unset, type = "integer", doc = "steps between VTU files, 0 = none (run: demo 2000, paper 20000)" },
+  map_average = { unset, type = "integer", doc = "steps of the stress time average in each VTU file (run: demo 200, paper 1000)" },
+  history_every = { unset, type = "integer", doc = "steps between history rows (run: demo 100, paper 1000)" },
+  presets = {
+    run = {
+      demo = { cells_x = 10, cells_z = 10, speed = 0.5, gap = 2.0, duration = 22.0, vtk_every = 2000,
+               history_every = 100, map_average = 200, relax = 3.0 },
+      paper = { cells_x = 20, cells_z = 20, speed = 0.05, gap = 10.0, duration = 600.0,
+                vtk_every = 20000, history_every = 1000, map_average = 1000, relax = 150.0 },
+    },
+    scheme = {
+      recommended = { bridge = "B", ghost = "current", formulation = "total", material = "lj_consistent" },
+      paper = { bridge = "B", ghost = "none", formulation = "updated", material = "saitoh2010" },
+    },
+  },
+  renamed = {
+    tl_hourglass = "hourglass_stiffness (TLSPH's coefficient, formulation = total)",
+    hourglass = "hourglass_damping (SPHForce, 1/ps, formulation = updated) or hourglass_stiffness (TLSPH, formulation = total)",
+  },
 }
-local presets = {
-  demo = { cells_x = 10, cells_z = 10, speed = 0.5, gap = 2.0, duration = 22.0, vtk_every = 2000,
-           history_every = 100, map_average = 200, relax = 3.0 },
-  paper = { cells_x = 20, cells_z = 20, speed = 0.05, gap = 10.0, duration = 600.0,
-            vtk_every = 20000, history_every = 1000, map_average = 1000, relax = 150.0 },
-}
-local preset = presets[p.run]
-if preset == nil then error("run must be demo or paper, got '" .. p.run .. "'") end
-for k, v in pairs(preset) do
-  if p[k] == 0 then p[k] = v end
-end
-if p.cv_window == 0 then p.cv_window = p.history_every end
+p.cv_window = p.cv_window or p.history_every
 if p.relax * p.speed >= p.gap then
   error(string.format("relax = %g ps must end before contact (gap / speed = %g ps)", p.relax, p.gap / p.speed))
 end
 local m = load_material(p.material)
-if p.bridge ~= "A" and p.bridge ~= "B" and p.bridge ~= "C" then
-  error("bridge must be A, B or C, got '" .. p.bridge .. "'")
+if p.formulation == "total" and p.hourglass_damping > 0 then
+  error("hourglass_damping (SPHForce) applies to formulation = updated; TLSPH takes hourglass_stiffness")
 end
 local layers = p.md_layers + p.sph_layers
 if layers % 2 ~= 0 or p.md_layers < 0 or p.sph_layers < 0 or layers < 4 then
@@ -101,19 +112,17 @@ end
 simulation { dt = p.dt, steps = math.floor(p.duration / p.dt + 0.5) }
 
 local coupled = {}
-local function bridge()
-  return BridgeForce { option = p.bridge, core = p.bridge_core, ghost_correction = p.ghost }
-end
-if p.formulation ~= "updated" and p.formulation ~= "total" then
-  error("formulation must be updated or total, got '" .. p.formulation .. "'")
-elseif p.formulation == "total" and p.hourglass > 0 then
-  error("hourglass (SPHForce damping) applies to formulation = updated; TLSPH takes tl_hourglass")
-elseif p.sph_layers > 0 and p.formulation == "updated" then
-  coupled = { SPHDensity {}, SPHStress(m), bridge(), SPHForce { hourglass = p.hourglass } }
-elseif p.sph_layers > 0 then
-  -- TLSPH gives the SPH particles their stress, density and SPH-SPH forces; SPHDensity is kept
-  -- for the atoms' densities (their volumes in the bridge), TLSPH then overwrites the particles'.
-  coupled = { SPHDensity {}, TLSPH(with(m, { hourglass = p.tl_hourglass, alpha = 1.0, beta = 1.0 })), bridge() }
+if p.sph_layers > 0 then
+  local bridge = { option = p.bridge, core = p.bridge_core, ghost_correction = p.ghost }
+  if p.formulation == "updated" then
+    coupled = sph_solid { formulation = "updated", material = m, correction = "none",
+                          hourglass_damping = p.hourglass_damping, bridge = bridge }
+  else
+    -- TLSPH gives the SPH particles their stress, density and SPH-SPH forces; sph_solid adds
+    -- SPHDensity for the atoms' densities (their volumes in the bridge).
+    coupled = sph_solid { formulation = "total", material = m, alpha = 1.0, beta = 1.0,
+                          hourglass_stiffness = p.hourglass_stiffness, bridge = bridge }
+  end
 end
 local every, window = p.history_every, math.min(p.cv_window, p.history_every)
 engines {
@@ -122,7 +131,7 @@ engines {
   LJForce { epsilon = al.epsilon, sigma = al.sigma, cutoff = al.cutoff, shift = true },
   coupled,
   Indenter { radius = p.radius, K = p.K, x = cx, y = yc, z = cz, vy = -p.speed },
-  Integrator { fixed = { "fixed" }, damping = p.damping, damping_until = p.relax },
+  Integrator { fixed = { "fixed" }, damping = p.relax > 0 and p.damping or 0.0, damping_until = p.relax },
   Probe { name = "cv_md", group = "cv_md", field = "stress", every = every, window = window },
   Probe { name = "cv_md_vm", group = "cv_md", field = "von_mises", every = every, window = window },
   Probe { name = "cv_sph", group = "cv_sph", field = "stress", every = every },

@@ -1,28 +1,32 @@
--- Oscillating cantilever plate (Gray, Monaghan & Swift 2001; docs/PHYSICS.md §11.2).
+-- Oscillating cantilever plate (Gray, Monaghan & Swift 2001; docs/physics.md §11.2).
 -- A plate of length L and thickness t along x, clamped at x < 0 (fixed particles), periodic in
 -- z (plane strain), starts from the first-mode velocity profile of an Euler-Bernoulli cantilever
 -- and swings in y. The tip displacement goes to history.csv (column tip_y[A]); its period is to
 -- be compared with T1 = 2 pi / omega1, omega1 = (k1 L)^2 (t/L^2) sqrt(E'/(12 rho0)),
 -- k1 L = 1.8751, E' = E/(1 - nu^2): 107.1 ps for L = 200 Å, t = 20 Å, saitoh2010.
+-- The default is the formulation that converges with resolution (total: TLSPH, +1.65 % at 20
+-- particles across); the updated-Lagrangian forms do not (docs/results.md, "Plate convergence").
 local al = lj_aluminium
 local p = params {
   length = { 200.0, unit = "Å", doc = "free length L of the plate" },
   thickness = { 20.0, unit = "Å", doc = "thickness t" },
   spacing = { 4.0, unit = "Å", doc = "particle spacing (t / spacing particles across)" },
-  kernel = { "cubic_spline", doc = "cubic_spline or wendland_c2" },
+  kernel = { "cubic_spline", choices = { "cubic_spline", "wendland_c2" }, doc = "SPH kernel" },
   h_factor = { 1.3, doc = "h / spacing" },
   amplitude = { 0.2, unit = "Å/ps", doc = "initial tip velocity (keep <= 0.01 c0 = 1.2 Å/ps)" },
   periods = { 1.2, doc = "simulated time in units of the Euler-Bernoulli period" },
   dt = { 0.01, unit = "ps", doc = "time step (SPH limit 0.3 h/c_L = 0.011 ps at spacing 4)" },
   material = { "saitoh2010", doc = "material preset (run elastic)" },
   alpha = { 0.2, doc = "artificial viscosity alpha" },
-  formulation = { "updated", doc = "updated (SPHDensity + SPHStress + SPHForce) or total (TLSPH, total-Lagrangian)" },
-  hourglass = { 10.0, doc = "hourglass-control coefficient of TLSPH (formulation = total)" },
-  correction = { false, doc = "kernel gradient correction of the velocity gradient" },
-  artificial_stress = { false, doc = "Gray-Monaghan artificial stress (it softens the tensile side; see docs/results.md)" },
+  formulation = { "total", choices = { "updated", "total" }, doc = "total (TLSPH, total-Lagrangian: converges) or updated (SPHDensity + SPHStress + SPHForce: does not)" },
+  hourglass_stiffness = { 10.0, doc = "hourglass-control coefficient of TLSPH (formulation = total)" },
+  correction = { "none", choices = { "none", "gradient", "full" }, replaced = { ["true"] = "correction=full", ["false"] = "correction=none" },
+                 doc = "formulation = updated: kernel gradient correction, none, gradient (velocity gradient) or full (also the force)" },
+  artificial_stress = { false, doc = "formulation = updated: Gray-Monaghan artificial stress (it softens the tensile side; see docs/results.md)" },
   layers_z = { 2, doc = "particles across the periodic z direction" },
   vtk_every = { 0, doc = "steps between VTU files (0 = none)" },
   history_every = { 20, doc = "steps between history rows" },
+  renamed = { hourglass = "hourglass_stiffness (TLSPH's coefficient)" },
 }
 local m = load_material(p.material)
 local dx, L, t = p.spacing, p.length, p.thickness
@@ -54,17 +58,12 @@ simulation { dt = p.dt, steps = math.floor(p.periods * period / p.dt + 0.5) }
 
 local solid
 if p.formulation == "total" then
-  solid = { TLSPH(with(m, { hardening = "none", hourglass = p.hourglass, alpha = p.alpha, beta = 0.0 })) }
-elseif p.formulation == "updated" then
-  solid = {
-    CellBinner { skin = 0.1 * dx },
-    SPHDensity {},
-    SPHStress(with(m, { hardening = "none", correction = p.correction })),
-    SPHForce { alpha = p.alpha, beta = 0.0, artificial_stress = p.artificial_stress,
-               correction = p.correction },
-  }
+  solid = sph_solid { formulation = "total", material = m, hardening = "none",
+                      hourglass_stiffness = p.hourglass_stiffness, alpha = p.alpha, beta = 0.0 }
 else
-  error("unknown formulation '" .. p.formulation .. "'; valid: updated, total")
+  solid = sph_solid { formulation = "updated", material = m, hardening = "none", skin = 0.1 * dx,
+                      correction = p.correction, alpha = p.alpha, beta = 0.0,
+                      artificial_stress = p.artificial_stress }
 end
 
 engines {

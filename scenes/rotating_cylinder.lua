@@ -15,8 +15,8 @@
 -- torque (driven), TorqueScaling_torque (the internal torque removed, eV).
 local al = lj_aluminium
 local p = params {
-  mode = { "driven", doc = "driven (rigid core turned at omega) or free (no core, initial spin)" },
-  torque = { "none", doc = "TorqueScaling: none, scale (T1) or gauss (T2)" },
+  mode = { "driven", choices = { "driven", "free" }, doc = "driven (rigid core turned at omega) or free (no core, initial spin)" },
+  torque = { "none", choices = { "none", "scale", "gauss" }, doc = "TorqueScaling: none, scale (T1) or gauss (T2)" },
   formulation = { "standard", doc = "standard, corrected (angular-momentum-conserving SPH) or total (TLSPH, total-Lagrangian)" },
   l_correction = { true, doc = "kernel-corrected velocity gradient with formulation = standard (false = plain SPH; true removes the spurious strain rate of rigid rotation at the free surface; corrected always has it)" },
   radius = { 50.0, unit = "Å", doc = "cylinder radius R" },

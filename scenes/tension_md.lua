@@ -9,7 +9,7 @@
 -- (virial over the current box volume), the columns `mdsph calibrate` reads.
 local al = lj_aluminium
 local p = params {
-  mode = { "uniaxial_strain", doc = "uniaxial_strain (lateral box fixed) or uniaxial_stress (lateral stress zero)" },
+  mode = { "uniaxial_strain", choices = { "uniaxial_strain", "uniaxial_stress" }, doc = "uniaxial_strain (lateral box fixed) or uniaxial_stress (lateral stress zero)" },
   cells_x = { 3, doc = "fcc cells along x" },
   cells_y = { 5, doc = "fcc cells along y (the tension axis)" },
   cells_z = { 4, doc = "fcc cells along z" },
@@ -21,9 +21,6 @@ local p = params {
   history_every = { 5, doc = "steps between history rows (5: strain resolution 5e-5 at the default rate)" },
   vtk_every = { 0, doc = "steps between VTU files (0 = none)" },
 }
-if p.mode ~= "uniaxial_strain" and p.mode ~= "uniaxial_stress" then
-  error("mode must be uniaxial_strain or uniaxial_stress, got '" .. p.mode .. "'")
-end
 local a = al.a0
 box { lo = { 0, 0, 0 }, hi = { p.cells_x * a, p.cells_y * a, p.cells_z * a }, periodic = { true, true, true } }
 fcc { a = a, cells = { p.cells_x, p.cells_y, p.cells_z }, mass = al.mass }

@@ -7,26 +7,24 @@
 -- stress of the middle third, mid_xx ... mid_xz [GPa]; strain = gauge length / initial - 1.
 local al = lj_aluminium
 local p = params {
-  mode = { "uniaxial_strain", doc = "uniaxial_strain or uniaxial_stress" },
+  mode = { "uniaxial_strain", choices = { "uniaxial_strain", "uniaxial_stress" }, doc = "uniaxial_strain (periodic sides) or uniaxial_stress (free sides)" },
   cells = { 2, doc = "fcc cells across the block in x and z" },
   height = { 12, doc = "fcc cells along y (2 atomic layers each)" },
   strain = { 0.05, doc = "final engineering strain (beyond ~0.06 the block fails by tensile instability)" },
   rate = { 0.01, unit = "1/ps", doc = "strain rate" },
   dt = { 2.0e-3, unit = "ps", doc = "time step" },
   material = { "saitoh2010", doc = "material preset (saitoh2010, lj_consistent) or a .lua file from mdsph calibrate" },
-  hardening = { "swift", doc = "swift, ludwik, linear or none" },
+  hardening = { "swift", choices = { "swift", "ludwik", "linear", "none" }, doc = "hardening law of the material" },
   alpha = { 0.5, doc = "artificial viscosity alpha" },
   artificial_stress = { false, doc = "Gray-Monaghan artificial stress (on: survives larger strain, stress ~5% low)" },
-  kernel = { "cubic_spline", doc = "cubic_spline or wendland_c2" },
+  kernel = { "cubic_spline", choices = { "cubic_spline", "wendland_c2" }, doc = "SPH kernel" },
   h_factor = { 1.5, doc = "h / spacing (1.5: stable in tension, see docs/results.md)" },
-  correction = { true, doc = "kernel gradient correction (exact homogeneous strain rate)" },
+  correction = { "gradient", choices = { "none", "gradient", "full" }, replaced = { ["true"] = "correction=gradient", ["false"] = "correction=none" },
+                 doc = "kernel gradient correction: gradient (velocity gradient: exact homogeneous strain rate), full (also the force) or none" },
   vtk_every = { 0, doc = "steps between VTU files (0 = none)" },
   history_every = { 10, doc = "steps between history rows" },
 }
 local m = load_material(p.material)
-if p.mode ~= "uniaxial_strain" and p.mode ~= "uniaxial_stress" then
-  error("mode must be uniaxial_strain or uniaxial_stress, got " .. p.mode)
-end
 local a = al.a0
 local dx = 0.5 * a  -- (010) layer spacing
 local w, H = p.cells * a, p.height * a
@@ -52,9 +50,9 @@ simulation { dt = p.dt, steps = math.floor(p.strain / p.rate / p.dt + 0.5) }
 engines {
   ForceReset {},
   CellBinner { skin = 0.5 },
-  SPHDensity {},
-  SPHStress(with(m, { hardening = p.hardening, correction = p.correction })),
-  SPHForce { alpha = p.alpha, beta = 0.0, artificial_stress = p.artificial_stress },
+  sph_solid { formulation = "updated", material = m, hardening = p.hardening,
+              correction = p.correction, alpha = p.alpha, beta = 0.0,
+              artificial_stress = p.artificial_stress },
   Integrator { moving = { "top", "bottom" } },
   Probe { name = "gauge_top", group = "gauge_top", field = "position", every = p.history_every },
   Probe { name = "gauge_bottom", group = "gauge_bottom", field = "position", every = p.history_every },

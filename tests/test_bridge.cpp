@@ -241,7 +241,9 @@ TEST_CASE("nanoindent scene: a short run makes contact, the force rises, both ki
                             "--set",     "history_every=50",
                             "--set",     "cv_halfwidth=4",
                             "--set",     "relax=0.2",
-                            "--set",     "formulation=" + formulation},
+                            "--set",     "formulation=" + formulation,
+                            "--set",     "ghost=none",
+                            "--set",     "material=saitoh2010"},
                            out, err);
     REQUIRE_MESSAGE(rc == 0, err.str());
     auto h = test::read_csv(dir / "history.csv");

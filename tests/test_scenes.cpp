@@ -82,10 +82,10 @@ TEST_CASE("bad scenes: each error class names file:line and exits with status 2"
       "LJForce reads 'neighbors', which neither the scene nor any engine in the list writes");
   expect_bad("bad_choice",
              scene_text("fcc { a = 4.0, cells = 1, mass = 1.0, kind = \"fluid\" }\n", kGoodList), 5,
-             "kind = \"fluid\" is not valid; valid values: md, sph");
+             "fcc: parameter 'kind' is \"fluid\"; valid values: md, sph");
   expect_bad("builder_key",
              scene_text("velocities { temperature = 10.0, seed = 1, sed = 1 }\n", kGoodList), 5,
-             "unknown key 'sed'");
+             "velocities: unknown parameter 'sed'; valid parameters: temperature, seed, group");
   expect_bad("unknown_global", scene_text("local x = undefined_thing + 1\n", kGoodList), 5,
              "unknown name 'undefined_thing'");
   expect_bad("lua_syntax", scene_text("local x = = 1\n", kGoodList), 5, "unexpected symbol");
@@ -108,6 +108,58 @@ TEST_CASE("bad --set: undeclared name and wrong type exit with status 2") {
              {"--set", "cells=2.5"});
   expect_bad("set_type_bool", text, 1, "--set hot=yes: expected true or false",
              {"--set", "hot=yes"});
+}
+
+TEST_CASE("params{}: choices, unset, presets and renamed parameters; plan prints final values") {
+  // Line 1 declares the parameters; the scene derives `window` from `every` when it is unset.
+  const std::string params =
+      "local p = params { size = { \"small\", choices = { \"small\", \"big\" } },\n"          // 1
+      "  cells = { unset, type = \"integer\", doc = \"cells\" },\n"                           // 2
+      "  every = { 10 }, window = { unset, type = \"integer\" },\n"                           // 3
+      "  mode = { \"a\", choices = { \"a\", \"b\" }, replaced = { old = \"mode=b\" } },\n"    // 4
+      "  presets = { size = { small = { cells = 2 }, big = { cells = 3, every = 20 } } },\n"  // 5
+      "  renamed = { n = \"cells\" } }\n"                                                     // 6
+      "p.window = p.window or p.every\n"                                                      // 7
+      "assert(math.type(p.cells) == \"integer\")\n";                                          // 8
+  const std::string body =
+      "box { lo = {0, 0, 0}, hi = {p.cells * 4.05996, p.cells * 4.05996, p.cells * 4.05996} }\n"
+      "fcc { a = 4.05996, cells = p.cells, mass = 26.9815 }\n"
+      "simulation { dt = 0.001, steps = 5 }\n"
+      "engines { ForceReset {}, CellBinner {}, LJForce {}, Integrator {} }\n";
+  const std::string path = write_scene("params_presets", params + body);
+  {  // The preset fills what --set did not give; the scene's derived value is shown as such.
+    const Result r = cli({"plan", path});
+    REQUIRE_MESSAGE(r.rc == 0, r.err);
+    CHECK(r.out.find("particles: 32 ") != std::string::npos);
+    CHECK(r.out.find("  cells = 2   [preset size=small]") != std::string::npos);
+    CHECK(r.out.find("  window = 10   [scene]") != std::string::npos);
+    CHECK(r.out.find("  size = \"small\"   [default]   one of small big") != std::string::npos);
+  }
+  {
+    const Result r = cli({"plan", path, "--set", "size=big", "--set", "cells=1"});
+    REQUIRE_MESSAGE(r.rc == 0, r.err);
+    CHECK(r.out.find("particles: 4 ") != std::string::npos);  // --set beats the preset
+    CHECK(r.out.find("  cells = 1   [--set]") != std::string::npos);
+    CHECK(r.out.find("  every = 20   [preset size=big; default 10]") != std::string::npos);
+    CHECK(r.out.find("  window = 20   [scene]") != std::string::npos);
+  }
+  expect_bad("params_choice", params + body, 1,
+             "--set size=huge: size = huge is not valid; valid values: small, big",
+             {"--set", "size=huge"});
+  expect_bad("params_renamed", params + body, 1,
+             "--set n: this parameter has been renamed; use cells", {"--set", "n=3"});
+  expect_bad("params_replaced", params + body, 1,
+             "--set mode=old: this value has been replaced; use mode=b", {"--set", "mode=old"});
+  expect_bad("params_unset_type", "local p = params { x = { unset } }\n" + body, 1,
+             "params: 'x' has no default: give its type");
+  expect_bad("params_bad_preset",
+             "local p = params { s = { \"a\", choices = { \"a\" } }, y = 1,\n"
+             "  presets = { s = { a = { z = 2 } } } }\n" +
+                 body,
+             1, "params: presets.s.a.z: no parameter 'z' is declared");
+  expect_bad("params_default_choice",
+             "local p = params { s = { \"c\", choices = { \"a\" } } }\n" + body, 1,
+             "params: s = c is not valid; valid values: a");
 }
 
 TEST_CASE("bad extended-XYZ input names the data file line") {
@@ -139,7 +191,7 @@ TEST_CASE("--set overrides scene parameters and plan shows them") {
                         "--set", "temperature=50.5"});
   REQUIRE_MESSAGE(r.rc == 0, r.err);
   CHECK(r.out.find("particles: 108 (108 MD atoms, 0 SPH particles)") != std::string::npos);
-  CHECK(r.out.find("temperature = 50.5 K   (default 20)") != std::string::npos);
+  CHECK(r.out.find("temperature = 50.5 K   [--set; default 20]") != std::string::npos);
   CHECK(r.out.find("1. ForceReset") != std::string::npos);
   CHECK(r.out.find("3. LJForce") != std::string::npos);
   CHECK(r.out.find("runs: every 100 steps from step 0") != std::string::npos);

@@ -273,10 +273,11 @@ TEST_CASE("SPH scene: the P-wave front in the column travels at c_L within 3%") 
 
 TEST_CASE("SPH scene: cantilever plate period within 10% of Euler-Bernoulli at coarse resolution") {
   // spacing 4 Å: 5 particles across t = 20 Å. T1 = 107.1 ps (plane strain, saitoh2010).
-  // Standard formulation (the scene's default). Its +0.6% here is partly a cancellation of
-  // errors: it does not converge with resolution (docs/results.md has the table; the corrected
-  // formulation does). This test guards the coarse number against regressions.
-  auto h = run_scene("scenes/plate.lua", {"periods=1.1"});
+  // The updated-Lagrangian standard formulation (the scene's default is total). Its +0.6% here is
+  // partly a cancellation of errors: it does not converge with resolution (docs/results.md has the
+  // table; the total-Lagrangian formulation does). This test guards the coarse number against
+  // regressions.
+  auto h = run_scene("scenes/plate.lua", {"periods=1.1", "formulation=updated", "correction=none"});
   const auto c = zero_crossings(h.at("time[ps]"), h.at("tip_y[A]"));
   REQUIRE(c.size() >= 2);
   const double period = c[1];  // starts at y0 moving up: back through y0 at T/2 and T

@@ -282,10 +282,17 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     if (command == "plan") {
       out << "scene " << scene_path << "\n";
       out << "parameters (--set NAME=VALUE):\n";
+      // The values the run uses, and where each came from (default, --set, a preset, the scene).
       for (const auto& p : loaded.params) {
-        out << "  " << p.name << " = " << to_string(p.value);
-        if (!p.unit.empty()) out << " " << p.unit;
-        if (p.value != p.fallback) out << "   (default " << to_string(p.fallback) << ")";
+        out << "  " << p.name << " = " << (p.has_value ? to_string(p.value) : "unset");
+        if (!p.unit.empty() && p.has_value) out << " " << p.unit;
+        out << "   [" << p.source;
+        if (p.source != "default" && p.has_fallback) out << "; default " << to_string(p.fallback);
+        out << "]";
+        if (!p.choices.empty()) {
+          out << "   one of";
+          for (const auto& c : p.choices) out << " " << c;
+        }
         if (!p.doc.empty()) out << "   " << p.doc;
         out << "\n";
       }

@@ -53,6 +53,10 @@ std::string_view type_name(ParamType t) {
       return "choice";
     case ParamType::StringList:
       return "list of strings";
+    case ParamType::Vec3:
+      return "3 numbers";
+    case ParamType::Lua:
+      return "table or function";
   }
   return "?";
 }
@@ -106,6 +110,7 @@ ParamTable validate_params(const ParamSchema& schema,
   for (const auto& s : schema) {
     auto it = given.find(s.name);
     if (it == given.end()) {
+      if (s.optional) continue;
       if (!s.fallback)
         throw ConfigError(owner + ": parameter '" + s.name + "' (" +
                           std::string(type_name(s.type)) + ") is required: " + s.doc);
@@ -150,6 +155,9 @@ ParamTable validate_params(const ParamSchema& schema,
         if (auto* str = std::get_if<std::string>(&v)) v = std::vector<std::string>{*str};
         if (v.index() != 4) throw wrong("a list of strings");
         break;
+      case ParamType::Vec3:
+      case ParamType::Lua:
+        break;  // the scene function checks the form (lua/builder_functions.cpp)
     }
     if (s.type == ParamType::Int || s.type == ParamType::Real) {
       const double x =
@@ -195,6 +203,19 @@ ParamSpec p_string(std::string name, std::optional<std::string> def, std::string
 ParamSpec p_list(std::string name, std::vector<std::string> def, std::string doc) {
   return {std::move(name), ParamType::StringList, "", ParamValue(std::move(def)), {}, {}, {},
           std::move(doc)};
+}
+
+ParamSpec p_vec3(std::string name, std::string def, std::string unit, std::string doc,
+                 bool optional) {
+  std::optional<ParamValue> d;
+  if (!def.empty()) d = ParamValue(std::move(def));
+  return {std::move(name), ParamType::Vec3, std::move(unit), d, {}, {}, {},
+          std::move(doc),  optional};
+}
+ParamSpec p_lua(std::string name, std::string def, std::string doc, bool optional) {
+  std::optional<ParamValue> d;
+  if (!def.empty()) d = ParamValue(std::move(def));
+  return {std::move(name), ParamType::Lua, "", d, {}, {}, {}, std::move(doc), optional};
 }
 
 }  // namespace mdsph

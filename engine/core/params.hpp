@@ -13,7 +13,9 @@
 
 namespace mdsph {
 
-enum class ParamType { Bool, Int, Real, String, Choice, StringList };
+// Vec3: a list of 3 numbers; Lua: a value the scene function reads itself (a function, a table of
+// a documented form); both are used by the scene-building functions of lua/, not by engines.
+enum class ParamType { Bool, Int, Real, String, Choice, StringList, Vec3, Lua };
 
 using ParamValue = std::variant<bool, std::int64_t, double, std::string, std::vector<std::string>>;
 
@@ -25,6 +27,7 @@ struct ParamSpec {
   std::optional<double> min, max;      // for Int/Real (inclusive)
   std::vector<std::string> choices;    // for Choice
   std::string doc;
+  bool optional = false;  // may be absent without a default (the function says what that means)
 };
 
 using ParamSchema = std::vector<ParamSpec>;
@@ -65,5 +68,10 @@ ParamSpec p_choice(std::string name, std::string def, std::vector<std::string> c
                    std::string doc);
 ParamSpec p_string(std::string name, std::optional<std::string> def, std::string doc);
 ParamSpec p_list(std::string name, std::vector<std::string> def, std::string doc);
+// A list of 3 numbers (Vec3) or a Lua value read by the scene function (Lua); `def` is the default
+// as text for the reference ("{0, 0, 0}"), empty = required, or optional when `optional`.
+ParamSpec p_vec3(std::string name, std::string def, std::string unit, std::string doc,
+                 bool optional = false);
+ParamSpec p_lua(std::string name, std::string def, std::string doc, bool optional = false);
 
 }  // namespace mdsph

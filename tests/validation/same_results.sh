@@ -2,7 +2,11 @@
 # Same results, to the digit: run short versions of every shipped scene with two mdsph binaries
 # and compare what they write (history.csv and every VTU file, byte for byte).
 #
-#   bash tests/validation/same_results.sh OLD_MDSPH NEW_MDSPH [OUT_DIR]
+#   [OLD_ROOT=DIR] bash tests/validation/same_results.sh OLD_MDSPH NEW_MDSPH [OUT_DIR [CASE...]]
+#
+# OLD_ROOT is a checkout of the old version (git worktree add DIR REV): the old binary then runs
+# the old scene files, so a change of the scenes themselves is compared too. A case is
+# "name|arguments" or "name|old arguments|new arguments" (when a parameter was renamed).
 #
 # A refactor or a move must change no result: run this with the binary before and after the change.
 # Every case sets the options it depends on explicitly, so a change of a scene's defaults does not
@@ -11,6 +15,7 @@ set -uo pipefail
 old=$1 new=$2
 out=${3:-$(mktemp -d)}
 root=$(cd "$(dirname "$0")/../.." && pwd)
+old_root=${OLD_ROOT:-$root}
 mkdir -p "$out"
 export OMP_NUM_THREADS=${THREADS:-1}
 
@@ -19,6 +24,7 @@ cases=(
   "nanoindent_paper|scenes/nanoindent.lua --steps 300 --set cells_x=4 --set cells_z=4 --set formulation=updated --set ghost=none --set material=saitoh2010 --set bridge=B --set vtk_every=150"
   "nanoindent_recommended|scenes/nanoindent.lua --steps 300 --set cells_x=4 --set cells_z=4 --set formulation=total --set ghost=current --set material=lj_consistent --set bridge=B --set vtk_every=150"
   "nanoindent_initial_c|scenes/nanoindent.lua --steps 200 --set cells_x=4 --set cells_z=4 --set formulation=updated --set ghost=initial --set material=saitoh2010 --set bridge=C --set vtk_every=100"
+  "nanoindent_paper_flag|scenes/nanoindent.lua --steps 300 --set cells_x=4 --set cells_z=4 --set vtk_every=150|scenes/nanoindent.lua --steps 300 --set cells_x=4 --set cells_z=4 --set vtk_every=150 --set scheme=paper"
   "nanoindent_full_md|scenes/nanoindent.lua --steps 200 --set cells_x=4 --set cells_z=4 --set sph_layers=0 --set md_layers=26 --set vtk_every=100"
   "plate_updated|scenes/plate.lua --steps 200 --set formulation=updated --set vtk_every=100"
   "plate_total|scenes/plate.lua --steps 200 --set formulation=total --set vtk_every=100"
@@ -26,7 +32,8 @@ cases=(
   "rotation_free_corrected|scenes/rotating_cylinder.lua --steps 100 --set radius=20 --set mode=free --set formulation=corrected"
   "rotation_total|scenes/rotating_cylinder.lua --steps 100 --set radius=20 --set core_radius=8 --set formulation=total"
   "wave|scenes/wave.lua --steps 200 --set vtk_every=100"
-  "hertz|scenes/hertz.lua --steps 100 --set width=16 --set depth_particles=10"
+  "hertz_updated|scenes/hertz.lua --steps 100 --set width=16 --set depth_particles=10 --set formulation=updated"
+  "hertz_total|scenes/hertz.lua --steps 100 --set width=16 --set depth_particles=10 --set formulation=total"
   "tension_md|scenes/tension_md.lua --steps 200"
   "tension_sph|scenes/tension_sph.lua --steps 200"
 )
@@ -38,11 +45,13 @@ fi
 
 status=0
 for c in "${cases[@]}"; do
-  name=${c%%|*} args=${c#*|}
+  IFS='|' read -r name args new_args <<<"$c"
   for side in old new; do
-    bin=$old; [[ $side == new ]] && bin=$new
+    bin=$old dir=$old_root a=$args
+    [[ $side == new ]] && bin=$new dir=$root a=${new_args:-$args}
     rm -rf "$out/$side/$name"; mkdir -p "$out/$side/$name"
-    (cd "$root" && "$bin" run $args --out "$out/$side/$name" >"$out/$side/$name.log" 2>&1)
+    # shellcheck disable=SC2086
+    (cd "$dir" && "$bin" run $a --out "$out/$side/$name" >"$out/$side/$name.log" 2>&1)
     echo $? >"$out/$side/$name.rc"
   done
   rc_old=$(cat "$out/old/$name.rc") rc_new=$(cat "$out/new/$name.rc")
