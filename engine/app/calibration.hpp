@@ -1,4 +1,4 @@
-// Calibration of the SPH J2 material to a tension curve (the paper's Table 1 fit; docs/PHYSICS.md
+// Calibration of the SPH J2 material to a tension curve (the paper's Table 1 fit; docs/physics.md
 // §5.2, §8; docs/results.md "Calibration"). Pure functions; `mdsph calibrate` is the command.
 //
 // The curve is sigma_yy(eps_yy) of a tension test along y with its lateral stresses (uniaxial

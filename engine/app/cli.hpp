@@ -1,5 +1,6 @@
-// The mdsph command line: `mdsph run|plan SCENE.lua [options]`. Returns the exit status
-// (0 ok, 2 bad input, 3 numerical failure); messages go to `out` and `err`.
+// The mdsph command line: `mdsph run|plan SCENE.lua [options]`, `mdsph engines`,
+// `mdsph calibrate`. Returns the exit status (0 ok, 2 bad input, 3 numerical failure); messages
+// go to `out` and `err`. The commands themselves are in engine/app/commands.hpp.
 #pragma once
 
 #include <iosfwd>

@@ -1,0 +1,42 @@
+// `mdsph plan SCENE.lua`: what a run of the scene would do, checked but not run.
+#include <cstddef>
+#include <ostream>
+
+#include "engine/app/commands.hpp"
+#include "engine/core/errors.hpp"
+#include "engine/core/pipeline.hpp"
+
+namespace mdsph {
+
+int plan_command(const SceneArgs& args, std::ostream& out) {
+  LoadedScene loaded = load_scene(args);
+  Scene& scene = *loaded.scene;
+  Pipeline pipeline(std::move(loaded.engines));
+
+  out << "scene " << args.scene_path << "\n";
+  out << "parameters (--set NAME=VALUE):\n";
+  for (const auto& p : loaded.params) {
+    out << "  " << p.name << " = " << to_string(p.value);
+    if (!p.unit.empty()) out << " " << p.unit;
+    if (p.value != p.fallback) out << "   (default " << to_string(p.fallback) << ")";
+    if (!p.doc.empty()) out << "   " << p.doc;
+    out << "\n";
+  }
+  const Box& b = scene.box;
+  out << "box: lo (" << b.lo.transpose() << ") hi (" << b.hi.transpose() << ") Å, periodic "
+      << b.periodic[0] << b.periodic[1] << b.periodic[2] << "\n";
+  std::size_t md = 0;
+  for (int k : scene.particles.kind()) md += k == 0;
+  out << "particles: " << scene.particles.size() << " (" << md << " MD atoms, "
+      << scene.particles.size() - md << " SPH particles)\n";
+  out << "dt = " << scene.dt << " ps, steps = " << loaded.steps << " ("
+      << scene.dt * double(loaded.steps) << " ps)\n";
+  // Check order and allocation exactly as a run would, without opening any output file.
+  scene.dry_run = true;
+  pipeline.setup(scene);
+  pipeline.print_plan(out, scene);
+  out << "output folder (for run): " << args.out_dir.string() << "\n";
+  return kExitOk;
+}
+
+}  // namespace mdsph

@@ -1,0 +1,34 @@
+// The commands of `mdsph`, one file each (cmd_<name>.cpp); run_cli (engine/app/cli.cpp) picks
+// one. A command writes its results to `out` and its messages to `err` and returns the exit
+// status; bad input and numerical failure are thrown (ConfigError, NumericalError) and run_cli
+// turns them into the exit status and the message.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "engine/app/scene_options.hpp"
+
+namespace mdsph {
+
+// The usage lines of every command, printed with --help and after a command-line error.
+extern const char* const kUsage;
+
+// `mdsph run SCENE.lua`: set up, run the steps with a progress line on `err`, print the engines'
+// timing table and the loop time.
+int run_command(const SceneArgs& args, std::ostream& out, std::ostream& err);
+
+// `mdsph plan SCENE.lua`: the scene's parameters, box, particles and engine plan, checked as a
+// run would check them, without running a step or opening an output file.
+int plan_command(const SceneArgs& args, std::ostream& out);
+
+// `mdsph engines [--markdown]`: the reference of every registered engine and its parameters;
+// with markdown, the text of docs/engines.md.
+int engines_command(bool markdown, std::ostream& out);
+
+// `mdsph calibrate HISTORY.csv [options]`: fit the J2 material to a tension history
+// (engine/app/calibration.hpp). Takes the whole command line; parses its own options.
+int calibrate_command(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+}  // namespace mdsph

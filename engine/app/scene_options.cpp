@@ -1,0 +1,48 @@
+#include "engine/app/scene_options.hpp"
+
+#include <vector>
+
+#include <omp.h>
+#include <boost/program_options.hpp>
+
+#include "engine/core/errors.hpp"
+
+namespace po = boost::program_options;
+
+namespace mdsph {
+
+void add_scene_options(po::options_description& opts) {
+  opts.add_options()("out,o", po::value<std::string>(), "output folder (default out/<scene name>)")(
+      "steps,n", po::value<long>(), "number of steps (overrides the scene)")(
+      "set,s", po::value<std::vector<std::string>>()->composing(),
+      "override a scene parameter: --set name=value (repeatable)")(
+      "threads,t", po::value<int>(), "OpenMP threads (default: all cores)");
+}
+
+SceneArgs scene_args(const std::string& scene_path, const po::variables_map& vm) {
+  SceneArgs a;
+  a.scene_path = scene_path;
+  if (vm.count("set"))
+    for (const auto& kv : vm["set"].as<std::vector<std::string>>()) {
+      const auto eq = kv.find('=');
+      if (eq == std::string::npos || eq == 0)
+        throw ConfigError("--set expects NAME=VALUE, got '" + kv + "'");
+      a.options.sets[kv.substr(0, eq)] = kv.substr(eq + 1);
+    }
+  if (vm.count("steps")) a.options.steps = vm["steps"].as<long>();
+  if (vm.count("threads")) {
+    a.threads = vm["threads"].as<int>();
+    if (a.threads < 1) throw ConfigError("--threads must be at least 1");
+  }
+  a.out_dir = vm.count("out")
+                  ? std::filesystem::path(vm["out"].as<std::string>())
+                  : std::filesystem::path("out") / std::filesystem::path(scene_path).stem();
+  return a;
+}
+
+LoadedScene load_scene(const SceneArgs& args) {
+  if (args.threads > 0) omp_set_num_threads(args.threads);
+  return load_scene(args.scene_path, args.options);
+}
+
+}  // namespace mdsph

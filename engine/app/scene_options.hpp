@@ -1,0 +1,37 @@
+// The command-line options that `mdsph run` and `mdsph plan` share: --out, --steps,
+// --set NAME=VALUE (repeatable) and --threads, read into a SceneArgs, and the loading of the
+// scene they name.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "lua/scene_script.hpp"
+
+namespace boost::program_options {
+class options_description;
+class variables_map;
+}  // namespace boost::program_options
+
+namespace mdsph {
+
+struct SceneArgs {
+  std::string scene_path;
+  SceneOptions options;           // --set NAME=VALUE..., --steps N
+  std::filesystem::path out_dir;  // --out DIR, default out/<scene file name without .lua>
+  int threads = 0;                // --threads N; 0: OpenMP's default (all cores)
+};
+
+// Adds --out, --steps, --set and --threads to `opts` (in that order: --help lists them so).
+void add_scene_options(boost::program_options::options_description& opts);
+
+// The options above as given in `vm`, for the scene file `scene_path`. ConfigError on a --set
+// without NAME=VALUE or --threads below 1.
+SceneArgs scene_args(const std::string& scene_path,
+                     const boost::program_options::variables_map& vm);
+
+// Sets the OpenMP thread count (when --threads was given) and loads the scene script with the
+// --set and --steps overrides (lua/scene_script.hpp).
+LoadedScene load_scene(const SceneArgs& args);
+
+}  // namespace mdsph
