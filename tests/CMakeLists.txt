@@ -3,13 +3,33 @@ add_executable(mdsph_tests main.cpp ${MDSPH_TEST_SOURCES})
 target_link_libraries(mdsph_tests PRIVATE mdsph_core doctest::doctest)
 target_compile_definitions(mdsph_tests PRIVATE MDSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                                MDSPH_BINARY_DIR="${CMAKE_BINARY_DIR}")
-# One ctest entry per doctest test case would be nicer, but one process keeps CI output short;
-# doctest prints every failing assertion with its values.
-add_test(NAME unit_and_physics COMMAND mdsph_tests --no-intro=true)
+# One ctest entry per test file, named after it without test_ and .cpp (test_bridge.cpp ->
+# bridge), so that `ctest -R bridge` runs one file's cases (doctest's source-file filter -sf).
+# Together they run exactly the cases of one `mdsph_tests` run. Each entry gets its own TMPDIR
+# under the build tree: the tests' temp_dir() names are unique within a file but not across files
+# (test_sph and test_tlsph both run scenes/plate.lua into mdsph_test_sphscene_plate), and other
+# checkouts running their tests on the same machine use /tmp too; so `ctest -j` is safe.
+# TIMEOUT: about 5 times the time on a loaded 2-core machine, at least 120 s.
+set(MDSPH_TEST_TIMEOUTS bridge=900 rotation=900 scenes=600 sph=600 tlsph=600 calibration=600
+                        nve=600 constitutive=300 output=300)
+foreach(src IN LISTS MDSPH_TEST_SOURCES)
+  get_filename_component(stem ${src} NAME_WE)
+  string(REGEX REPLACE "^test_" "" name ${stem})
+  set(tmp ${CMAKE_CURRENT_BINARY_DIR}/tmp/${name})
+  file(MAKE_DIRECTORY ${tmp})
+  add_test(NAME ${name} COMMAND mdsph_tests --no-intro=true --source-file=*/${stem}.cpp)
+  set(timeout 120)
+  foreach(entry IN LISTS MDSPH_TEST_TIMEOUTS)
+    if(entry MATCHES "^${name}=([0-9]+)$")
+      set(timeout ${CMAKE_MATCH_1})
+    endif()
+  endforeach()
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} ENVIRONMENT TMPDIR=${tmp})
+endforeach()
 add_test(NAME cli_exit_codes
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.sh $<TARGET_FILE:mdsph>
                  ${CMAKE_SOURCE_DIR})
-set_tests_properties(unit_and_physics cli_exit_codes PROPERTIES TIMEOUT 900)
+set_tests_properties(cli_exit_codes PROPERTIES TIMEOUT 300)
 
 # The PVD/VTU series of the LJ crystal scene must be readable by python3-vtk9 with every array.
 find_program(SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
