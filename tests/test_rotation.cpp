@@ -1,4 +1,4 @@
-// Rotating SPH bodies (docs/PHYSICS.md §6): TorqueScaling (T1 scale, T2 gauss), the corrected
+// Rotating SPH bodies (docs/physics.md §6): TorqueScaling (T1 scale, T2 gauss), the corrected
 // (angular-momentum-conserving) pair force, the RigidDriver, and the rotating-cylinder scene.
 #include <doctest/doctest.h>
 
@@ -89,19 +89,21 @@ TEST_CASE("TorqueScaling removes the internal torque of one SPH force evaluation
 }
 
 TEST_CASE("Free spinning cylinder: angular momentum over two revolutions") {
-  // PHYSICS §6 test, coarse: |Lz(t) - Lz(0)| / |Lz(0)| < 1e-8 over 2 revolutions for T1, T2,
-  // the corrected formulation and TLSPH; linear momentum exact with TorqueScaling on. The plain
-  // scheme's drift is reported, not asserted. T1 and T2 run with the kernel-corrected velocity
+  // docs/physics.md §11.5, coarse: |Lz(t) - Lz(0)| / |Lz(0)| < 1e-8 over 2 revolutions for T1, T2,
+  // the corrected formulation and TLSPH, all of which conserve angular momentum by construction
+  // (§6.2, §6.3), so only round-off and the integrator are left (measured: ~1e-15); linear
+  // momentum exact with TorqueScaling on. T1 and T2 run with the kernel-corrected velocity
   // gradient (l_correction, the scene default): with the plain gradient rigid rotation has a
   // spurious strain rate at the free surface, the stress grows without bound and the run stops
-  // (docs/results.md).
+  // (docs/results.md). The drift of the schemes without a fix (standard, and plain without the
+  // gradient correction) is a discretisation error with no reference value to assert:
+  // tests/validation/free_cylinder_drift.sh prints it. That the standard scheme does produce an
+  // internal torque is asserted in the TorqueScaling test above.
   struct Case {
     std::string torque, formulation;
-    bool assert_lz;
   };
-  for (const Case& c : {Case{"none", "standard", false}, Case{"scale", "standard", true},
-                        Case{"gauss", "standard", true}, Case{"none", "corrected", true},
-                        Case{"none", "total", true}}) {
+  for (const Case& c : {Case{"scale", "standard"}, Case{"gauss", "standard"},
+                        Case{"none", "corrected"}, Case{"none", "total"}}) {
     INFO("torque " << c.torque << ", formulation " << c.formulation);
     Loaded s = cylinder(coarse_free(c.torque, c.formulation));
     Scene& sc = *s.scene.scene;
@@ -119,25 +121,8 @@ TEST_CASE("Free spinning cylinder: angular momentum over two revolutions") {
     }
     MESSAGE(c.torque << "/" << c.formulation << ": max |Lz - Lz0|/|Lz0| = " << worst
                      << ", max |P - P0| / sum m|v| = " << worst_p);
-    if (c.assert_lz) CHECK(worst < 1e-8);
+    CHECK(worst < 1e-8);
     if (c.torque != "none") CHECK(worst_p < 1e-12);
-  }
-  // The plain scheme (uncorrected velocity gradient, no fix), reported: the spurious strain
-  // rate of rigid rotation stresses the surface, the internal torque reverses the spin.
-  auto sets = coarse_free("none", "standard");
-  sets.push_back({"l_correction", "false"});
-  Loaded s = cylinder(sets);
-  Scene& sc = *s.scene.scene;
-  const double l0 = lz(sc.particles);
-  double worst = 0;
-  try {
-    for (long done = 0; done < s.scene.steps; done += 500) {
-      s.pipeline->run(sc, std::min(500L, s.scene.steps - done));
-      worst = std::max(worst, std::abs(lz(sc.particles) - l0) / std::abs(l0));
-    }
-    MESSAGE("plain SPH: max |Lz - Lz0|/|Lz0| = " << worst << " over two revolutions");
-  } catch (const NumericalError& e) {
-    MESSAGE("plain SPH: max |Lz - Lz0|/|Lz0| = " << worst << " until it stopped: " << e.what());
   }
 }
 
