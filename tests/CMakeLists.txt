@@ -9,16 +9,17 @@ target_compile_definitions(mdsph_tests PRIVATE MDSPH_SOURCE_DIR="${CMAKE_SOURCE_
 # under the build tree: the tests' temp_dir() names are unique within a file but not across files
 # (test_sph and test_tlsph both run scenes/plate.lua into mdsph_test_sphscene_plate), and other
 # checkouts running their tests on the same machine use /tmp too; so `ctest -j` is safe.
-# TIMEOUT: about 5 times the time on a loaded 2-core machine, at least 120 s.
-set(MDSPH_TEST_TIMEOUTS bridge=900 rotation=900 scenes=600 sph=600 tlsph=600 calibration=600
-                        nve=600 constitutive=300 output=300)
+# TIMEOUT (wall clock, s): a few times the run time on a 2-core machine shared with builds
+# (bridge took 13 min of wall clock for 5 min of CPU there), at least 300 s.
+set(MDSPH_TEST_TIMEOUTS bridge=1800 rotation=1200 scenes=900 sph=900 tlsph=900 calibration=900
+                        nve=900 constitutive=600 output=600)
 foreach(src IN LISTS MDSPH_TEST_SOURCES)
   get_filename_component(stem ${src} NAME_WE)
   string(REGEX REPLACE "^test_" "" name ${stem})
   set(tmp ${CMAKE_CURRENT_BINARY_DIR}/tmp/${name})
   file(MAKE_DIRECTORY ${tmp})
   add_test(NAME ${name} COMMAND mdsph_tests --no-intro=true --source-file=*/${stem}.cpp)
-  set(timeout 120)
+  set(timeout 300)
   foreach(entry IN LISTS MDSPH_TEST_TIMEOUTS)
     if(entry MATCHES "^${name}=([0-9]+)$")
       set(timeout ${CMAKE_MATCH_1})
