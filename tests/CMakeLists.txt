@@ -9,6 +9,9 @@ target_compile_definitions(mdsph_tests PRIVATE MDSPH_SOURCE_DIR="${CMAKE_SOURCE_
 # under the build tree: the tests' temp_dir() names are unique within a file but not across files
 # (test_sph and test_tlsph both run scenes/plate.lua into mdsph_test_sphscene_plate), and other
 # checkouts running their tests on the same machine use /tmp too; so `ctest -j` is safe.
+# Except `scenes`: its Lua syntax-error case looks for the scene's full path in the message, and
+# Lua shortens chunk names over 59 characters ("...ts/tmp/scenes/..."); its temp_dir() names are
+# unique across files, so it keeps the system temp directory.
 # TIMEOUT (wall clock, s): a few times the run time on a 2-core machine shared with builds
 # (bridge took 13 min of wall clock for 5 min of CPU there), at least 300 s.
 set(MDSPH_TEST_TIMEOUTS bridge=1800 rotation=1200 scenes=900 sph=900 tlsph=900 calibration=900
@@ -16,8 +19,6 @@ set(MDSPH_TEST_TIMEOUTS bridge=1800 rotation=1200 scenes=900 sph=900 tlsph=900 c
 foreach(src IN LISTS MDSPH_TEST_SOURCES)
   get_filename_component(stem ${src} NAME_WE)
   string(REGEX REPLACE "^test_" "" name ${stem})
-  set(tmp ${CMAKE_CURRENT_BINARY_DIR}/tmp/${name})
-  file(MAKE_DIRECTORY ${tmp})
   add_test(NAME ${name} COMMAND mdsph_tests --no-intro=true --source-file=*/${stem}.cpp)
   set(timeout 300)
   foreach(entry IN LISTS MDSPH_TEST_TIMEOUTS)
@@ -25,7 +26,12 @@ foreach(src IN LISTS MDSPH_TEST_SOURCES)
       set(timeout ${CMAKE_MATCH_1})
     endif()
   endforeach()
-  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} ENVIRONMENT TMPDIR=${tmp})
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout})
+  if(NOT name STREQUAL "scenes")
+    set(tmp ${CMAKE_CURRENT_BINARY_DIR}/tmp/${name})
+    file(MAKE_DIRECTORY ${tmp})
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT TMPDIR=${tmp})
+  endif()
 endforeach()
 add_test(NAME cli_exit_codes
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.sh $<TARGET_FILE:mdsph>
