@@ -3,13 +3,40 @@ add_executable(mdsph_tests main.cpp ${MDSPH_TEST_SOURCES})
 target_link_libraries(mdsph_tests PRIVATE mdsph_core doctest::doctest)
 target_compile_definitions(mdsph_tests PRIVATE MDSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                                MDSPH_BINARY_DIR="${CMAKE_BINARY_DIR}")
-# One ctest entry per doctest test case would be nicer, but one process keeps CI output short;
-# doctest prints every failing assertion with its values.
-add_test(NAME unit_and_physics COMMAND mdsph_tests --no-intro=true)
+# One ctest entry per test file, named after it without test_ and .cpp (test_bridge.cpp ->
+# bridge), so that `ctest -R bridge` runs one file's cases (doctest's source-file filter -sf).
+# Together they run exactly the cases of one `mdsph_tests` run. Each entry gets its own TMPDIR
+# under the build tree: the tests' temp_dir() names are unique within a file but not across files
+# (test_sph and test_tlsph both run scenes/plate.lua into mdsph_test_sphscene_plate), and other
+# checkouts running their tests on the same machine use /tmp too; so `ctest -j` is safe.
+# Except `scenes`: its Lua syntax-error case looks for the scene's full path in the message, and
+# Lua shortens chunk names over 59 characters ("...ts/tmp/scenes/..."); its temp_dir() names are
+# unique across files, so it keeps the system temp directory.
+# TIMEOUT (wall clock, s): a few times the run time on a 2-core machine shared with builds
+# (bridge took 13 min of wall clock for 5 min of CPU there), at least 300 s.
+set(MDSPH_TEST_TIMEOUTS bridge=1800 rotation=1200 scenes=900 sph=900 tlsph=900 calibration=900
+                        nve=900 constitutive=600 output=600)
+foreach(src IN LISTS MDSPH_TEST_SOURCES)
+  get_filename_component(stem ${src} NAME_WE)
+  string(REGEX REPLACE "^test_" "" name ${stem})
+  add_test(NAME ${name} COMMAND mdsph_tests --no-intro=true --source-file=*/${stem}.cpp)
+  set(timeout 300)
+  foreach(entry IN LISTS MDSPH_TEST_TIMEOUTS)
+    if(entry MATCHES "^${name}=([0-9]+)$")
+      set(timeout ${CMAKE_MATCH_1})
+    endif()
+  endforeach()
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout})
+  if(NOT name STREQUAL "scenes")
+    set(tmp ${CMAKE_CURRENT_BINARY_DIR}/tmp/${name})
+    file(MAKE_DIRECTORY ${tmp})
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT TMPDIR=${tmp})
+  endif()
+endforeach()
 add_test(NAME cli_exit_codes
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.sh $<TARGET_FILE:mdsph>
                  ${CMAKE_SOURCE_DIR})
-set_tests_properties(unit_and_physics cli_exit_codes PROPERTIES TIMEOUT 900)
+set_tests_properties(cli_exit_codes PROPERTIES TIMEOUT 300)
 
 # The PVD/VTU series of the LJ crystal scene must be readable by python3-vtk9 with every array.
 find_program(SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
