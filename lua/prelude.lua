@@ -9,7 +9,7 @@ units = {
   ps = 1.0, fs = 1.0e-3, ns = 1.0e3, s = 1.0e12,
   -- energy (eV), mass (amu), temperature (K)
   eV = 1.0, meV = 1.0e-3, amu = 1.0, K = 1.0,
-  -- stress / pressure (eV/Å³); constants of docs/PHYSICS.md §0
+  -- stress / pressure (eV/Å³); constants of docs/physics.md §0
   eV_A3 = 1.0, GPa = 6.241509e-3, MPa = 6.241509e-6, Pa = 6.241509e-12, bar = 6.241509e-7,
   -- velocity (Å/ps)
   A_ps = 1.0, m_s = 0.01, km_s = 10.0,
@@ -19,7 +19,7 @@ units = {
   eV_A = 1.0, nN = 1.0 / 1.602177,
 }
 
--- Aluminium in the Lennard-Jones model of docs/PHYSICS.md §8 (Halicioglu & Pound 1975).
+-- Aluminium in the Lennard-Jones model of docs/physics.md §8 (Halicioglu & Pound 1975).
 lj_aluminium = {
   epsilon = 0.392,   -- eV
   sigma = 2.620,     -- Å
@@ -31,14 +31,14 @@ lj_aluminium = {
   spacing = (4.05996^3 / 4)^(1 / 3),  -- Å, equivalent particle spacing Δx = Ω0^(1/3) = 2.5576
 }
 
--- Elastic-plastic materials for SPHStress (docs/PHYSICS.md §5, §13). The keys are SPHStress
+-- Elastic-plastic materials for SPHStress (docs/physics.md §5, §13). The keys are SPHStress
 -- parameter names, so a scene writes SPHStress(materials.saitoh2010) or, with changes,
 -- SPHStress(with(materials.saitoh2010, { hardening = "ludwik" })).
 materials = {
-  -- Saitoh et al., Table 1: fitted to MD uniaxial tension of LJ Al (seed paper).
+  -- Saitoh et al., Table 1: fitted to MD uniaxial tension of LJ Al (Saitoh, Akagi, Okada).
   saitoh2010 = { E = 311.1 * units.GPa, nu = 0.361, sigma_y = 7.002 * units.GPa,
                  F = 56.47 * units.GPa, n = 0.3605, hardening = "swift" },
-  -- Consistent with the LJ crystal's C11, C12 along [100] (PHYSICS §7.4): same plastic constants.
+  -- Consistent with the LJ crystal's C11, C12 along [100] (docs/physics.md §7.4): same plastic constants.
   lj_consistent = { E = 200.3 * units.GPa, nu = 0.363, sigma_y = 7.002 * units.GPa,
                     F = 56.47 * units.GPa, n = 0.3605, hardening = "swift" },
 }

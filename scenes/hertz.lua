@@ -1,4 +1,4 @@
--- Hertz contact (docs/PHYSICS.md §11.4): a rigid sphere (Indenter, PHYSICS §10.1) pressed into an
+-- Hertz contact (docs/physics.md §11.4): a rigid sphere (Indenter, docs/physics.md §10.1) pressed into an
 -- elastic SPH half-space: P = (4/3) E* R^(1/2) d^(3/2), E* = E/(1 - nu^2) = 357.7 GPa for
 -- saitoh2010. Compare indenter_force[eV/A] with indenter_depth[A] in history.csv.
 -- Hertz needs a contact radius a = sqrt(R d) >= 8 spacings and a slab >= 10 a wide and deep: the

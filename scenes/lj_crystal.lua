@@ -1,4 +1,4 @@
--- Periodic Lennard-Jones aluminium fcc crystal, NVE (docs/PHYSICS.md §8, §9).
+-- Periodic Lennard-Jones aluminium fcc crystal, NVE (docs/physics.md §8, §9).
 -- mdsph run scenes/lj_crystal.lua --set cells=8 --set temperature=50
 local p = params {
   cells = { 6, doc = "fcc cells per box edge" },

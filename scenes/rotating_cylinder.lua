@@ -1,14 +1,17 @@
--- Rotating elastic-plastic Al cylinder (seed §3.2, Figs. 1-2; docs/PHYSICS.md §6): why plain SPH
+-- Rotating elastic-plastic Al cylinder (Saitoh, Akagi, Okada §3.2, Figs. 1-2; docs/physics.md §6): why plain SPH
 -- loses angular momentum, and the fixes. An SPH cylinder of radius R, periodic along its axis z
 -- (plane strain), spins about z at omega. mode = "driven": a rigid core (r < core_radius) is
 -- turned at omega by a RigidDriver and the ring follows it (Akagi et al.); mode = "free": no
 -- core, the whole cylinder starts in rigid rotation and nothing drives it (the angular-momentum
 -- test). Both start in rigid rotation, so nothing but the SPH forces can change the spin.
 --   torque = none | scale | gauss    TorqueScaling off, T1 (pairwise scaling) or T2 (Gaussian)
---   formulation = standard | corrected   SPH pair force (PHYSICS §6.3: corrected conserves
---                                        angular momentum by construction)
+--   formulation = updated | total        updated-Lagrangian SPH or TLSPH (total-Lagrangian)
+--   correction = none | gradient | full  (updated) plain SPH, the kernel-corrected velocity
+--                                        gradient, or also the corrected pair force, which
+--                                        conserves angular momentum by construction (the
+--                                        default; docs/physics.md §6.3)
 -- omega = 0 (default) sets omega from the rim speed: omega R = rim_ratio c_s, c_s = sqrt(G/rho0)
--- the shear-wave speed (the seed's 100 rad/s is for a macroscopic body: at R = 50 Å it would be
+-- the shear-wave speed (the paper's 100 rad/s is for a macroscopic body: at R = 50 Å it would be
 -- 1e-10 rad/ps, nothing would happen). rim_ratio = 0.015 gives omega = 0.0196 rad/ps at R = 50 Å
 -- with saitoh2010 (period 321 ps, centrifugal stress ~ rho0 omega^2 R^2 = 0.025 GPa, elastic).
 -- History: Lz (angular momentum), total energy, ring_vm (mean von Mises), ring_vm_max, driver
@@ -17,8 +20,12 @@ local al = lj_aluminium
 local p = params {
   mode = { "driven", choices = { "driven", "free" }, doc = "driven (rigid core turned at omega) or free (no core, initial spin)" },
   torque = { "none", choices = { "none", "scale", "gauss" }, doc = "TorqueScaling: none, scale (T1) or gauss (T2)" },
-  formulation = { "standard", doc = "standard, corrected (angular-momentum-conserving SPH) or total (TLSPH, total-Lagrangian)" },
-  l_correction = { true, doc = "kernel-corrected velocity gradient with formulation = standard (false = plain SPH; true removes the spurious strain rate of rigid rotation at the free surface; corrected always has it)" },
+  formulation = { "updated", choices = { "updated", "total" },
+                  replaced = { standard = "formulation=updated correction=gradient (or correction=none: plain SPH)",
+                               corrected = "formulation=updated correction=full" },
+                  doc = "updated (SPHDensity + SPHStress + SPHForce) or total (TLSPH, total-Lagrangian)" },
+  correction = { "full", choices = { "none", "gradient", "full" },
+                 doc = "formulation = updated: none (plain SPH), gradient (kernel-corrected velocity gradient: no spurious strain rate of rigid rotation at the free surface) or full (also the corrected, angular-momentum-conserving force)" },
   radius = { 50.0, unit = "Å", doc = "cylinder radius R" },
   core_radius = { 15.0, unit = "Å", doc = "radius of the rigid core (mode = driven)" },
   spacing = { 0.0, unit = "Å", doc = "particle spacing (0: the Al equivalent spacing, 2.5576 Å)" },
@@ -30,18 +37,12 @@ local p = params {
   material = { "saitoh2010", doc = "material preset: saitoh2010 or lj_consistent" },
   elastic = { false, doc = "no yield (hardening = none)" },
   alpha = { 1.0, doc = "artificial viscosity alpha (beta = alpha)" },
-  artificial_stress = { true, doc = "Gray-Monaghan artificial stress (off with formulation = corrected, which it would break)" },
+  artificial_stress = { true, doc = "Gray-Monaghan artificial stress (off with correction = full, which it would break)" },
   vtk_every = { 0, doc = "steps between VTU files (0 = 16 per revolution)" },
   history_every = { 0, doc = "steps between history rows (0 = 200 per revolution)" },
+  renamed = { l_correction = "correction (gradient for true, none for false)" },
 }
 local m = load_material(p.material)
-if p.mode ~= "driven" and p.mode ~= "free" then error("mode must be driven or free, got '" .. p.mode .. "'") end
-if p.torque ~= "none" and p.torque ~= "scale" and p.torque ~= "gauss" then
-  error("torque must be none, scale or gauss, got '" .. p.torque .. "'")
-end
-if p.formulation ~= "standard" and p.formulation ~= "corrected" and p.formulation ~= "total" then
-  error("formulation must be standard, corrected or total, got '" .. p.formulation .. "'")
-end
 local driven = p.mode == "driven"
 if driven and not (p.core_radius > 0 and p.core_radius < p.radius) then
   error("core_radius must be in (0, radius) for mode = driven")
@@ -75,27 +76,22 @@ set_velocity { fn = function(x, y, z) return -omega * y, omega * x, 0 end }
 sph { spacing = dx, h_factor = 1.3, rho0 = al.rho0 }
 simulation { dt = p.dt, steps = steps }
 
-local corrected = p.formulation == "corrected"
-local mat = with(m, { correction = corrected or p.l_correction })
-if p.elastic then mat = with(mat, { hardening = "none" }) end
 local fix = {}
 if p.torque ~= "none" then
   fix = { TorqueScaling { torque_fix = p.torque, group = "ring", axis = "z" } }
 end
 local driver = {}
 if driven then driver = { RigidDriver { group = "core", axis = "z", omega = omega, x = 0, y = 0, z = 0 } } end
+local hardening = p.elastic and "none" or nil
 local solid
 if p.formulation == "total" then
-  local tl = with(m, { hourglass = 10.0, alpha = p.alpha, beta = p.alpha })
-  if p.elastic then tl.hardening = "none" end
-  solid = { TLSPH(tl) }
+  solid = sph_solid { formulation = "total", material = m, hardening = hardening,
+                      hourglass_stiffness = 10.0, alpha = p.alpha, beta = p.alpha }
 else
-  solid = {
-    SPHDensity {},
-    SPHStress(mat),
-    SPHForce { alpha = p.alpha, beta = p.alpha, correction = corrected,
-               artificial_stress = p.artificial_stress and not corrected },
-  }
+  -- The artificial stress would break the corrected force's angular-momentum conservation.
+  solid = sph_solid { formulation = "updated", material = m, hardening = hardening,
+                      correction = p.correction, alpha = p.alpha, beta = p.alpha,
+                      artificial_stress = p.artificial_stress and p.correction ~= "full" }
 end
 engines {
   ForceReset {},

@@ -1,9 +1,9 @@
 -- Uniaxial tension of a small periodic LJ aluminium crystal along [010] (issue: calibration; the
--- MD side of the paper's Table 1 fit, docs/PHYSICS.md §5.2, §8). About 240 atoms (3 x 5 x 4 fcc
+-- MD side of the paper's Table 1 fit, docs/physics.md §5.2, §8). About 240 atoms (3 x 5 x 4 fcc
 -- cells: box edges shorter than two cutoffs, handled by the explicit periodic images). The box is
 -- strained along y at `rate` and the atoms mapped affinely with it (BoxDeform); at 0 K the perfect
 -- lattice stays force-free under homogeneous strain, so the run is quasi-static at any rate.
---   mode = uniaxial_strain: lateral box fixed (the paper's test, see PHYSICS §8);
+--   mode = uniaxial_strain: lateral box fixed (the paper's test, see docs/physics.md §8);
 --   mode = uniaxial_stress: lateral box stress driven to zero each step.
 -- History: strain_xx/yy/zz [1] (engineering) and the box stress box_xx ... box_xz [GPa]
 -- (virial over the current box volume), the columns `mdsph calibrate` reads.

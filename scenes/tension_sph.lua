@@ -1,4 +1,4 @@
--- Uniaxial tension of an SPH block (docs/PHYSICS.md §11.3). SPH particles sit on the fcc lattice of
+-- Uniaxial tension of an SPH block (docs/physics.md §11.3). SPH particles sit on the fcc lattice of
 -- the LJ crystal (mass 26.9815 amu, volume a0^3/4, as in the paper). The top and bottom layers are driven
 -- apart along y at +-speed/2 (moving groups); the block starts with the matching linear velocity
 -- profile so the deformation is homogeneous from the first step. mode = uniaxial_strain: periodic

@@ -1,4 +1,4 @@
--- Wave-speed column (docs/PHYSICS.md §11.1): an elastic SPH column periodic in x and z (uniaxial
+-- Wave-speed column (docs/physics.md §11.1): an elastic SPH column periodic in x and z (uniaxial
 -- strain), driven at its bottom by a piston at constant speed. The front travels at the P-wave
 -- speed c_L = sqrt((K + 4G/3)/rho0) = 140.07 Å/ps for the saitoh2010 constants. Two probes
 -- record the mean y velocity of a layer at y = 50 Å and y = 150 Å above the piston (history

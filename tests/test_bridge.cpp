@@ -1,4 +1,4 @@
-// MD-SPH force bridging (engine/coupling/bridge_force.hpp, docs/PHYSICS.md §7) and the nanoindentation
+// MD-SPH force bridging (engine/coupling/bridge_force.hpp, docs/physics.md §7) and the nanoindentation
 // scene: exact linear momentum of an isolated coupled slab, the interface patch test under
 // uniform uniaxial strain, option A/C consistency, and a short indentation run.
 #include <doctest/doctest.h>
@@ -93,7 +93,7 @@ TEST_CASE("Bridge patch test: uniform uniaxial strain across the interface (lj_c
   // homogeneous motion (every particle moves kinematically; lj_consistent makes the SPH C11 equal
   // the LJ crystal's). Then each force contribution is evaluated on its own. For every transition
   // atom and SPH particle, r = |net| / |one-sided force|: net = LJ + bridge (atom), SPH + bridge
-  // (particle); one-sided = LJ (atom), SPH (particle). PHYSICS §7 test (b) asks r < 5 %.
+  // (particle); one-sided = LJ (atom), SPH (particle). docs/physics.md §7 test (b) asks r < 5 %.
   // Measured, option B (the paper's): SPH side r = 1.6 %; atom side r ~ 1: interface atoms keep
   // the unbalanced LJ forces of a free surface (-0.36, +0.34, +0.03 eV/Å on the three layers at
   // zero strain; they sum to zero), which the SPH-form bridge (zero at zero stress) cannot cancel.
@@ -210,7 +210,7 @@ TEST_CASE("Bridge patch test: uniform uniaxial strain across the interface (lj_c
                                 << " GPa");
     CHECK(vmax < 2e-3);
     // Measured: B 1.431 vs 1.528 GPa (6.3 %: the interface atoms' free-surface forces relax the
-    // strain next to the interface and the bulk, PHYSICS §7 (b) not met by the paper's bridge);
+    // strain next to the interface and the bulk, docs/physics.md §7 (b) not met by the paper's bridge);
     // B+initial 1.616 vs 1.689 (4.3 %), B+current 1.603 vs 1.677 (4.5 %). The rest is the SPH
     // lattice sum: a relaxed SPH block carries its stress through a plane ~4 % less effectively.
     // B+current with the TLSPH side: 1.6420 vs 1.6406 (0.08 %).
@@ -295,7 +295,7 @@ TEST_CASE("nanoindent scene: sph_layers = 0, md_layers = 26 is the hybrid slab i
 }
 
 TEST_CASE("Bridge: a compressive pulse crosses the interface with the impedance transmission") {
-  // PHYSICS §7 test (c). Column periodic in x, z: 80 MD layers over 40 SPH layers (saitoh2010).
+  // docs/physics.md §7 test (c). Column periodic in x, z: 80 MD layers over 40 SPH layers (saitoh2010).
   // A band of atoms 40 layers above the interface starts with v_y = -v0 (Gaussian, 1/e half width
   // 12 layers = 24 Å); it splits into two pulses of amplitude v0/2, the downward one crosses the
   // interface. The interface and the free ends also move on their own from t = 0 (unbalanced LJ
@@ -303,7 +303,7 @@ TEST_CASE("Bridge: a compressive pulse crosses the interface with the impedance 
   // this run and the same column without the band. Peak particle velocity at a probe layer 8.5
   // layers above (incident) and 8.5 below (transmitted) the interface; for velocity
   // T = 2 Z_MD / (Z_MD + Z_SPH), Z = rho c, c_MD = sqrt(C11/rho0) = 112.9 Å/ps along [010]
-  // (PHYSICS §7.4), c_SPH = c_L = 140.07 Å/ps: T = 0.8925. Measured 0.861 (-3.5 %); shorter
+  // (docs/physics.md §7.4), c_SPH = c_L = 140.07 Å/ps: T = 0.8925. Measured 0.861 (-3.5 %); shorter
   // pulses transmit less (half width 4 / 8 layers: 0.796 / 0.835): the bridged interface acts
   // as a thin compliant layer (docs/results.md).
   auto run = [&](double v0, const std::string& ghost) {

@@ -1,4 +1,4 @@
-// Calibration of the SPH material to tension curves (engine/app/calibration.hpp, PHYSICS §5.2, §8):
+// Calibration of the SPH material to tension curves (engine/app/calibration.hpp, docs/physics.md §5.2, §8):
 // the 0 K LJ uniaxial-strain curve gives the paper's Table 1 E, nu, sigma_y; a curve made by the
 // SPH constitutive update itself is fitted back to its own constants; the written material file
 // loads in a scene.
@@ -62,7 +62,7 @@ calibration::Curve material_point_uniaxial_stress(const material::J2Material& m,
 
 TEST_CASE("Calibration: the 0 K LJ uniaxial-strain curve gives Table 1's E, nu, sigma_y") {
   // scenes/tension_md.lua, 240 atoms, to 20 % strain (quasi-static at 0 K). The paper's Table 1:
-  // E = 311.1 GPa, nu = 0.361, sigma_y = 7.002 GPa; asserted within 2 % (PHYSICS §8: the secant
+  // E = 311.1 GPa, nu = 0.361, sigma_y = 7.002 GPa; asserted within 2 % (docs/physics.md §8: the secant
   // modulus at the rc = 2.5 sigma cutoff event, sigma_xx / (sigma_xx + sigma_yy), and sigma_yy
   // just before the drop).
   const auto dir = test::temp_dir("calibration_md");
@@ -77,7 +77,7 @@ TEST_CASE("Calibration: the 0 K LJ uniaxial-strain curve gives Table 1's E, nu, 
   CHECK(f.E == test::rel(311.1, 0.02));
   CHECK(f.nu == test::rel(0.361, 0.02));
   CHECK(f.sigma_y == test::rel(7.002, 0.02));
-  // PHYSICS §8 lattice sums: sigma_yy = 3.264 GPa, sigma_xx = 1.824 GPa at 1 % strain.
+  // docs/physics.md §8 lattice sums: sigma_yy = 3.264 GPa, sigma_xx = 1.824 GPa at 1 % strain.
   for (std::size_t k = 0; k < c.eps.size(); ++k)
     if (std::abs(c.eps[k] - 0.01) < 1e-9) {
       CHECK(c.syy[k] == test::rel(3.264, 0.002));

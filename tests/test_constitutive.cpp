@@ -1,4 +1,4 @@
-// J2 plasticity, hardening laws, Jaumann rate and EOS of one material point (docs/PHYSICS.md
+// J2 plasticity, hardening laws, Jaumann rate and EOS of one material point (docs/physics.md
 // §2.4–2.6, §5): constants of the paper material, the §5 material-point tests (a)–(c) for every
 // hardening law, Jaumann objectivity (§2 test c) and the robustness of the return map.
 #include <doctest/doctest.h>
@@ -21,7 +21,7 @@ namespace {
 
 constexpr double kGPa = units::kGPa;
 constexpr double kToGPa = units::kEvPerA3ToGPa;
-constexpr double kRho0 = 1.61273;  // amu/Å³ (PHYSICS §13); only ρ/ρ0 enters
+constexpr double kRho0 = 1.61273;  // amu/Å³ (docs/physics.md §13); only ρ/ρ0 enters
 
 // |value − quoted| within half a unit of the last digit quoted.
 void check_digits(double value, double quoted, double last_digit, const char* what) {
@@ -127,7 +127,7 @@ double uniaxial_stress_sigma(const J2Material& m, double eps) {
 
 }  // namespace
 
-TEST_CASE("constitutive: paper constants, moduli and hardening curves (PHYSICS §5.2, §5.6)") {
+TEST_CASE("constitutive: paper constants, moduli and hardening curves (docs/physics.md §5.2, §5.6)") {
   const J2Material m = saitoh2010();
   CHECK(m.hardening == Hardening::Swift);
   check_digits(m.E, 1.94173, 1e-5, "E [eV/A^3]");
@@ -243,7 +243,7 @@ TEST_CASE("constitutive: hardening names round trip, bad names rejected") {
   }
 }
 
-// PHYSICS §5 test (a), with (c) monitored on every step.
+// docs/physics.md §5 test (a), with (c) monitored on every step.
 //
 // Small-strain comparison, made consistent. With L = diag(0, ε̇, 0) held constant, the driver's
 // deviator integrates D exactly (Ω = 0), so S follows the logarithmic strain ε = ε̇t = ln(stretch);
@@ -252,7 +252,7 @@ TEST_CASE("constitutive: hardening names round trip, bad names rejected") {
 // of σ_yy (tension 15.92, compression 16.27 GPa vs the quoted 16.09), at 5% about 2%. So the
 // reference below keeps the quoted deviatoric answer, in ε = ln(stretch), and takes the volumetric
 // part as K(1 − ρ/ρ0) at the exact ρ/ρ0 = e^{−ε} (not the driver's ρ, so that the explicit density
-// update is tested too). The literal Kε form is asserted only at |ε| ≤ 1e-3 (PHYSICS §2 test b),
+// update is tested too). The literal Kε form is asserted only at |ε| ≤ 1e-3 (docs/physics.md §2 test b),
 // where its second-order error is < 0.05%.
 TEST_CASE("constitutive: (a) uniaxial strain, every hardening law, tension and compression") {
   const double rate = 1e-2, dt = 1e-3;  // ε̇Δt = 1e-5
@@ -312,7 +312,7 @@ TEST_CASE("constitutive: (a) uniaxial strain, every hardening law, tension and c
   }
 }
 
-// PHYSICS §5 test (b), with (c) monitored on every step. Lateral D_xx = D_zz = a is solved each
+// docs/physics.md §5 test (b), with (c) monitored on every step. Lateral D_xx = D_zz = a is solved each
 // step (secant on a) so that σ_xx = σ_zz = 0 after the step. Here the small-strain answer
 // ε = σ/E + ε̄p is compared directly: the finite-strain form of the driver's answer is
 // ε = σ/(3G) − ln(1 − σ/(3K))/3 ± ε̄p (ε = ∫D_yy dt), whose difference from it, (σ/3K)²/6, is below
@@ -401,7 +401,7 @@ TEST_CASE("constitutive: (b) uniaxial stress, every hardening law, tension and c
   }
 }
 
-// PHYSICS §5 test (c) on a non-proportional path with spin, unloading and reloading, larger steps,
+// docs/physics.md §5 test (c) on a non-proportional path with spin, unloading and reloading, larger steps,
 // with and without the flow-stress cap; also the Newton residual |g| < 1e-10 σ_y of every return.
 TEST_CASE("constitutive: (c) consistency on a non-proportional path, Newton residual") {
   const double dt = 1e-3;
@@ -508,7 +508,7 @@ TEST_CASE("constitutive: return map converges over decades of eps_p and overstre
   CHECK(u.yielded == v.yielded);
 }
 
-TEST_CASE("constitutive: Jaumann rate, deviatoric trace and rigid rotation (PHYSICS §2 test c)") {
+TEST_CASE("constitutive: Jaumann rate, deviatoric trace and rigid rotation (docs/physics.md §2 test c)") {
   const J2Material m = saitoh2010();
   Mat3 S0;
   S0 << 0.20, 0.15, -0.05, 0.15, -0.35, 0.10, -0.05, 0.10, 0.15;  // traceless, symmetric

@@ -1,4 +1,4 @@
-// LJ aluminium on the perfect 0 K fcc lattice (docs/PHYSICS.md §8): cohesive energy, zero-stress
+// LJ aluminium on the perfect 0 K fcc lattice (docs/physics.md §8): cohesive energy, zero-stress
 // lattice constant, elastic constants by finite differences, uniaxial strain.
 #include <doctest/doctest.h>
 
@@ -142,7 +142,7 @@ TEST_CASE("LJ fcc lattice: finite-difference C44 from a sheared open cluster") {
 
 TEST_CASE("LJ fcc lattice: uniaxial strain of 1% along y gives sigma_yy = 3.264 GPa") {
   const BoxState st = periodic_crystal(kA0, 4, Vec3(1, 1.01, 1), true);
-  // Tension positive; PHYSICS §8: sigma_yy = 3.264 GPa, sigma_xx = 1.824 GPa.
+  // Tension positive; docs/physics.md §8: sigma_yy = 3.264 GPa, sigma_xx = 1.824 GPa.
   CHECK(st.stress[1] * units::kEvPerA3ToGPa == test::rel(3.264, 0.01 / 3.264));
   CHECK(st.stress[0] * units::kEvPerA3ToGPa == test::rel(1.824, 0.01 / 1.824));
 }

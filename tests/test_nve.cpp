@@ -1,4 +1,4 @@
-// NVE energy conservation of the LJ crystal scene (docs/PHYSICS.md §9 test), run end to end
+// NVE energy conservation of the LJ crystal scene (docs/physics.md §9 test), run end to end
 // through the command line entry point.
 #include <doctest/doctest.h>
 

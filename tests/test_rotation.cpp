@@ -52,11 +52,12 @@ Vec3 momentum(const ParticleStore& ps, double* scale) {
 // A coarse free cylinder: R = 16 Å, spacing 4 Å (about 100 particles), omega R = 0.05 c_s
 // (omega = 0.204 rad/ps, period 30.8 ps), elastic, dt = 0.01 ps.
 std::vector<std::pair<std::string, std::string>> coarse_free(const std::string& torque,
-                                                             const std::string& formulation) {
-  return {{"mode", "free"},       {"radius", "16"},      {"spacing", "4"},
-          {"dt", "0.01"},         {"rim_ratio", "0.05"}, {"elastic", "true"},
-          {"revolutions", "2"},   {"torque", torque},    {"formulation", formulation},
-          {"vtk_every", "100000"}};
+                                                             const std::string& formulation,
+                                                             const std::string& correction) {
+  return {{"mode", "free"},         {"radius", "16"},      {"spacing", "4"},
+          {"dt", "0.01"},           {"rim_ratio", "0.05"}, {"elastic", "true"},
+          {"revolutions", "2"},     {"torque", torque},    {"formulation", formulation},
+          {"correction", correction}, {"vtk_every", "100000"}};
 }
 
 }  // namespace
@@ -73,7 +74,8 @@ TEST_CASE("TorqueScaling removes the internal torque of one SPH force evaluation
                          {"dt", "0.01"},
                          {"rim_ratio", "0.05"},
                          {"torque", fix},
-                         {"l_correction", "false"},
+                         {"formulation", "updated"},
+                         {"correction", "none"},
                          {"vtk_every", "100000"}});
     s.pipeline->run(*s.scene.scene, 50);
     const auto& ts = test::engine<TorqueScaling>(*s.pipeline, "TorqueScaling");
@@ -93,19 +95,20 @@ TEST_CASE("Free spinning cylinder: angular momentum over two revolutions") {
   // the corrected formulation and TLSPH, all of which conserve angular momentum by construction
   // (§6.2, §6.3), so only round-off and the integrator are left (measured: ~1e-15); linear
   // momentum exact with TorqueScaling on. T1 and T2 run with the kernel-corrected velocity
-  // gradient (l_correction, the scene default): with the plain gradient rigid rotation has a
+  // gradient (correction = gradient): with the plain gradient rigid rotation has a
   // spurious strain rate at the free surface, the stress grows without bound and the run stops
   // (docs/results.md). The drift of the schemes without a fix (standard, and plain without the
   // gradient correction) is a discretisation error with no reference value to assert:
   // tests/validation/free_cylinder_drift.sh prints it. That the standard scheme does produce an
   // internal torque is asserted in the TorqueScaling test above.
   struct Case {
-    std::string torque, formulation;
+    std::string torque, formulation, correction;
   };
-  for (const Case& c : {Case{"scale", "standard"}, Case{"gauss", "standard"},
-                        Case{"none", "corrected"}, Case{"none", "total"}}) {
-    INFO("torque " << c.torque << ", formulation " << c.formulation);
-    Loaded s = cylinder(coarse_free(c.torque, c.formulation));
+  for (const Case& c :
+       {Case{"scale", "updated", "gradient"}, Case{"gauss", "updated", "gradient"},
+        Case{"none", "updated", "full"}, Case{"none", "total", "full"}}) {
+    INFO("torque " << c.torque << ", formulation " << c.formulation << ", " << c.correction);
+    Loaded s = cylinder(coarse_free(c.torque, c.formulation, c.correction));
     Scene& sc = *s.scene.scene;
     const double l0 = lz(sc.particles);
     double p_scale = 0;
@@ -119,7 +122,7 @@ TEST_CASE("Free spinning cylinder: angular momentum over two revolutions") {
       worst = std::max(worst, std::abs(lz(sc.particles) - l0) / std::abs(l0));
       worst_p = std::max(worst_p, (momentum(sc.particles, &ps) - p0).norm() / p_scale);
     }
-    MESSAGE(c.torque << "/" << c.formulation << ": max |Lz - Lz0|/|Lz0| = " << worst
+    MESSAGE(c.torque << "/" << c.formulation << "/" << c.correction << ": max |Lz - Lz0|/|Lz0| = " << worst
                      << ", max |P - P0| / sum m|v| = " << worst_p);
     CHECK(worst < 1e-8);
     if (c.torque != "none") CHECK(worst_p < 1e-12);
@@ -132,6 +135,7 @@ TEST_CASE("RigidDriver: the group turns rigidly, and an unfixed group is an erro
                        {"spacing", "4"},
                        {"dt", "0.01"},
                        {"rim_ratio", "0.05"},
+                       {"correction", "gradient"},
                        {"vtk_every", "100000"}});
   Scene& sc = *s.scene.scene;
   const std::uint32_t core = sc.find_group("core");
@@ -204,6 +208,7 @@ TEST_CASE("Driven cylinder keeps turning with the driver for three revolutions (
                        {"dt", "0.01"},
                        {"rim_ratio", "0.05"},
                        {"revolutions", "3"},
+                       {"correction", "gradient"},
                        {"torque", "scale"},
                        {"vtk_every", "100000"}});
   Scene& sc = *s.scene.scene;

@@ -1,4 +1,4 @@
-// SPH engines against analytic answers (docs/PHYSICS.md §2-§4, §11): zero strain rate under rigid
+// SPH engines against analytic answers (docs/physics.md §2-§4, §11): zero strain rate under rigid
 // motion, the uniaxial-strain modulus, artificial viscosity and stress, momentum conservation,
 // the time-step guard, and scene-level wave speed, plate period and tension.
 #include <doctest/doctest.h>

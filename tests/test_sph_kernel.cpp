@@ -1,4 +1,4 @@
-// SPH kernels (docs/PHYSICS.md §1): normalisation, gradient vs finite differences, fcc lattice
+// SPH kernels (docs/physics.md §1): normalisation, gradient vs finite differences, fcc lattice
 // sums (correction matrix and Shepard sum), kernel names.
 #include <doctest/doctest.h>
 
@@ -19,7 +19,7 @@ using mdsph::sph::KernelType;
 
 namespace {
 
-constexpr double kA0 = 4.05996;  // Å, LJ aluminium lattice constant (PHYSICS §7.1, §8)
+constexpr double kA0 = 4.05996;  // Å, LJ aluminium lattice constant (docs/physics.md §7.1, §8)
 const double kVol = kA0 * kA0 * kA0 / 4.0;  // particle volume, Å³
 const double kDx = std::cbrt(kVol);         // equivalent particle spacing, Å
 
@@ -174,7 +174,7 @@ TEST_CASE("sph kernel: gradient equals central finite difference of W") {
 TEST_CASE("sph kernel: fcc lattice sums (a0 = 4.05996 Å)") {
   CHECK(kDx == test::rel(2.5576, 2e-5));
 
-  SUBCASE("cubic spline, PHYSICS §1 values") {
+  SUBCASE("cubic spline, docs/physics.md §1 values") {
     struct Case {
       double ratio, diag;
     };
@@ -189,7 +189,7 @@ TEST_CASE("sph kernel: fcc lattice sums (a0 = 4.05996 Å)") {
       CHECK(max_off_diagonal(s.correction) < 1e-12);
       if (c.ratio == 1.3) {
         CHECK(std::abs(s.shepard - 1.0021) < 5e-5);
-        // PHYSICS §1.3: 78 fcc neighbours inside 2h = 6.650 Å.
+        // docs/physics.md §1.3: 78 fcc neighbours inside 2h = 6.650 Å.
         CHECK(k.support() == test::rel(6.650, 1e-4));
         CHECK(s.neighbours == 78);
       }
@@ -197,7 +197,7 @@ TEST_CASE("sph kernel: fcc lattice sums (a0 = 4.05996 Å)") {
   }
 
   SUBCASE("wendland C2 at h = 1.3 dx") {
-    // PHYSICS gives no reference values for Wendland C2: the sums are printed, and only
+    // docs/physics.md gives no reference values for Wendland C2: the sums are printed, and only
     // closeness to 1 (|sum − 1| < 0.05) is asserted.
     const Kernel k{KernelType::WendlandC2, 1.3 * kDx};
     const LatticeSums s = fcc_sums(k);

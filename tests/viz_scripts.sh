@@ -102,7 +102,8 @@ rot="$d/rotation"
 for c in driven_std_scale free_corrected; do
   mode=${c%%_*}
   sets=(--set mode=$mode --set radius=12 --set core_radius=5 --set spacing=4 --set dt=0.01 --set rim_ratio=0.05 --set revolutions=0.2 --set vtk_every=100)
-  [[ $c == free_corrected ]] && sets+=(--set formulation=corrected)
+  [[ $c == free_corrected ]] && sets+=(--set correction=full)
+  [[ $c == driven_std_scale ]] && sets+=(--set correction=gradient)
   if ! out=$("$mdsph" run "$src/scenes/rotating_cylinder.lua" --out "$rot/$c" --threads 1 "${sets[@]}" 2>&1); then
     echo "FAIL: the tiny rotating-cylinder run $c failed; its output:"
     echo "$out"

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Force-depth curve of a Hertz run against P = (4/3) E* R^(1/2) d^(3/2) (PHYSICS §11.4).
+"""Force-depth curve of a Hertz run against P = (4/3) E* R^(1/2) d^(3/2) (docs/physics.md §11.4).
 
 usage: /usr/bin/python3 viz/plot_hertz.py RUN_DIR OUT.png [--E 1.94173] [--nu 0.361] [--R 100]
 

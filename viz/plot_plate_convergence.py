@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Plot the cantilever-plate period error against resolution (docs/results.md, issue 3).
+"""Plot the cantilever-plate period error against resolution (docs/results.md).
 
 usage: /usr/bin/python3 viz/plot_plate_convergence.py OUT.png TABLE.csv [TABLE.csv ...]
 
@@ -41,7 +41,7 @@ def main(argv):
     for label, rows in sorted(series.items()):
         rows.sort()
         ax.plot([r[0] for r in rows], [r[1] for r in rows], "o-", label=label)
-    ax.axhspan(-3, 3, color="0.85", label="±3 % (issue 3 target)")
+    ax.axhspan(-3, 3, color="0.85", label="±3 % (target)")
     ax.axhline(0, color="k", lw=0.8)
     ax.set_xlabel("particles across the thickness t = 20 Å")
     ax.set_ylabel("period error vs Euler–Bernoulli (%)")

@@ -1,5 +1,5 @@
 // Unit system: LAMMPS "metal" units inside (Å, ps, eV, amu, K; stress eV/Å³).
-// Constants are those of docs/PHYSICS.md §0.
+// Constants are those of docs/physics.md §0.
 #pragma once
 
 namespace mdsph::units {

@@ -1,5 +1,5 @@
 // Indenter: a rigid sphere moving at constant velocity, repulsive on every particle it overlaps
-// (LAMMPS fix indent, sphere style; docs/PHYSICS.md §10.1): F = K (R - r)^2 along +r_hat for
+// (LAMMPS fix indent, sphere style; docs/physics.md §10.1): F = K (R - r)^2 along +r_hat for
 // r < R. Reports depth, centre height and reaction force as history observables.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Integrator: velocity Verlet (kick-drift-kick, docs/PHYSICS.md §9.1).
+// Integrator: velocity Verlet (kick-drift-kick, docs/physics.md §9.1).
 //   pre_step:  v += dt/2 a;  x += dt v     (start of the step, with the previous forces)
 //   step:      v += dt/2 a                 (after the force engines of this step)
 // Particles in the `fixed` groups keep position and velocity; particles in the `moving` groups

@@ -43,7 +43,7 @@ ParamSchema VTKWriter::schema() {
       p_list("fields", {}, "arrays to write (default: all the scene provides)"),
       p_int("average", 1, 1, {}, "steps",
             "stress and von_mises are the mean stress over the last `average` steps up to each "
-            "file (<= every; 1 = instantaneous; PHYSICS §12 maps use 1000 steps = 1 ps)"),
+            "file (<= every; 1 = instantaneous; docs/physics.md §12 maps use 1000 steps = 1 ps)"),
   };
 }
 

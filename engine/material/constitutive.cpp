@@ -1,4 +1,4 @@
-// J2 plasticity, hardening laws, Jaumann predictor and EOS (docs/PHYSICS.md §2.4–2.5, §5).
+// J2 plasticity, hardening laws, Jaumann predictor and EOS (docs/physics.md §2.4–2.5, §5).
 #include "engine/material/constitutive.hpp"
 
 #include <algorithm>
@@ -10,8 +10,8 @@ namespace mdsph::material {
 
 namespace {
 
-constexpr double kLudwikFloor = 1e-6;  // ε̄p floor in the Ludwik modulus (PHYSICS §5.2)
-constexpr double kReturnTol = 1e-10;   // |g| < kReturnTol σ_y (PHYSICS §5.4)
+constexpr double kLudwikFloor = 1e-6;  // ε̄p floor in the Ludwik modulus (docs/physics.md §5.2)
+constexpr double kReturnTol = 1e-10;   // |g| < kReturnTol σ_y (docs/physics.md §5.4)
 constexpr int kMaxNewton = 50;
 
 // Uncapped flow stress.

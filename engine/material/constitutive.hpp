@@ -1,5 +1,5 @@
 // Constitutive laws of one material point, as pure functions (no scene, no particles), metal units
-// (stress eV/Å³): J2 plasticity with isotropic hardening (docs/PHYSICS.md §5), the Jaumann-rate
+// (stress eV/Å³): J2 plasticity with isotropic hardening (docs/physics.md §5), the Jaumann-rate
 // elastic predictor (§2.5) and the equations of state (§2.4). The SPH engines call these per
 // particle; the tests drive them with a prescribed velocity gradient.
 #pragma once
@@ -10,7 +10,7 @@
 
 namespace mdsph::material {
 
-// Isotropic hardening law σ_f(ε̄p) of PHYSICS §5.2/§5.3. None = purely elastic (never yields).
+// Isotropic hardening law σ_f(ε̄p) of docs/physics.md §5.2/§5.3. None = purely elastic (never yields).
 enum class Hardening { None, Linear, Swift, Ludwik };
 
 // "none", "linear", "swift", "ludwik" (exact, lower case). Returns false and leaves `out` untouched
@@ -32,7 +32,7 @@ struct J2Material {
   double eps0() const;  // Swift ε0 = (σ_y/F)^(1/n) (0 unless σ_y, F, n > 0)
 };
 
-// Flow stress σ_f(ε̄p) (PHYSICS §5.2), capped at sigma_max when that is > 0:
+// Flow stress σ_f(ε̄p) (docs/physics.md §5.2), capped at sigma_max when that is > 0:
 //   None: σ_y (unused: never yields), Linear: σ_y + H ε̄p, Swift: F (ε0 + ε̄p)^n,
 //   Ludwik: σ_y + F ε̄p^n.
 double flow_stress(const J2Material& m, double eps_p);
@@ -45,7 +45,7 @@ double hardening_modulus(const J2Material& m, double eps_p);
 double pressure_linear(double rho, double rho0, double K);
 double pressure_tait(double rho, double rho0, double K, double nT);
 
-// Elastic predictor in the Jaumann rate form (PHYSICS §5.4 step 1, §2.5):
+// Elastic predictor in the Jaumann rate form (docs/physics.md §5.4 step 1, §2.5):
 //   S* = S_n + dt [2G (D − tr D/3 I) + Ω S_n − S_n Ω],  D = (L + Lᵀ)/2, Ω = (L − Lᵀ)/2,
 //   L_ab = ∂v_a/∂x_b.
 Mat3 jaumann_trial(const Mat3& S_n, const Mat3& L, double G, double dt);
@@ -56,7 +56,7 @@ struct ReturnResult {
   bool yielded = false;   // true when the trial state was outside the yield surface
 };
 
-// Radial return (PHYSICS §5.4 steps 2–4) of a trial deviator S_trial at equivalent plastic
+// Radial return (docs/physics.md §5.4 steps 2–4) of a trial deviator S_trial at equivalent plastic
 // strain eps_p_n: elastic if σ̄* ≤ σ_f(ε̄p_n); otherwise Δε̄p solves
 //   g(Δε̄p) = σ̄* − 3G Δε̄p − σ_f(ε̄p_n + Δε̄p) = 0
 // (closed form for linear hardening; else Newton from 0, |g| < 1e-10 σ_y, ≤ 50 iterations,
@@ -71,7 +71,7 @@ ReturnResult j2_return_map(const Mat3& S_trial, double eps_p_n, const J2Material
 ReturnResult j2_update(const Mat3& S_n, double eps_p_n, const Mat3& L, double dt,
                        const J2Material& m);
 
-// Preset materials (PHYSICS §5.6, §13), Swift hardening, σ_y 7.002 GPa, F 56.47 GPa, n 0.3605:
+// Preset materials (docs/physics.md §5.6, §13), Swift hardening, σ_y 7.002 GPa, F 56.47 GPa, n 0.3605:
 //   saitoh2010:    E 311.1 GPa, ν 0.361 (seed paper Table 1)
 //   lj_consistent: E 200.3 GPa, ν 0.363 (from the LJ C11, C12)
 J2Material saitoh2010();

@@ -1,4 +1,4 @@
-// Lennard-Jones pair kernel (docs/PHYSICS.md §8), plain truncation at rc, optional energy shift.
+// Lennard-Jones pair kernel (docs/physics.md §8), plain truncation at rc, optional energy shift.
 //   phi(r) = 4 eps [(s/r)^12 - (s/r)^6] - shift,  f_ij = -phi'(r) x_ij / r = fpair(r2) x_ij.
 #pragma once
 

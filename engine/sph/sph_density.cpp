@@ -13,7 +13,7 @@ ParamSchema SPHDensity::schema() {
   return {p_choice("mode", "continuity", {"continuity", "summation"},
                    "continuity equation or summation density"),
           p_bool("atoms", true,
-                 "MD-SPH coupling (PHYSICS §7.2-7.3): MD atoms count as neighbours of SPH "
+                 "MD-SPH coupling (docs/physics.md §7.2-7.3): MD atoms count as neighbours of SPH "
                  "particles, and atoms get a summation density normalised to rho0 on the "
                  "initial configuration. Only acts when the scene has both kinds.")};
 }
@@ -49,7 +49,7 @@ void SPHDensity::setup(Scene& scene) {
 // SPH particles: continuity (or summation) over SPH neighbours and, with MD atoms in the scene
 // (atoms_), over atoms alike (atoms as points of mass m_j). Each atom then gets rho_i = (1/c_i)
 // sum_j m_j W_ij over all neighbours, self included, with c_i the same sum on the initial
-// configuration divided by rho0 (PHYSICS §7.3: c_lat = 1.0021 for the cubic spline at h = 1.3 dx in
+// configuration divided by rho0 (docs/physics.md §7.3: c_lat = 1.0021 for the cubic spline at h = 1.3 dx in
 // the fcc bulk), so that rho_i = rho0 at t = 0.
 void SPHDensity::step(Scene& scene) {
   if (!summation_ && !atoms_ && scene.initial_pass) return;  // no time has elapsed

@@ -16,7 +16,7 @@ class SPHDensity : public Engine {
       "included). Needs sph{...} in the scene. Sets rho = rho0 at setup. With MD atoms in the "
       "scene "
       "(atoms = true): SPH particles sum over atoms too, and atoms get a normalised summation "
-      "density (MD-SPH coupling, PHYSICS §7.3).";
+      "density (MD-SPH coupling, docs/physics.md §7.3).";
   static ParamSchema schema();
   explicit SPHDensity(const ParamTable& p);
 

@@ -32,7 +32,7 @@ ParamSchema SPHForce::schema() {
              "Damps dynamic zero-energy modes; does not hold a statically loaded one (docs/"
              "results.md). Needs hourglass * dt <= 0.1. Equal and opposite."),
       p_bool("correction", false,
-             "angular-momentum-conserving corrected form (PHYSICS §6.3): F_ij = V_i V_j (sigma_i "
+             "angular-momentum-conserving corrected form (docs/physics.md §6.3): F_ij = V_i V_j (sigma_i "
              "B_i + sigma_j B_j) grad_i W_ij with the kernel correction B of SPHStress{correction "
              "= true}, so the internal torque vanishes (exactly with artificial_stress = false; "
              "the artificial stress term keeps the standard form)"),
@@ -147,7 +147,7 @@ void SPHForce::step(Scene& scene) {
           const double fn = n4 ? (q * q) * (q * q) : std::pow(q, n_as);
           return sph::momentum_pair_force(m[i], m[j], ai, aj, fn * (r_[i] + r_[j]), pi, g);
         };
-        // Corrected (PHYSICS §6.3): V_i V_j (sigma_i B_i + sigma_j B_j) g, with a_ = sigma B / rho.
+        // Corrected (docs/physics.md §6.3): V_i V_j (sigma_i B_i + sigma_j B_j) g, with a_ = sigma B / rho.
         Vec3 fij = corrected ? pair_force(Mat3(a_[i] / rho[j]), Mat3(a_[j] / rho[i]))
                              : pair_force(a_[i], a_[j]);
         if (hg) {  // damp what the two velocity gradients do not explain

@@ -1,4 +1,4 @@
-// SPHForce: the SPH momentum equation (seed eq. 3, docs/PHYSICS.md §2.2) with Monaghan artificial
+// SPHForce: the SPH momentum equation (seed eq. 3, docs/physics.md §2.2) with Monaghan artificial
 // viscosity (§3) and Gray-Monaghan artificial stress (§4), plus the SPH time-step guard (§9.2).
 #pragma once
 

@@ -1,7 +1,7 @@
-// SPH smoothing kernels in 3D (docs/PHYSICS.md §1): M4 cubic spline and Wendland C2 (PySPH
+// SPH smoothing kernels in 3D (docs/physics.md §1): M4 cubic spline and Wendland C2 (PySPH
 // "WendlandQuintic"), both with support radius 2h. Pure inline functions, no state beyond h.
 //
-// Pair convention (PHYSICS §0): x_ij = x_i − x_j, r = |x_ij|, ∇_i W_ij = W'(r) x_ij / r.
+// Pair convention (docs/physics.md §0): x_ij = x_i − x_j, r = |x_ij|, ∇_i W_ij = W'(r) x_ij / r.
 #pragma once
 
 #include <numbers>

@@ -1,4 +1,4 @@
-// SPH pair physics (docs/PHYSICS.md §2.2–§4), apart from any pair loop so that the MD–SPH
+// SPH pair physics (docs/physics.md §2.2–§4), apart from any pair loop so that the MD–SPH
 // bridging of the coupling issue reuses exactly the same terms. Metal units.
 #pragma once
 

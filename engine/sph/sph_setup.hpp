@@ -23,7 +23,7 @@ inline Kernel scene_kernel(Scene& scene, const std::string& engine) {
   return k;
 }
 
-// The SPH time-step guard (docs/PHYSICS.md §9.2): throws NumericalError (exit 3) naming `engine`,
+// The SPH time-step guard (docs/physics.md §9.2): throws NumericalError (exit 3) naming `engine`,
 // the step and the particle when dt > cfl h/(c_L + |v_i|) for some SPH particle or, with
 // `with_forces`, dt > 0.25 sqrt(h/|a_i|). The message gives the limit and what set it.
 void check_time_step(const Scene& scene, double h, double cfl, bool with_forces,

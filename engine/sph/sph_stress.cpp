@@ -21,7 +21,7 @@ ParamSchema SPHStress::schema() {
              "first-order kernel gradient correction (Randles-Libersky) of the velocity gradient"));
   s.push_back(
       p_bool("atoms", true,
-             "MD-SPH coupling (PHYSICS §7.2): MD atoms count as neighbours in the velocity "
+             "MD-SPH coupling (docs/physics.md §7.2): MD atoms count as neighbours in the velocity "
              "gradient (volume m/rho from SPHDensity). Only acts when the scene has atoms"));
   return s;
 }

@@ -1,5 +1,5 @@
 // SPHStress (the design's "SPHStress+J2"): velocity gradient, equation of state, Hooke's law in
-// Jaumann rate form and J2 plasticity by radial return (docs/PHYSICS.md §2.3–§2.5, §5).
+// Jaumann rate form and J2 plasticity by radial return (docs/physics.md §2.3–§2.5, §5).
 #pragma once
 
 #include <vector>

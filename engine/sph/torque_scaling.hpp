@@ -1,5 +1,5 @@
 // TorqueScaling: removes the spurious internal torque of the SPH pair forces of a deformable body
-// (docs/PHYSICS.md §6.2, a RECONSTRUCTION of Hoover's torque scaling). List it after SPHForce and
+// (docs/physics.md §6.2, a RECONSTRUCTION of Hoover's torque scaling). List it after SPHForce and
 // before the Integrator. Only pairs with both partners in the body count: pairs with a rigid
 // driver, an indenter or fixed particles keep their physical torque (put those in `exclude`).
 //   torque_fix = scale (T1, default): the non-central parts of the pair forces are scaled by s+
@@ -22,7 +22,7 @@ namespace mdsph {
 class TorqueScaling : public Engine {
  public:
   static constexpr const char* kDoc =
-      "Hoover torque scaling (PHYSICS §6.2): removes the internal torque of the SPH pair forces "
+      "Hoover torque scaling (docs/physics.md §6.2): removes the internal torque of the SPH pair forces "
       "within a body. torque_fix = scale (T1): pairwise scaling of the non-central parts of the "
       "pair forces (equal and opposite, linear momentum exact); gauss (T2): global Gaussian "
       "correction m_i alpha x r_i. Pairs with particles outside `group` or in `exclude` (rigid "

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# What angular-momentum accuracy costs (issue 5): time per particle-step of the free rotating
+# What angular-momentum accuracy costs: time per particle-step of the free rotating
 # cylinder (R = 50 Å, spacing 4 Å, 982 SPH particles, 0.1 revolution = 3,200 steps of 0.01 ps),
 # one thread, for each formulation / fix, best of REPEATS, and the ratio to the standard scheme.
 # usage: bash tests/benchmarks/rotation_cost.sh [BUILD_DIR] [REPEATS]
@@ -15,9 +15,9 @@ bench_header "mdsph rotation cost benchmark"
 echo
 printf '%-12s %14s %10s %18s\n' "variant" "ns/part-step" "vs std" "TorqueScaling %"
 base=""
-for v in "std --set torque=none" "scale --set torque=scale" "gauss --set torque=gauss" \
-  "corrected --set formulation=corrected" "total --set formulation=total" \
-  "plain --set l_correction=false"; do
+for v in "std --set torque=none --set correction=gradient" "scale --set torque=scale --set correction=gradient" "gauss --set torque=gauss --set correction=gradient" \
+  "corrected --set correction=full" "total --set formulation=total" \
+  "plain --set correction=none"; do
   read -r name sets <<<"$v"
   # shellcheck disable=SC2086
   bench_best "$repeats" "$mdsph" run "$root/scenes/rotating_cylinder.lua" --out "$tmp/run" \

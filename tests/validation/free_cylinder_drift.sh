@@ -21,10 +21,11 @@ coarse=(--set mode=free --set radius=16 --set spacing=4 --set dt=0.01 --set rim_
         --set elastic=true --set revolutions=2 --set vtk_every=100000)
 args() {
   case $1 in
-    plain) echo "--set torque=none --set l_correction=false" ;;
-    std) echo "--set torque=none" ;;
-    scale | gauss) echo "--set torque=$1" ;;
-    corrected | total) echo "--set formulation=$1" ;;
+    plain) echo "--set torque=none --set correction=none" ;;
+    std) echo "--set torque=none --set correction=gradient" ;;
+    scale | gauss) echo "--set torque=$1 --set correction=gradient" ;;
+    corrected) echo "--set correction=full" ;;
+    total) echo "--set formulation=total" ;;
     *) echo "unknown case $1 (plain std scale gauss corrected total)" >&2; exit 2 ;;
   esac
 }

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Hertz contact validation run (docs/PHYSICS.md §11.4): scenes/hertz.lua, then the force-depth
+# Hertz contact validation run (docs/physics.md §11.4): scenes/hertz.lua, then the force-depth
 # curve against P = (4/3) E* R^(1/2) d^(3/2) as a table and a PNG.
 # usage: [THREADS=2] bash tests/validation/hertz.sh [BUILD_DIR] [OUT_DIR] [--set k=v ...]
 # Takes ~4 minutes on 2 cores at the scene's defaults. Writes OUT_DIR/hertz.png.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Nanoindentation validation (issue 4, docs/results.md): the demo-size slab run as
+# Nanoindentation validation (docs/results.md): the demo-size slab run as
 #   md        full MD (sph_layers = 0, md_layers = 26: the same atoms)
 #   b_ljc     hybrid, bridge B, SPH material lj_consistent (elastically matched to the LJ crystal)
 #   b         hybrid, bridge B, saitoh2010 (the paper's Table 1; the README's main job)

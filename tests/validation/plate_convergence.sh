@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Plate-period convergence (docs/PHYSICS.md §11.2): run scenes/plate.lua at several resolutions
+# Plate-period convergence (docs/physics.md §11.2): run scenes/plate.lua at several resolutions
 # and print the period of the tip oscillation against Euler-Bernoulli (107.1 ps), with the cost.
 # usage: [FORMULATION=total|corrected|standard] [ALPHA=0.2] [HOURGLASS=10] [THREADS=2] [CASES="4 5 ..."] bash tests/validation/plate_convergence.sh [BUILD_DIR] [OUT_DIR]
 # Writes OUT_DIR/plate_convergence.csv and one run folder per resolution. Takes ~10 minutes.
@@ -15,7 +15,7 @@ mkdir -p "$out"
 cases=("4.0 0.01" "2.857142857142857 0.007" "2.0 0.005" "1.4285714285714286 0.0035" "1.0 0.0025")
 # FORMULATION: "total" (TLSPH, total-Lagrangian with hourglass control), "corrected" (updated
 # Lagrangian, kernel correction in the velocity gradient and the momentum equation, the
-# consistent pair) or "standard" (updated Lagrangian, seed eq. 3, uncorrected).
+# consistent pair) or "standard" (updated Lagrangian, the paper's eq. 3, uncorrected).
 formulation=${FORMULATION:-total}
 case $formulation in
   total) sets=(--set formulation=total --set hourglass="${HOURGLASS:-10}") ;;

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Rotating cylinder (issue 5, docs/results.md "Rotating bodies"): the angular-momentum drift table
+# Rotating cylinder (docs/results.md "Rotating bodies"): the angular-momentum drift table
 # (free cylinder, 2 revolutions) and the driven ring with and without the fixes (Figs. 1-2).
 # Runs two cases at a time on one thread each; about 25 minutes on 2 cores.
 #   bash tests/validation/rotating_cylinder.sh [OUT]     (default OUT = out/rotation)
@@ -15,17 +15,17 @@ FREE="--set mode=free --set radius=50 --set spacing=4 --set dt=0.01 --set revolu
 DRIVEN="--set mode=driven --set radius=30 --set core_radius=10 --set revolutions=3"
 args() {
   case $1 in
-    free_plain) echo "$FREE --set l_correction=false --set torque=none" ;;
-    free_std) echo "$FREE --set torque=none" ;;
-    free_scale) echo "$FREE --set torque=scale" ;;
-    free_gauss) echo "$FREE --set torque=gauss" ;;
-    free_corrected) echo "$FREE --set formulation=corrected" ;;
+    free_plain) echo "$FREE --set correction=none --set torque=none" ;;
+    free_std) echo "$FREE --set correction=gradient --set torque=none" ;;
+    free_scale) echo "$FREE --set correction=gradient --set torque=scale" ;;
+    free_gauss) echo "$FREE --set correction=gradient --set torque=gauss" ;;
+    free_corrected) echo "$FREE --set correction=full" ;;
     free_total) echo "$FREE --set formulation=total" ;;
-    driven_plain_none) echo "$DRIVEN --set l_correction=false --set torque=none" ;;
-    driven_plain_scale) echo "$DRIVEN --set l_correction=false --set torque=scale" ;;
-    driven_std_none) echo "$DRIVEN --set torque=none" ;;
-    driven_std_scale) echo "$DRIVEN --set torque=scale" ;;
-    driven_corrected) echo "$DRIVEN --set formulation=corrected" ;;
+    driven_plain_none) echo "$DRIVEN --set correction=none --set torque=none" ;;
+    driven_plain_scale) echo "$DRIVEN --set correction=none --set torque=scale" ;;
+    driven_std_none) echo "$DRIVEN --set correction=gradient --set torque=none" ;;
+    driven_std_scale) echo "$DRIVEN --set correction=gradient --set torque=scale" ;;
+    driven_corrected) echo "$DRIVEN --set correction=full" ;;
     driven_total) echo "$DRIVEN --set formulation=total" ;;
     *) echo "unknown case $1" >&2; exit 2 ;;
   esac
