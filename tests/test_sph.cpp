@@ -10,9 +10,10 @@
 #include "approx.hpp"
 #include "engine/app/cli.hpp"
 #include "engine/core/errors.hpp"
+#include "engine/core/units.hpp"
+#include "engine/material/presets.hpp"
 #include "engine/sph/sph_pair.hpp"
 #include "engine/sph/sph_stress.hpp"
-#include "engine/core/units.hpp"
 #include "lua/scene_script.hpp"
 #include "scene_util.hpp"
 #include "test_util.hpp"
@@ -264,7 +265,7 @@ TEST_CASE("SPH scene: the P-wave front in the column travels at c_L within 3%") 
   const double t1 = arrival("probe_lo_y[A/ps]"), t2 = arrival("probe_hi_y[A/ps]");
   REQUIRE(t1 > 0);
   REQUIRE(t2 > t1);
-  const double spacing = std::cbrt(4.05996 * 4.05996 * 4.05996 / 4.0);
+  const double spacing = std::cbrt(material::LJAluminium::atomic_volume);
   const double distance = (std::floor(150 / spacing) - std::floor(50 / spacing)) * spacing;
   const double speed = distance / (t2 - t1);
   MESSAGE("front speed " << speed << " Å/ps (c_L = 140.07)");
@@ -294,7 +295,7 @@ TEST_CASE(
   const auto& sxx = h.at("mid_xx[GPa]");
   const auto& epsp = h.at("mid_eps_p[1]");
   const double g0 = top[0] - bottom[0];
-  // saitoh2010: K + 4G/3 = 525.4 GPa; yield when sigma_yy - sigma_xx = sigma_y = 7.002 GPa.
+  // saitoh2010: K + 4G/3 = 525.4 GPa; yield when sigma_yy - sigma_xx = sigma_y (Table 1).
   const double modulus = (2.32822 + 4.0 / 3.0 * 0.713348) * units::kEvPerA3ToGPa;
   bool slope_checked = false, yield_checked = false, plastic_checked = false;
   for (std::size_t k = 1; k < syy.size(); ++k) {
@@ -307,16 +308,19 @@ TEST_CASE(
     // The first particle yields when its own von Mises stress reaches sigma_y; the mean over
     // the middle third is then a little lower (the field is not perfectly homogeneous).
     if (!yield_checked && epsp[k] > 0) {
+      const double sigma_y = material::kSaitoh2010.sigma_y_GPa;
       MESSAGE("first yield at strain " << eps << ", mean sigma_yy - sigma_xx = " << syy[k] - sxx[k]
-                                       << " GPa (sigma_y = 7.002)");
-      CHECK(syy[k] - sxx[k] > 0.9 * 7.002);
-      CHECK(syy[k] - sxx[k] <= 7.002 * 1.001);
+                                       << " GPa (sigma_y = " << sigma_y << ")");
+      CHECK(syy[k] - sxx[k] > 0.9 * sigma_y);
+      CHECK(syy[k] - sxx[k] <= sigma_y * 1.001);
       yield_checked = true;
     }
     // On the plastic branch the mean stress follows the Swift flow stress of the mean plastic
     // strain: F (eps0 + eps_p)^n with the saitoh2010 constants.
     if (!plastic_checked && epsp[k] > 4e-4) {
-      const double flow = 56.47 * std::pow(std::pow(7.002 / 56.47, 1 / 0.3605) + epsp[k], 0.3605);
+      const material::MaterialPreset& t1 = material::kSaitoh2010;
+      const double flow =
+          t1.F_GPa * std::pow(std::pow(t1.sigma_y_GPa / t1.F_GPa, 1 / t1.n) + epsp[k], t1.n);
       MESSAGE("plastic strain " << epsp[k] << ": sigma_yy - sigma_xx = " << syy[k] - sxx[k]
                                 << " GPa, Swift flow stress " << flow << " GPa");
       CHECK(syy[k] - sxx[k] == test::rel(flow, 0.05));
@@ -355,7 +359,9 @@ TEST_CASE("SPH scene: uniaxial-stress tension (free lateral surfaces) has slope 
   const auto& sxx = h.at("mid_xx[GPa]");
   const std::size_t k = syy.size() - 1;
   const double eps = (top[k] - bottom[k]) / (top[0] - bottom[0]) - 1.0;
-  MESSAGE("uniaxial stress: slope " << syy[k] / eps << " GPa (E = 311.1), sigma_xx " << sxx[k]);
-  CHECK(syy[k] / eps == test::rel(311.1, 0.03));
+  const double E = material::kSaitoh2010.E_GPa;
+  MESSAGE("uniaxial stress: slope " << syy[k] / eps << " GPa (E = " << E << "), sigma_xx "
+                                    << sxx[k]);
+  CHECK(syy[k] / eps == test::rel(E, 0.03));
   CHECK(std::abs(sxx[k]) < 0.02 * syy[k]);  // lateral surfaces are free
 }

@@ -6,17 +6,19 @@
 #include <omp.h>
 
 #include "engine/core/errors.hpp"
+#include "engine/core/scene.hpp"
+#include "engine/core/units.hpp"
+#include "engine/material/presets.hpp"
 #include "engine/neighbor/neighbor_list.hpp"
 #include "engine/neighbor/pair_loop.hpp"
-#include "engine/core/scene.hpp"
+#include "engine/sph/artificial_terms.hpp"
 #include "engine/sph/sph_pair.hpp"
 #include "engine/sph/sph_setup.hpp"
-#include "engine/core/units.hpp"
 
 namespace mdsph {
 
 ParamSchema BridgeForce::schema() {
-  return {
+  ParamSchema s = {
       p_choice("option", "B", {"A", "B", "C"},
                "B: SPH pair term across the interface (seed eqs. 4-5); A: LJ across; C: mean"),
       p_choice("atom_stress", "virtual_sites", {"virtual_sites", "interpolate"},
@@ -24,15 +26,16 @@ ParamSchema BridgeForce::schema() {
                "the Shepard average of the SPH neighbours' stresses"),
       p_choice("atom_volume", "density", {"density", "constant"},
                "atomic volume Omega_i = m_i/rho_i (density from SPHDensity) or m_i/rho0"),
-      p_real("alpha", 1.0, 0.0, 10.0, "", "artificial viscosity of MD-SPH pairs, linear term"),
-      p_real("beta", 1.0, 0.0, 10.0, "", "artificial viscosity of MD-SPH pairs, quadratic term"),
-      p_bool("artificial_stress", true,
-             "Gray-Monaghan artificial stress on MD-SPH pairs (R_i from the atom's stress)"),
-      p_real("eps_as", 0.3, 0.0, 1.0, "", "artificial stress factor epsilon"),
-      p_real("n_as", 4.0, 1.0, 10.0, "", "artificial stress exponent n"),
-      p_real("epsilon", 0.392, 1e-9, {}, "eV", "LJ well depth (virtual sites, option A/C)"),
-      p_real("sigma", 2.620, 1e-9, {}, "Å", "LJ length (virtual sites, option A/C)"),
-      p_real("cutoff", 6.55, 1e-9, {}, "Å", "LJ cutoff (virtual sites, option A/C)"),
+  };
+  sph::ArtificialTerms::add_viscosity_params(s, 1.0, 1.0, "MD-SPH pairs");
+  sph::ArtificialTerms::add_stress_params(s, "MD-SPH pairs", "R_i from the atom's stress");
+  const ParamSchema rest = {
+      p_real("epsilon", material::LJAluminium::epsilon, 1e-9, {}, "eV",
+             "LJ well depth (virtual sites, option A/C)"),
+      p_real("sigma", material::LJAluminium::sigma, 1e-9, {}, "Å",
+             "LJ length (virtual sites, option A/C)"),
+      p_real("cutoff", material::LJAluminium::cutoff, 1e-9, {}, "Å",
+             "LJ cutoff (virtual sites, option A/C)"),
       p_real("core", 0.0, 0.0, {}, "Å",
              "hard core for MD-SPH pairs (0 = off, the paper's option B): the LJ force minus its "
              "value at r = core, repulsive, for r < core (keep core below the nearest-neighbour "
@@ -47,17 +50,15 @@ ParamSchema BridgeForce::schema() {
                "the bridge force; the pair imbalance is spread equally over the transition atoms "
                "so linear momentum stays exact; no energy is conserved by construction)"),
   };
+  s.insert(s.end(), rest.begin(), rest.end());
+  return s;
 }
 
 BridgeForce::BridgeForce(const ParamTable& p)
     : Engine(p),
       virtual_sites_(p.get_string("atom_stress") == "virtual_sites"),
       density_volume_(p.get_string("atom_volume") == "density"),
-      artificial_stress_(p.get_bool("artificial_stress")),
-      alpha_(p.get_real("alpha")),
-      beta_(p.get_real("beta")),
-      eps_as_(p.get_real("eps_as")),
-      n_as_(p.get_real("n_as")),
+      terms_(sph::ArtificialTerms::from_params(p, true)),
       cutoff_(p.get_real("cutoff")),
       core_(p.get_real("core")),
       ghost_(p.get_string("ghost_correction") == "initial"   ? Ghost::Initial
@@ -105,19 +106,15 @@ void BridgeForce::refresh_candidates(const Scene& scene) {
   const std::size_t n = list.rows();
   mixed_.clear(), md_md_.clear();
   std::vector<char> candidate(n, 0);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t e = list.row[i]; e < list.row[i + 1]; ++e) {
-      const std::size_t j = std::size_t(list.partner[e]);
-      if (kind[i] == kind[j]) continue;
-      mixed_.push_back({std::int32_t(i), std::int32_t(j), list.image[e]});
-      candidate[kind[i] == 0 ? i : j] = 1;
-    }
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t e = list.row[i]; e < list.row[i + 1]; ++e) {
-      const std::size_t j = std::size_t(list.partner[e]);
-      if (kind[i] == 0 && kind[j] == 0 && (candidate[i] || candidate[j]))
-        md_md_.push_back({std::int32_t(i), std::int32_t(j), list.image[e]});
-    }
+  for_each_list_entry(list, [&](std::size_t e, std::size_t i, std::size_t j) {
+    if (kind[i] == kind[j]) return;
+    mixed_.add(i, j, list.image[e]);
+    candidate[kind[i] == 0 ? i : j] = 1;
+  });
+  for_each_list_entry(list, [&](std::size_t e, std::size_t i, std::size_t j) {
+    if (kind[i] == 0 && kind[j] == 0 && (candidate[i] || candidate[j]))
+      md_md_.add(i, j, list.image[e]);
+  });
 }
 
 void BridgeForce::step(Scene& scene) {
@@ -138,22 +135,23 @@ void BridgeForce::step(Scene& scene) {
   const auto& x = ps.x();
   const Vec3* shift = scene.neighbors.shift.data();
   // Pass 1: the MD-SPH pairs of this step (atom first) and the transition atoms.
-  pa_.clear(), ps_.clear(), dx_.clear(), r2_.clear();
-  for (const auto& c : mixed_) {
-    const Vec3 d = x[std::size_t(c.i)] - x[std::size_t(c.j)] - shift[c.image];
+  pairs_.clear();
+  for_each_pair_in(mixed_, [&](std::size_t c, std::size_t i, std::size_t j) {
+    const Vec3 d = mixed_.separation(c, x, shift);
     const double r2 = d.squaredNorm();
-    if (r2 >= reach2) continue;
-    const bool i_atom = kind[c.i] == 0;
-    pa_.push_back(i_atom ? c.i : c.j);
-    ps_.push_back(i_atom ? c.j : c.i);
-    dx_.push_back(i_atom ? d : Vec3(-d));
-    r2_.push_back(r2);
-  }
+    if (r2 >= reach2) return;
+    if (kind[i] == 0)
+      pairs_.add(i, j, d, r2);
+    else
+      pairs_.add(j, i, Vec3(-d), r2);
+  });
+  const std::vector<Vec3>& dxp = pairs_.dx;
+  const std::vector<double>& r2p = pairs_.r2;
   transition_.assign(n, 0);
-  for (std::size_t p = 0; p < pa_.size(); ++p)
-    if (r2_[p] < support2) transition_[std::size_t(pa_[p])] = 1;
+  for_each_pair_in(pairs_, [&](std::size_t p, std::size_t a, std::size_t) {
+    if (r2p[p] < support2) transition_[a] = 1;
+  });
   n_transition_ = std::size_t(std::count(transition_.begin(), transition_.end(), char(1)));
-  const std::size_t np = pa_.size();
 
   // Pass 2: stress of the transition atoms (tension positive, eV/Å³).
   std::vector<Mat3> acc(n, Mat3::Zero());
@@ -161,32 +159,31 @@ void BridgeForce::step(Scene& scene) {
   if (virtual_sites_) {
     // W_i = sum_j x_ij (x) f_ij over LJ neighbours: atoms (pair loop) and SPH particles as
     // virtual atoms (the cached pairs). sigma_i = -W_i / (2 Omega_i).
-    for (const auto& c : md_md_) {
-      const std::size_t i = std::size_t(c.i), j = std::size_t(c.j);
-      if (!(transition_[i] || transition_[j])) continue;
-      const Vec3 d = x[i] - x[j] - shift[c.image];
+    for_each_pair_in(md_md_, [&](std::size_t c, std::size_t i, std::size_t j) {
+      if (!(transition_[i] || transition_[j])) return;
+      const Vec3 d = md_md_.separation(c, x, shift);
       const double r2 = d.squaredNorm();
-      if (r2 >= rc2) continue;
+      if (r2 >= rc2) return;
       const Mat3 w = lj_.fpair(r2) * (d * d.transpose());
       if (transition_[i]) acc[i] += w;
       if (transition_[j]) acc[j] += w;
-    }
-    for (std::size_t p = 0; p < np; ++p)
-      if (r2_[p] < rc2)
-        acc[std::size_t(pa_[p])] += lj_.fpair(r2_[p]) * (dx_[p] * dx_[p].transpose());
+    });
+    for_each_pair_in(pairs_, [&](std::size_t p, std::size_t a, std::size_t) {
+      if (r2p[p] < rc2) acc[a] += lj_.fpair(r2p[p]) * (dxp[p] * dxp[p].transpose());
+    });
   } else {
     wsum.assign(n, 0.0);
-    for (std::size_t p = 0; p < np; ++p) {
-      if (r2_[p] >= support2) continue;
-      const std::size_t a = std::size_t(pa_[p]), s = std::size_t(ps_[p]);
-      const double vw = m[s] / rho[s] * k.w(std::sqrt(r2_[p]));
+    for_each_pair_in(pairs_, [&](std::size_t p, std::size_t a, std::size_t s) {
+      if (r2p[p] >= support2) return;
+      const double vw = m[s] / rho[s] * k.w(std::sqrt(r2p[p]));
       acc[a] += vw * to_mat3(sigma[s]);
       wsum[a] += vw;
-    }
+    });
   }
   const double rho0 = scene.sph.rho0;
   std::vector<Mat3> a_over(n), R;  // sigma/rho^2 of atoms and SPH partners; artificial stress
-  const bool as = artificial_stress_ && eps_as_ > 0 && option_ != Option::A;
+  const sph::ArtificialTerms art = terms_;
+  const bool as = art.stressed() && option_ != Option::A;
   if (as) R.assign(n, Mat3::Zero());
   for (std::size_t i = 0; i < n; ++i) {
     if (!transition_[i]) continue;
@@ -194,22 +191,22 @@ void BridgeForce::step(Scene& scene) {
     const Mat3 s = virtual_sites_ ? Mat3(-acc[i] * (rho_i / (2.0 * m[i]))) : Mat3(acc[i] / wsum[i]);
     sigma[i] = to_sym6(s);
     a_over[i] = s / (rho_i * rho_i);
-    if (as) R[i] = sph::artificial_stress(s, rho_i, eps_as_);
+    if (as) R[i] = art.stress_tensor(s, rho_i);
   }
   // SPH partners within 2h: once each (an SPH particle has tens of atom partners).
   std::vector<char> partner(n, 0);
-  for (std::size_t p = 0; p < np; ++p)
-    if (r2_[p] < support2) partner[std::size_t(ps_[p])] = 1;
+  for_each_pair_in(pairs_, [&](std::size_t p, std::size_t, std::size_t s) {
+    if (r2p[p] < support2) partner[s] = 1;
+  });
   for (std::size_t s = 0; s < n; ++s) {
     if (!partner[s]) continue;
     const Mat3 sj = to_mat3(sigma[s]);
     a_over[s] = sj / (rho[s] * rho[s]);
-    if (as) R[s] = sph::artificial_stress(sj, rho[s], eps_as_);
+    if (as) R[s] = art.stress_tensor(sj, rho[s]);
   }
 
   // Pass 3: pair forces, +F on the atom, -F on the SPH particle.
-  const double h = k.h, c0 = scene.sph.c0, n_as = n_as_, w_dp = w_dp_;
-  const bool viscous = alpha_ > 0 || beta_ > 0;
+  const double h = k.h, c0 = scene.sph.c0, w_dp = w_dp_;
   const bool use_b = option_ != Option::A, use_a = option_ != Option::B;
   const double wa = option_ == Option::C ? 0.5 : 1.0;
   // Hard core: |F| = F_LJ(r) - F_LJ(core) for r < core (continuous at the core radius).
@@ -219,44 +216,32 @@ void BridgeForce::step(Scene& scene) {
   if (initial && !ghost_recorded_) before = ps.f();
   ScatterBuffer<Vec3> force(ps.f(), threads);
   std::vector<Vec3> imbalance(std::size_t(threads), Vec3::Zero());  // sum of atom + SPH forces
-#pragma omp parallel num_threads(threads)
-  {
-    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+  for_each_pair_in(pairs_, threads, [&](int t, std::size_t p, std::size_t i, std::size_t j) {
     Vec3* f = force.for_thread(t);
-    Vec3 sum = Vec3::Zero();
-    for (std::size_t p = np * t / nt; p < np * (t + 1) / nt; ++p) {
-      const std::size_t i = std::size_t(pa_[p]), j = std::size_t(ps_[p]);
-      const Vec3& dx = dx_[p];
-      const double r2 = r2_[p];
-      Vec3 fij = Vec3::Zero();
-      if (use_b && r2 < support2) {
-        const double r = std::sqrt(r2);
-        const Vec3 g = k.grad(dx, r);
-        const double pi = viscous ? sph::monaghan_viscosity(v[i] - v[j], dx, r2, h, c0,
-                                                            0.5 * (rho[i] + rho[j]), alpha_, beta_)
-                                  : 0.0;
-        Mat3 r_fn = Mat3::Zero();
-        if (as) {
-          const double q = k.w(r) / w_dp;
-          r_fn = (n_as == 4.0 ? (q * q) * (q * q) : std::pow(q, n_as)) * (R[i] + R[j]);
-        }
-        fij += wa * sph::momentum_pair_force(m[i], m[j], a_over[i], a_over[j], r_fn, pi, g);
-      }
-      if (use_a && r2 < rc2) fij += wa * lj_.fpair(r2) * dx;
-      const Vec3 fcore_ij =
-          r2 < core2 ? Vec3((lj_.fpair(r2) - fcore / std::sqrt(r2)) * dx) : Vec3(Vec3::Zero());
-      fij += fcore_ij;
-      f[j] -= fij;
-      if (current) {  // the atom feels the SPH particle as an atom (LJ across) instead
-        const Vec3 fa = (r2 < rc2 ? Vec3(lj_.fpair(r2) * dx) : Vec3(Vec3::Zero())) + fcore_ij;
-        f[i] += fa;
-        sum += fa - fij;
-      } else {
-        f[i] += fij;
-      }
+    const Vec3& dx = dxp[p];
+    const double r2 = r2p[p];
+    Vec3 fij = Vec3::Zero();
+    if (use_b && r2 < support2) {
+      const double r = std::sqrt(r2);
+      const Vec3 g = k.grad(dx, r);
+      const double pi = art.viscosity(v[i] - v[j], dx, r2, h, c0, 0.5 * (rho[i] + rho[j]));
+      Mat3 r_fn = Mat3::Zero();
+      if (as) r_fn = art.stress_weight(k.w(r), w_dp) * (R[i] + R[j]);
+      fij += wa * sph::momentum_pair_force(m[i], m[j], a_over[i], a_over[j], r_fn, pi, g);
     }
-    imbalance[std::size_t(t)] = sum;
-  }
+    if (use_a && r2 < rc2) fij += wa * lj_.fpair(r2) * dx;
+    const Vec3 fcore_ij =
+        r2 < core2 ? Vec3((lj_.fpair(r2) - fcore / std::sqrt(r2)) * dx) : Vec3(Vec3::Zero());
+    fij += fcore_ij;
+    f[j] -= fij;
+    if (current) {  // the atom feels the SPH particle as an atom (LJ across) instead
+      const Vec3 fa = (r2 < rc2 ? Vec3(lj_.fpair(r2) * dx) : Vec3(Vec3::Zero())) + fcore_ij;
+      f[i] += fa;
+      imbalance[std::size_t(t)] += fa - fij;
+    } else {
+      f[i] += fij;
+    }
+  });
   force.reduce();
   if (initial) correct_ghost_forces(ps.f(), before);
   if (current && n_transition_ > 0) {  // spread the pair imbalance over the transition atoms
@@ -280,9 +265,9 @@ void BridgeForce::correct_ghost_forces(std::vector<Vec3>& f, const std::vector<V
     std::vector<Vec3> r(f.size(), Vec3::Zero());
     for (std::size_t i = 0; i < f.size(); ++i)
       if (transition_[i]) r[i] = f[i] - before[i];
-    for (std::size_t p = 0; p < pa_.size(); ++p)
-      if (r2_[p] < lj_.rc2 && transition_[std::size_t(pa_[p])])
-        r[std::size_t(pa_[p])] -= lj_.fpair(r2_[p]) * dx_[p];
+    for_each_pair_in(pairs_, [&](std::size_t p, std::size_t a, std::size_t) {
+      if (pairs_.r2[p] < lj_.rc2 && transition_[a]) r[a] -= lj_.fpair(pairs_.r2[p]) * pairs_.dx[p];
+    });
     Vec3 mean = Vec3::Zero();
     for (std::size_t i = 0; i < f.size(); ++i)
       if (transition_[i]) ghost_index_.push_back(std::int32_t(i)), mean += r[i];

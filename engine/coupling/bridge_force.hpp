@@ -19,9 +19,11 @@
 #include <vector>
 
 #include "engine/core/engine.hpp"
-#include "engine/md/lj_pair.hpp"
-#include "engine/sph/sph_kernel.hpp"
 #include "engine/core/tensor.hpp"
+#include "engine/md/lj_pair.hpp"
+#include "engine/neighbor/pair_list.hpp"
+#include "engine/sph/artificial_terms.hpp"
+#include "engine/sph/sph_kernel.hpp"
 
 namespace mdsph {
 
@@ -42,20 +44,18 @@ class BridgeForce : public Engine {
   void step(Scene& scene) override;
 
   // Number of MD-SPH pairs within 2h and of transition atoms at the last step (for tests/logs).
-  std::size_t pairs() const { return pa_.size(); }
+  std::size_t pairs() const { return pairs_.size(); }
   std::size_t transition_atoms() const { return n_transition_; }
 
  private:
   void refresh_candidates(const Scene& scene);
   void correct_ghost_forces(std::vector<Vec3>& f, const std::vector<Vec3>& before);
 
-  struct ListedPair {
-    std::int32_t i, j, image;  // a neighbour-list entry: x_j + shift[image] is the partner
-  };
   enum class Option { A, B, C };
   Option option_ = Option::B;
-  bool virtual_sites_ = true, density_volume_ = true, artificial_stress_ = true;
-  double alpha_, beta_, eps_as_, n_as_, cutoff_, core_;
+  bool virtual_sites_ = true, density_volume_ = true;
+  sph::ArtificialTerms terms_;
+  double cutoff_, core_;
   enum class Ghost { None, Initial, Current };
   Ghost ghost_ = Ghost::None;
   bool ghost_recorded_ = false;
@@ -64,13 +64,12 @@ class BridgeForce : public Engine {
   LJPair lj_;
   sph::Kernel kernel_;
   double w_dp_ = 1.0;
-  // MD-SPH pairs within max(2h, rc) of this step: atom, SPH particle, x_atom - x_sph, r^2.
-  std::vector<std::int32_t> pa_, ps_;
-  std::vector<Vec3> dx_;
-  std::vector<double> r2_;
-  std::vector<ListedPair> mixed_, md_md_;  // candidates since the last list build
-  long built_ = -1;                        // NeighborList::builds() they were taken from
-  std::vector<char> transition_;           // per particle: atom with an SPH particle within 2h
+  // MD-SPH pairs within max(2h, rc) of this step: i the atom, j the SPH particle, dx = x_atom -
+  // x_sph.
+  SeparatedPairs pairs_;
+  ImagePairs mixed_, md_md_;      // candidates (neighbour-list entries) since the last list build
+  long built_ = -1;               // NeighborList::builds() they were taken from
+  std::vector<char> transition_;  // per particle: atom with an SPH particle within 2h
   std::size_t n_transition_ = 0;
 };
 

@@ -4,8 +4,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "engine/core/units.hpp"
-
 namespace mdsph::material {
 
 namespace {
@@ -175,28 +173,6 @@ ReturnResult j2_return_map(const Mat3& S_trial, double eps_p_n, const J2Material
 ReturnResult j2_update(const Mat3& S_n, double eps_p_n, const Mat3& L, double dt,
                        const J2Material& m) {
   return j2_return_map(jaumann_trial(S_n, L, m.G(), dt), eps_p_n, m);
-}
-
-namespace {
-
-J2Material paper_plasticity(double E_GPa, double nu) {
-  J2Material m;
-  m.E = E_GPa * units::kGPa;
-  m.nu = nu;
-  m.sigma_y = 7.002 * units::kGPa;
-  m.F = 56.47 * units::kGPa;
-  m.n = 0.3605;
-  m.hardening = Hardening::Swift;
-  return m;
-}
-
-}  // namespace
-
-J2Material saitoh2010() {
-  return paper_plasticity(311.1, 0.361);
-}
-J2Material lj_consistent() {
-  return paper_plasticity(200.3, 0.363);
 }
 
 }  // namespace mdsph::material

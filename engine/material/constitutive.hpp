@@ -71,9 +71,8 @@ ReturnResult j2_return_map(const Mat3& S_trial, double eps_p_n, const J2Material
 ReturnResult j2_update(const Mat3& S_n, double eps_p_n, const Mat3& L, double dt,
                        const J2Material& m);
 
-// Preset materials (PHYSICS §5.6, §13), Swift hardening, σ_y 7.002 GPa, F 56.47 GPa, n 0.3605:
-//   saitoh2010:    E 311.1 GPa, ν 0.361 (seed paper Table 1)
-//   lj_consistent: E 200.3 GPa, ν 0.363 (from the LJ C11, C12)
+// The preset materials kSaitoh2010 and kLJConsistent of presets.hpp (PHYSICS §5.6, §13), in
+// metal units.
 J2Material saitoh2010();
 J2Material lj_consistent();
 

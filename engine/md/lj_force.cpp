@@ -5,18 +5,21 @@
 #include <omp.h>
 
 #include "engine/core/errors.hpp"
-#include "engine/neighbor/pair_loop.hpp"
 #include "engine/core/scene.hpp"
+#include "engine/material/presets.hpp"
+#include "engine/neighbor/pair_loop.hpp"
 
 namespace mdsph {
 
 ParamSchema LJForce::schema() {
   return {
-      p_real("epsilon", 0.392, 1e-12, {}, "eV", "well depth (Halicioglu & Pound Al)"),
-      p_real("sigma", 2.620, 1e-6, {}, "Å", "zero-crossing distance"),
-      p_real("cutoff", 6.55, 1e-6, {}, "Å", "truncation radius rc (default 2.5 sigma)"),
+      p_real("epsilon", material::LJAluminium::epsilon, 1e-12, {}, "eV",
+             "well depth (Halicioglu & Pound Al)"),
+      p_real("sigma", material::LJAluminium::sigma, 1e-6, {}, "Å", "zero-crossing distance"),
+      p_real("cutoff", material::LJAluminium::cutoff, 1e-6, {}, "Å",
+             "truncation radius rc (default 2.5 sigma)"),
       p_bool("shift", true, "shift the energy by phi(rc) so it is zero at rc (forces unchanged)"),
-      p_real("atomic_volume", 4.05996 * 4.05996 * 4.05996 / 4.0, 0.0, {}, "Å³",
+      p_real("atomic_volume", material::LJAluminium::atomic_volume, 0.0, {}, "Å³",
              "atomic volume Omega for the per-atom stress (default a0^3/4 of the 0 K crystal; "
              "0 = the box volume per atom, for a periodic crystal whose box deforms)"),
   };

@@ -5,6 +5,8 @@
 
 #include <omp.h>
 
+#include "engine/neighbor/thread_range.hpp"
+
 namespace mdsph {
 
 namespace {
@@ -109,11 +111,7 @@ void NeighborList::build(const Box& box, std::vector<Vec3>& x, int threads) {
   };
   std::vector<std::vector<Entry>> buf(threads);
   std::vector<std::size_t> count(n, 0);
-#pragma omp parallel num_threads(threads)
-  {
-    const int t = omp_get_thread_num();
-    const int nt = omp_get_num_threads();
-    const std::size_t i0 = n * t / nt, i1 = n * (t + 1) / nt;
+  parallel_ranges(n, threads, [&](int t, std::size_t i0, std::size_t i1) {
     auto& out = buf[t];
     out.clear();
     for (std::size_t i = i0; i < i1; ++i) {
@@ -156,7 +154,7 @@ void NeighborList::build(const Box& box, std::vector<Vec3>& x, int threads) {
                 });
       count[i] = out.size() - before;
     }
-  }
+  });
   row.assign(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i) row[i + 1] = row[i] + count[i];
   partner.resize(row[n]);

@@ -1,22 +1,42 @@
-// The pair loop, kept apart from pair physics: engines supply only a small kernel.
+// The pair traversals, kept apart from pair physics: engines supply only a small kernel. Every
+// loop over particle pairs goes through one of these, and every parallel one splits its work with
+// thread_range (thread_range.hpp).
 //
-//   for_each_pair(list, x, rc2, threads, body)  calls body(thread, i, j, dx, r2) for every listed
-//   pair with r2 < rc2, where dx = x_i - (x_j + shift). Rows are split over OpenMP threads in
-//   contiguous ranges. A body that scatters to particle j (Newton's third law) must write through
-//   a ScatterBuffer, which gives each thread beyond the first a private copy and sums them after.
+// Pairs of the neighbour list (its rows are the particles it was built for; a partner may be any
+// particle the position array holds, a halo copy included):
+//   for_each_list_entry(list, body)               body(k, i, j) for every entry k, serial, no
+//                                                 distance test (candidate and reference lists)
+//   for_each_listed_pair(list, x, rc2, t, body)   body(thread, k, i, j, dx, r2) for entries with
+//                                                 r2 < rc2, dx = x_i - (x_j + shift), parallel
+//   for_each_pair(list, x, rc2, t, body)          the same without k
+//   central_pair_forces(...)                      central pair potentials, Newton's third law
+// Explicit pair lists (pair_list.hpp: TLSPH's reference pairs, BridgeForce's MD-SPH pairs):
+//   for_each_pair_in(pairs, threads, body)        body(thread, p, i, j), parallel
+//   for_each_pair_in(pairs, body)                 body(p, i, j), serial, in list order
+// Rows or pairs are split over OpenMP threads in contiguous ranges. A body that scatters to
+// particle j (Newton's third law) must write through a ScatterBuffer, which gives each thread
+// beyond the first a private copy and sums them after.
 #pragma once
 
+#include <type_traits>
 #include <vector>
 
-#include <omp.h>
-
 #include "engine/neighbor/neighbor_list.hpp"
+#include "engine/neighbor/pair_list.hpp"
+#include "engine/neighbor/thread_range.hpp"
 
 namespace mdsph {
 
-// for_each_listed_pair is the same loop with the list entry k of each pair passed too,
-// body(thread, k, i, j, dx, r2), for engines that keep per-pair data (SPHForce's pair forces for
-// TorqueScaling); for_each_pair is written on it.
+template <class Body>
+void for_each_list_entry(const NeighborList& list, Body&& body) {
+  const std::size_t n = list.rows();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = list.row[i]; k < list.row[i + 1]; ++k)
+      body(k, i, std::size_t(list.partner[k]));
+}
+
+// The list entry k of each pair is passed for engines that keep per-pair data (SPHForce's pair
+// forces for TorqueScaling); for_each_pair is written on it.
 template <class Body>
 void for_each_listed_pair(const NeighborList& list, const std::vector<Vec3>& x, double rc2,
                           int threads, Body&& body) {
@@ -25,11 +45,7 @@ void for_each_listed_pair(const NeighborList& list, const std::vector<Vec3>& x, 
   const std::int32_t* image = list.image.data();
   const std::size_t* row = list.row.data();
   const Vec3* shift = list.shift.data();
-#pragma omp parallel num_threads(threads)
-  {
-    const int t = omp_get_thread_num();
-    const int nt = omp_get_num_threads();
-    const std::size_t i0 = n * t / nt, i1 = n * (t + 1) / nt;
+  parallel_ranges(n, threads, [&](int t, std::size_t i0, std::size_t i1) {
     for (std::size_t i = i0; i < i1; ++i) {
       const Vec3 xi = x[i];
       for (std::size_t k = row[i]; k < row[i + 1]; ++k) {
@@ -39,7 +55,7 @@ void for_each_listed_pair(const NeighborList& list, const std::vector<Vec3>& x, 
         if (r2 < rc2) body(t, k, i, j, dx, r2);
       }
     }
-  }
+  });
 }
 
 template <class Body>
@@ -95,11 +111,7 @@ void central_pair_forces(const NeighborList& list, const std::vector<Vec3>& x, d
   const std::size_t* shifted = list.shifted.data();
   const Vec3* shift = list.shift.data();
   const Vec3* xp = x.data();
-#pragma omp parallel num_threads(threads)
-  {
-    const int t = omp_get_thread_num();
-    const int nt = omp_get_num_threads();
-    const std::size_t i0 = n * t / nt, i1 = n * (t + 1) / nt;
+  parallel_ranges(n, threads, [&](int t, std::size_t i0, std::size_t i1) {
     Vec3* f = force.for_thread(t);
     for (std::size_t i = i0; i < i1; ++i) {
       double fx = 0, fy = 0, fz = 0;
@@ -132,7 +144,22 @@ void central_pair_forces(const NeighborList& list, const std::vector<Vec3>& x, d
       f[i][1] += fy;
       f[i][2] += fz;
     }
-  }
+  });
+}
+
+template <class Body>
+void for_each_pair_in(const PairList& pairs, int threads, Body&& body) {
+  const std::int32_t* pi = pairs.i.data();
+  const std::int32_t* pj = pairs.j.data();
+  parallel_ranges(pairs.size(), threads, [&](int t, std::size_t p0, std::size_t p1) {
+    for (std::size_t p = p0; p < p1; ++p) body(t, p, std::size_t(pi[p]), std::size_t(pj[p]));
+  });
+}
+
+template <class Body>
+void for_each_pair_in(const PairList& pairs, Body&& body) {
+  const std::size_t n = pairs.size();
+  for (std::size_t p = 0; p < n; ++p) body(p, std::size_t(pairs.i[p]), std::size_t(pairs.j[p]));
 }
 
 }  // namespace mdsph

@@ -6,22 +6,20 @@
 #include <omp.h>
 
 #include "engine/core/errors.hpp"
-#include "engine/neighbor/pair_loop.hpp"
 #include "engine/core/scene.hpp"
+#include "engine/core/units.hpp"
+#include "engine/neighbor/pair_loop.hpp"
+#include "engine/sph/artificial_terms.hpp"
 #include "engine/sph/sph_pair.hpp"
 #include "engine/sph/sph_setup.hpp"
-#include "engine/core/units.hpp"
 
 namespace mdsph {
 
 ParamSchema SPHForce::schema() {
-  ParamSchema s = {
-      p_real("alpha", 1.0, 0.0, 10.0, "", "artificial viscosity, linear term (0 = off)"),
-      p_real("beta", 1.0, 0.0, 10.0, "", "artificial viscosity, quadratic term (0 = off)"),
-      p_bool("artificial_stress", true,
-             "Gray-Monaghan artificial stress against tensile instability"),
-      p_real("eps_as", 0.3, 0.0, 1.0, "", "artificial stress factor epsilon"),
-      p_real("n_as", 4.0, 1.0, 10.0, "", "artificial stress exponent n of f_ij = W(r)/W(dp)"),
+  ParamSchema s;
+  sph::ArtificialTerms::add_viscosity_params(s, 1.0, 1.0);
+  sph::ArtificialTerms::add_stress_params(s);
+  s.push_back(
       p_real("hourglass", 0.0, 0.0, {}, "1/ps",
              "zero-energy-mode damping gamma (0 = off): each SPH pair gets -gamma mu w dv, with "
              "dv = v_i - v_j - (L_i + L_j)/2 (x_i - x_j) the part of the relative velocity the "
@@ -30,25 +28,21 @@ ParamSchema SPHForce::schema() {
              "order for smooth ones; a zig-zag mode decays at gamma times the sum of w over the "
              "counter-moving neighbours (6.8 gamma on a simple cubic lattice, h = 1.3 dp). "
              "Damps dynamic zero-energy modes; does not hold a statically loaded one (docs/"
-             "results.md). Needs hourglass * dt <= 0.1. Equal and opposite."),
+             "results.md). Needs hourglass * dt <= 0.1. Equal and opposite."));
+  s.push_back(
       p_bool("correction", false,
              "angular-momentum-conserving corrected form (PHYSICS §6.3): F_ij = V_i V_j (sigma_i "
              "B_i + sigma_j B_j) grad_i W_ij with the kernel correction B of SPHStress{correction "
              "= true}, so the internal torque vanishes (exactly with artificial_stress = false; "
-             "the artificial stress term keeps the standard form)"),
-  };
+             "the artificial stress term keeps the standard form)"));
   sph::TimeStepGuard::add_params(s);
   return s;
 }
 
 SPHForce::SPHForce(const ParamTable& p)
     : Engine(p),
-      alpha_(p.get_real("alpha")),
-      beta_(p.get_real("beta")),
-      eps_as_(p.get_real("eps_as")),
-      n_as_(p.get_real("n_as")),
+      terms_(sph::ArtificialTerms::from_params(p, true)),
       hourglass_(p.get_real("hourglass")),
-      artificial_stress_(p.get_bool("artificial_stress")),
       correction_(p.get_bool("correction")),
       guard_(p) {}
 
@@ -94,7 +88,8 @@ void SPHForce::step(Scene& scene) {
   a_.resize(n);
   r_.resize(n);
   tensile_.assign(n, 0);
-  const bool as = artificial_stress_ && eps_as_ > 0;
+  const sph::ArtificialTerms art = terms_;
+  const bool as = art.stressed();
   const std::vector<Sym6>* correction = correction_ ? &ps.get<Sym6>("kernel_correction") : nullptr;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -102,7 +97,7 @@ void SPHForce::step(Scene& scene) {
     const Mat3 s = to_mat3(sigma[i]);
     a_[i] =
         correction_ ? Mat3(s * to_mat3((*correction)[i]) / rho[i]) : Mat3(s / (rho[i] * rho[i]));
-    r_[i] = as ? sph::artificial_stress(s, rho[i], eps_as_) : Mat3::Zero();
+    r_[i] = as ? art.stress_tensor(s, rho[i]) : Mat3::Zero();
     tensile_[i] = r_[i].squaredNorm() > 0;  // the artificial stress term is zero otherwise
   }
   const bool hg = hourglass_ > 0;
@@ -122,9 +117,7 @@ void SPHForce::step(Scene& scene) {
   const int threads = omp_get_max_threads();
   const sph::KernelTable k(kernel_);
   const double rc2 = k.support() * k.support();
-  const double c0 = scene.sph.c0, alpha = alpha_, beta = beta_, n_as = n_as_, w_dp = w_dp_;
-  const bool viscous = alpha > 0 || beta > 0;
-  const bool n4 = n_as == 4.0;  // the default exponent: two multiplications instead of pow
+  const double c0 = scene.sph.c0, w_dp = w_dp_;
   ScatterBuffer<Vec3> force(ps.f(), threads);
   const bool corrected = correction_;
   Vec3* pair_log = nullptr;
@@ -138,13 +131,10 @@ void SPHForce::step(Scene& scene) {
         if (kind[i] != 1 || kind[j] != 1) return;
         const double r = std::sqrt(r2);
         const Vec3 g = k.grad(dx, r);
-        const double pi = viscous ? sph::monaghan_viscosity(v[i] - v[j], dx, r2, k.h, c0,
-                                                            0.5 * (rho[i] + rho[j]), alpha, beta)
-                                  : 0.0;
+        const double pi = art.viscosity(v[i] - v[j], dx, r2, k.h, c0, 0.5 * (rho[i] + rho[j]));
         auto pair_force = [&](const Mat3& ai, const Mat3& aj) {
           if (!as) return sph::momentum_pair_force(m[i], m[j], ai, aj, Mat3::Zero(), pi, g);
-          const double q = k.w(r) / w_dp;
-          const double fn = n4 ? (q * q) * (q * q) : std::pow(q, n_as);
+          const double fn = art.stress_weight(k.w(r), w_dp);
           return sph::momentum_pair_force(m[i], m[j], ai, aj, fn * (r_[i] + r_[j]), pi, g);
         };
         // Corrected (PHYSICS §6.3): V_i V_j (sigma_i B_i + sigma_j B_j) g, with a_ = sigma B / rho.

@@ -5,9 +5,10 @@
 #include <vector>
 
 #include "engine/core/engine.hpp"
+#include "engine/core/tensor.hpp"
+#include "engine/sph/artificial_terms.hpp"
 #include "engine/sph/sph_kernel.hpp"
 #include "engine/sph/sph_setup.hpp"
-#include "engine/core/tensor.hpp"
 
 namespace mdsph {
 
@@ -29,8 +30,8 @@ class SPHForce : public Engine {
   void step(Scene& scene) override;
 
  private:
-  double alpha_, beta_, eps_as_, n_as_, hourglass_;
-  bool artificial_stress_;
+  sph::ArtificialTerms terms_;
+  double hourglass_;
   bool correction_;
   sph::TimeStepGuard guard_;
   sph::Kernel kernel_;

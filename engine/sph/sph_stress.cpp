@@ -6,16 +6,15 @@
 #include <omp.h>
 
 #include "engine/core/errors.hpp"
-#include "engine/material/material_params.hpp"
-#include "engine/neighbor/pair_loop.hpp"
 #include "engine/core/scene.hpp"
-#include "engine/sph/sph_setup.hpp"
 #include "engine/core/units.hpp"
+#include "engine/neighbor/pair_loop.hpp"
+#include "engine/sph/sph_setup.hpp"
 
 namespace mdsph {
 
 ParamSchema SPHStress::schema() {
-  ParamSchema s = material::j2_schema();
+  ParamSchema s = material::SolidMaterial::schema();
   s.push_back(
       p_bool("correction", false,
              "first-order kernel gradient correction (Randles-Libersky) of the velocity gradient"));
@@ -28,11 +27,9 @@ ParamSchema SPHStress::schema() {
 
 SPHStress::SPHStress(const ParamTable& p)
     : Engine(p),
-      mat_(material::j2_from_params(p, "SPHStress")),
-      tait_(p.get_string("eos") == "tait"),
+      solid_(material::SolidMaterial::from_params(p, "SPHStress")),
       correction_(p.get_bool("correction")),
-      couple_atoms_(p.get_bool("atoms")),
-      tait_n_(p.get_real("tait_n")) {}
+      couple_atoms_(p.get_bool("atoms")) {}
 
 void SPHStress::declare(FieldAccess& access) const {
   access.reads("position");
@@ -53,8 +50,8 @@ void SPHStress::declare(FieldAccess& access) const {
 
 void SPHStress::setup(Scene& scene) {
   kernel_ = sph::scene_kernel(scene, name());
-  scene.sph.c0 = std::sqrt(units::kFtm2v * mat_.K() / scene.sph.rho0);
-  scene.sph.cL = std::sqrt(units::kFtm2v * (mat_.K() + 4.0 * mat_.G() / 3.0) / scene.sph.rho0);
+  scene.sph.c0 = solid_.bulk_sound_speed(scene.sph.rho0);
+  scene.sph.cL = solid_.longitudinal_wave_speed(scene.sph.rho0);
   atoms_ = false;
   for (int k : scene.particles.kind()) atoms_ = atoms_ || (couple_atoms_ && k == int(Kind::MD));
   want_rate_ = scene.particles.has("strain_rate") ? scene.demand_flag("strain_rate") : nullptr;
@@ -107,12 +104,11 @@ void SPHStress::step(Scene& scene) {
     pass1(std::false_type{});
 
   // Pass 2: per particle, corrected gradient, constitutive update, stress.
-  auto& S6 = ps.get<Sym6>("deviatoric_stress");
-  auto& eps_p = ps.get<double>("plastic_strain");
-  auto& yielded = ps.get<int>("yielded");
-  auto& p = ps.get<double>("pressure");
-  auto& sigma = ps.get<Sym6>("stress");
-  const double rho0 = scene.sph.rho0, K = mat_.K(), dt = scene.dt;
+  const material::SolidFields fields{ps.get<Sym6>("deviatoric_stress"),
+                                     ps.get<double>("plastic_strain"), ps.get<int>("yielded"),
+                                     ps.get<double>("pressure"), ps.get<Sym6>("stress")};
+  const material::SolidMaterial& solid = solid_;
+  const double rho0 = scene.sph.rho0, dt = scene.dt;
   const bool advance = !scene.initial_pass;
   std::vector<Sym6>* correction = correction_ ? &ps.get<Sym6>("kernel_correction") : nullptr;
   L_.assign(n, Mat3::Zero());
@@ -129,17 +125,7 @@ void SPHStress::step(Scene& scene) {
       (*correction)[i] = to_sym6(B);
     }
     L_[i] = L;
-    Mat3 S = to_mat3(S6[i]);
-    if (advance) {
-      const material::ReturnResult r = material::j2_update(S, eps_p[i], L, dt, mat_);
-      S = r.S;
-      eps_p[i] += r.d_eps_p;
-      yielded[i] = r.yielded ? 1 : 0;
-      S6[i] = to_sym6(S);
-    }
-    p[i] = tait_ ? material::pressure_tait(rho[i], rho0, K, tait_n_)
-                 : material::pressure_linear(rho[i], rho0, K);
-    sigma[i] = to_sym6(S - p[i] * Mat3::Identity());
+    solid.update(fields, i, L, rho[i], rho0, dt, advance);
   }
   if (want_rate_ && *want_rate_) {  // L = D + W, W x = w x x
     auto& D = ps.get<Sym6>("strain_rate");

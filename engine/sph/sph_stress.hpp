@@ -4,10 +4,10 @@
 
 #include <vector>
 
-#include "engine/material/constitutive.hpp"
 #include "engine/core/engine.hpp"
-#include "engine/sph/sph_kernel.hpp"
 #include "engine/core/tensor.hpp"
+#include "engine/material/solid.hpp"
+#include "engine/sph/sph_kernel.hpp"
 
 namespace mdsph {
 
@@ -26,16 +26,15 @@ class SPHStress : public Engine {
   void setup(Scene& scene) override;
   void step(Scene& scene) override;
 
-  const material::J2Material& material() const { return mat_; }
+  const material::J2Material& material() const { return solid_.j2; }
   // Velocity gradient L_ab = dv_a/dx_b of each particle at the last step (1/ps), for tests.
   const std::vector<Mat3>& velocity_gradient() const { return L_; }
 
  private:
-  material::J2Material mat_;
-  bool tait_ = false, correction_ = false, couple_atoms_ = true;
+  material::SolidMaterial solid_;
+  bool correction_ = false, couple_atoms_ = true;
   bool atoms_ = false;               // coupling on and the scene has MD atoms
   const bool* want_rate_ = nullptr;  // demand flag of strain_rate and spin (SPHForce hourglass)
-  double tait_n_ = 7.0;
   sph::Kernel kernel_;
   // Per particle: sum V (x_j - x_i) (x) gradW, sum V (v_j - v_i) (x) gradW, and the result L.
   std::vector<Mat3> moment_, grad_, L_;

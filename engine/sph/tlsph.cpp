@@ -6,39 +6,35 @@
 #include <omp.h>
 
 #include "engine/core/errors.hpp"
-#include "engine/material/material_params.hpp"
+#include "engine/core/scene.hpp"
+#include "engine/core/units.hpp"
 #include "engine/neighbor/neighbor_list.hpp"
 #include "engine/neighbor/pair_loop.hpp"
-#include "engine/core/scene.hpp"
+#include "engine/sph/artificial_terms.hpp"
 #include "engine/sph/sph_pair.hpp"
 #include "engine/sph/sph_setup.hpp"
-#include "engine/core/units.hpp"
 
 namespace mdsph {
 
 ParamSchema TLSPH::schema() {
-  ParamSchema s = material::j2_schema();
+  ParamSchema s = material::SolidMaterial::schema();
   s.push_back(p_real("hourglass", 10.0, 0.0, 1000.0, "",
                      "hourglass-control coefficient gamma (Ganzenmueller 2015; 0 = off)"));
   s.push_back(p_bool("midpoint", true,
                      "velocity gradient L = dF/dt F^-1 with F at mid-step (exact for rigid "
                      "rotation increments; false: F at the end of the step, a spurious strain "
                      "rate -omega^2 dt/2 under rotation)"));
-  s.push_back(p_real("alpha", 0.0, 0.0, 10.0, "", "artificial viscosity, linear term (0 = off)"));
-  s.push_back(p_real("beta", 0.0, 0.0, 10.0, "", "artificial viscosity, quadratic term (0 = off)"));
+  sph::ArtificialTerms::add_viscosity_params(s, 0.0, 0.0);
   sph::TimeStepGuard::add_params(s);
   return s;
 }
 
 TLSPH::TLSPH(const ParamTable& p)
     : Engine(p),
-      mat_(material::j2_from_params(p, "TLSPH")),
-      tait_(p.get_string("eos") == "tait"),
+      solid_(material::SolidMaterial::from_params(p, "TLSPH")),
       midpoint_(p.get_bool("midpoint")),
-      tait_n_(p.get_real("tait_n")),
       hourglass_(p.get_real("hourglass")),
-      alpha_(p.get_real("alpha")),
-      beta_(p.get_real("beta")),
+      terms_(sph::ArtificialTerms::from_params(p, false)),
       guard_(p) {}
 
 void TLSPH::declare(FieldAccess& access) const {
@@ -58,8 +54,8 @@ void TLSPH::declare(FieldAccess& access) const {
 
 void TLSPH::setup(Scene& scene) {
   kernel_ = sph::scene_kernel(scene, name());
-  scene.sph.c0 = std::sqrt(units::kFtm2v * mat_.K() / scene.sph.rho0);
-  scene.sph.cL = std::sqrt(units::kFtm2v * (mat_.K() + 4.0 * mat_.G() / 3.0) / scene.sph.rho0);
+  scene.sph.c0 = solid_.bulk_sound_speed(scene.sph.rho0);
+  scene.sph.cL = solid_.longitudinal_wave_speed(scene.sph.rho0);
   build_reference(scene);
   auto& rho = scene.particles.get<double>("density");
   const auto& kind = scene.particles.kind();
@@ -81,31 +77,23 @@ void TLSPH::build_reference(Scene& scene) {
   list.skin = 1e-6 * rc;
   std::vector<Vec3> x = ps.x();
   list.build(scene.box, x, omp_get_max_threads());
-  pi_.clear(), pj_.clear(), X_.clear(), g_.clear(), w_.clear();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (kind[i] != int(Kind::SPH)) continue;
-    for (std::size_t e = list.row[i]; e < list.row[i + 1]; ++e) {
-      const std::size_t j = std::size_t(list.partner[e]);
-      if (kind[j] != int(Kind::SPH)) continue;
-      const Vec3 X = x[j] + list.shift[list.image[e]] - x[i];
-      const double r = X.norm();
-      if (!(r < rc) || r == 0.0) continue;
-      pi_.push_back(std::int32_t(i));
-      pj_.push_back(std::int32_t(j));
-      X_.push_back(X);
-      g_.push_back(k.grad(-X, r));  // grad_i W(X_i - X_j)
-      w_.push_back(k.w(r));
-    }
-  }
+  ref_.clear();
+  for_each_list_entry(list, [&](std::size_t e, std::size_t i, std::size_t j) {
+    if (kind[i] != int(Kind::SPH) || kind[j] != int(Kind::SPH)) return;
+    const Vec3 X = x[j] + list.shift[list.image[e]] - x[i];
+    const double r = X.norm();
+    if (!(r < rc) || r == 0.0) return;
+    ref_.add(i, j, X, k.grad(-X, r), k.w(r));  // grad_i W(X_i - X_j)
+  });
   V0_.assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i)
     if (kind[i] == int(Kind::SPH)) V0_[i] = ps.m()[i] / scene.sph.rho0;
   std::vector<Mat3> M(n, Mat3::Zero());
-  for (std::size_t p = 0; p < pi_.size(); ++p) {
-    const Mat3 xg = X_[p] * g_[p].transpose();  // (X_j - X_i) (x) grad_i W: same for j
-    M[std::size_t(pi_[p])] += V0_[std::size_t(pj_[p])] * xg;
-    M[std::size_t(pj_[p])] += V0_[std::size_t(pi_[p])] * xg;
-  }
+  for_each_pair_in(ref_, [&](std::size_t p, std::size_t i, std::size_t j) {
+    const Mat3 xg = ref_.X[p] * ref_.grad[p].transpose();  // (X_j - X_i) (x) grad_i W: same for j
+    M[i] += V0_[j] * xg;
+    M[j] += V0_[i] * xg;
+  });
   B_.assign(n, Mat3::Identity());
   for (std::size_t i = 0; i < n; ++i) {
     if (kind[i] != int(Kind::SPH)) continue;
@@ -113,7 +101,7 @@ void TLSPH::build_reference(Scene& scene) {
     if (!(std::abs(det) > 1e-3)) {
       std::ostringstream os;
       os << "the reference neighbourhood is too incomplete for the gradient correction (det M = "
-         << det << ", " << pi_.size() << " pairs in all); check the spacing and h_factor";
+         << det << ", " << ref_.size() << " pairs in all); check the spacing and h_factor";
       throw NumericalError(name(), scene.step, ps.id()[i], os.str());
     }
     B_[i] = M[i].inverse();
@@ -132,47 +120,42 @@ void TLSPH::step(Scene& scene) {
   const auto& m = ps.m();
   const int* kind = ps.kind().data();
   const int threads = omp_get_max_threads();
-  const std::size_t np = pi_.size();
+  const std::vector<Vec3>& X0 = ref_.X;
+  const std::vector<Vec3>& gw = ref_.grad;
   const Vec3 box_len = scene.box.length();
   const std::array<bool, 3> periodic = scene.box.periodic;
   // Current separation x_j - x_i of reference pair p: the reference X plus the relative
   // displacement, taken as the nearest periodic image (positions may have been wrapped).
-  auto current = [&](std::size_t p) {
-    Vec3 d = x[std::size_t(pj_[p])] - x[std::size_t(pi_[p])] - X_[p];
+  auto current = [&](std::size_t p, std::size_t i, std::size_t j) {
+    Vec3 d = x[j] - x[i] - X0[p];
     for (int a = 0; a < 3; ++a)
       if (periodic[a]) d[a] -= box_len[a] * std::round(d[a] / box_len[a]);
-    return Vec3(X_[p] + d);
+    return Vec3(X0[p] + d);
   };
 
   // Pass 1: raw deformation gradient and its rate (both partners get + V_partner x_ij (x) g).
   std::vector<Mat3> Fraw(n, Mat3::Zero()), Fdraw(n, Mat3::Zero());
   {
     ScatterBuffer<Mat3> bf(Fraw, threads), bd(Fdraw, threads);
-#pragma omp parallel num_threads(threads)
-    {
-      const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    for_each_pair_in(ref_, threads, [&](int t, std::size_t p, std::size_t i, std::size_t j) {
       Mat3* f = bf.for_thread(t);
       Mat3* fd = bd.for_thread(t);
-      for (std::size_t p = np * t / nt; p < np * (t + 1) / nt; ++p) {
-        const std::size_t i = std::size_t(pi_[p]), j = std::size_t(pj_[p]);
-        const Mat3 xg = current(p) * g_[p].transpose();
-        const Mat3 vg = (v[j] - v[i]) * g_[p].transpose();
-        f[i] += V0_[j] * xg, f[j] += V0_[i] * xg;
-        fd[i] += V0_[j] * vg, fd[j] += V0_[i] * vg;
-      }
-    }
+      const Mat3 xg = current(p, i, j) * gw[p].transpose();
+      const Mat3 vg = (v[j] - v[i]) * gw[p].transpose();
+      f[i] += V0_[j] * xg, f[j] += V0_[i] * xg;
+      fd[i] += V0_[j] * vg, fd[j] += V0_[i] * vg;
+    });
     bf.reduce();
     bd.reduce();
   }
 
   // Pass 2: per particle, F, L, constitutive update, Cauchy and Piola-Kirchhoff stress.
   auto& rho = ps.get<double>("density");
-  auto& S6 = ps.get<Sym6>("deviatoric_stress");
-  auto& eps_p = ps.get<double>("plastic_strain");
-  auto& yielded = ps.get<int>("yielded");
-  auto& pres = ps.get<double>("pressure");
-  auto& sigma = ps.get<Sym6>("stress");
-  const double rho0 = scene.sph.rho0, K = mat_.K(), dt = scene.dt;
+  const material::SolidFields fields{ps.get<Sym6>("deviatoric_stress"),
+                                     ps.get<double>("plastic_strain"), ps.get<int>("yielded"),
+                                     ps.get<double>("pressure"), ps.get<Sym6>("stress")};
+  const material::SolidMaterial& solid = solid_;
+  const double rho0 = scene.sph.rho0, dt = scene.dt;
   const bool advance = !scene.initial_pass;
   F_.assign(n, Mat3::Identity());
   Fdot_.assign(n, Mat3::Zero());
@@ -196,19 +179,8 @@ void TLSPH::step(Scene& scene) {
     const Mat3 L =
         advance && midpoint_ ? Mat3(Fdot * (F - 0.5 * dt * Fdot).inverse()) : Mat3(Fdot * Finv);
     F_[i] = F, Fdot_[i] = Fdot, L_[i] = L;
-    Mat3 S = to_mat3(S6[i]);
-    if (advance) {
-      const material::ReturnResult r = material::j2_update(S, eps_p[i], L, dt, mat_);
-      S = r.S;
-      eps_p[i] += r.d_eps_p;
-      yielded[i] = r.yielded ? 1 : 0;
-      S6[i] = to_sym6(S);
-    }
     rho[i] = rho0 / J;
-    pres[i] = tait_ ? material::pressure_tait(rho[i], rho0, K, tait_n_)
-                    : material::pressure_linear(rho[i], rho0, K);
-    const Mat3 s = S - pres[i] * Mat3::Identity();
-    sigma[i] = to_sym6(s);
+    const Mat3 s = solid.update(fields, i, L, rho[i], rho0, dt, advance);
     A_[i] = J * s * Finv.transpose() * B_[i].transpose();
   }
   for (std::size_t i = 0; i < n; ++i)
@@ -219,39 +191,34 @@ void TLSPH::step(Scene& scene) {
                                "large, or deformation too large for total-Lagrangian SPH)");
 
   // Pass 3: pair forces (stress, hourglass control, viscosity), equal and opposite.
-  const double hg = 0.5 * hourglass_ * mat_.E, h = kernel_.h, c0 = scene.sph.c0;
-  const double alpha = alpha_, beta = beta_;
-  const bool viscous = alpha > 0 || beta > 0;
+  const double hg = 0.5 * hourglass_ * solid_.j2.E, h = kernel_.h, c0 = scene.sph.c0;
+  const sph::ArtificialTerms art = terms_;
+  const bool viscous = art.viscous();
   ScatterBuffer<Vec3> force(ps.f(), threads);
-#pragma omp parallel num_threads(threads)
-  {
-    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+  const std::vector<double>& w0 = ref_.w;
+  for_each_pair_in(ref_, threads, [&](int t, std::size_t p, std::size_t i, std::size_t j) {
     Vec3* f = force.for_thread(t);
-    for (std::size_t p = np * t / nt; p < np * (t + 1) / nt; ++p) {
-      const std::size_t i = std::size_t(pi_[p]), j = std::size_t(pj_[p]);
-      const double vv = V0_[i] * V0_[j];
-      Vec3 fij = vv * ((A_[i] + A_[j]) * g_[p]);
-      if (hg > 0 || viscous) {
-        const Vec3 xij = current(p);
-        const double r = xij.norm();
-        const Vec3 e = xij / r;
-        const double X2 = X_[p].squaredNorm();
-        if (hg > 0) {
-          // Parts of x_ij that the linear fields of i and j do not predict, along the pair.
-          const double di = (xij - F_[i] * X_[p]).dot(e), dj = (xij - F_[j] * X_[p]).dot(e);
-          fij += (hg * vv * w_[p] / X2 * (di + dj)) * e;
-        }
-        if (viscous) {
-          const double pv = sph::monaghan_viscosity(v[i] - v[j], -xij, r * r, h, c0,
-                                                    0.5 * (rho[i] + rho[j]), alpha, beta);
-          // grad_i W along the current separation, with the reference magnitude |W'(|X|)|.
-          fij -= (m[i] * m[j] * units::kMvv2e * pv * g_[p].norm()) * e;
-        }
+    const double vv = V0_[i] * V0_[j];
+    Vec3 fij = vv * ((A_[i] + A_[j]) * gw[p]);
+    if (hg > 0 || viscous) {
+      const Vec3 xij = current(p, i, j);
+      const double r = xij.norm();
+      const Vec3 e = xij / r;
+      const double X2 = X0[p].squaredNorm();
+      if (hg > 0) {
+        // Parts of x_ij that the linear fields of i and j do not predict, along the pair.
+        const double di = (xij - F_[i] * X0[p]).dot(e), dj = (xij - F_[j] * X0[p]).dot(e);
+        fij += (hg * vv * w0[p] / X2 * (di + dj)) * e;
       }
-      f[i] += fij;
-      f[j] -= fij;
+      if (viscous) {
+        const double pv = art.viscosity(v[i] - v[j], -xij, r * r, h, c0, 0.5 * (rho[i] + rho[j]));
+        // grad_i W along the current separation, with the reference magnitude |W'(|X|)|.
+        fij -= (m[i] * m[j] * units::kMvv2e * pv * gw[p].norm()) * e;
+      }
     }
-  }
+    f[i] += fij;
+    f[j] -= fij;
+  });
   force.reduce();
   guard_.after_forces(scene, kernel_.h, name());
 }

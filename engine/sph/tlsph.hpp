@@ -20,11 +20,13 @@
 #include <cstdint>
 #include <vector>
 
-#include "engine/material/constitutive.hpp"
 #include "engine/core/engine.hpp"
+#include "engine/core/tensor.hpp"
+#include "engine/material/solid.hpp"
+#include "engine/neighbor/pair_list.hpp"
+#include "engine/sph/artificial_terms.hpp"
 #include "engine/sph/sph_kernel.hpp"
 #include "engine/sph/sph_setup.hpp"
-#include "engine/core/tensor.hpp"
 
 namespace mdsph {
 
@@ -45,25 +47,24 @@ class TLSPH : public Engine {
   void setup(Scene& scene) override;
   void step(Scene& scene) override;
 
-  const material::J2Material& material() const { return mat_; }
+  const material::J2Material& material() const { return solid_.j2; }
   // Deformation gradient and velocity gradient (1/ps) of each particle at the last step, for tests.
   const std::vector<Mat3>& deformation_gradient() const { return F_; }
   const std::vector<Mat3>& velocity_gradient() const { return L_; }
-  std::size_t reference_pairs() const { return pi_.size(); }
+  std::size_t reference_pairs() const { return ref_.size(); }
 
  private:
   void build_reference(Scene& scene);
 
-  material::J2Material mat_;
-  bool tait_ = false, midpoint_ = true;
-  double tait_n_ = 7.0, hourglass_ = 0.0, alpha_ = 0.0, beta_ = 0.0;
+  material::SolidMaterial solid_;
+  bool midpoint_ = true;
+  double hourglass_ = 0.0;
+  sph::ArtificialTerms terms_;  // Monaghan viscosity only (no artificial stress)
   sph::TimeStepGuard guard_;
   sph::Kernel kernel_;
   // Reference pairs (i < j or images), each once: X = X_j + image shift - X_i (Å), grad_i W(X)
   // (1/Å⁴), W(X) (1/Å³).
-  std::vector<std::int32_t> pi_, pj_;
-  std::vector<Vec3> X_, g_;
-  std::vector<double> w_;
+  ReferencePairs ref_;
   // Per particle: reference volume (Å³), B = M^-1, F, dF/dt, L, and A = P B^T (so P G = A grad W).
   std::vector<double> V0_;
   std::vector<Mat3> B_, F_, Fdot_, L_, A_;

@@ -6,6 +6,7 @@
 
 #include "engine/core/errors.hpp"
 #include "engine/core/scene.hpp"
+#include "engine/neighbor/pair_loop.hpp"
 
 namespace mdsph {
 
@@ -18,14 +19,10 @@ void for_each_body_pair(const Scene& scene, const std::vector<char>& in_body,
                         const std::vector<Vec3>& pair_f, Fn&& fn) {
   const NeighborList& list = scene.neighbors;
   const auto& x = scene.particles.x();
-  for (std::size_t i = 0; i < list.rows(); ++i) {
-    if (!in_body[i]) continue;
-    for (std::size_t k = list.row[i]; k < list.row[i + 1]; ++k) {
-      const std::size_t j = std::size_t(list.partner[k]);
-      if (!in_body[j] || pair_f[k].isZero(0.0)) continue;
-      fn(k, i, j, Vec3(x[i] - x[j] - list.shift[list.image[k]]));
-    }
-  }
+  for_each_list_entry(list, [&](std::size_t k, std::size_t i, std::size_t j) {
+    if (!in_body[i] || !in_body[j] || pair_f[k].isZero(0.0)) return;
+    fn(k, i, j, Vec3(x[i] - x[j] - list.shift[list.image[k]]));
+  });
 }
 
 }  // namespace

@@ -1,0 +1,45 @@
+#include "engine/material/presets.hpp"
+
+#include "engine/core/units.hpp"
+
+namespace mdsph::material {
+
+J2Material MaterialPreset::material() const {
+  J2Material m;
+  m.E = E_GPa * units::kGPa;
+  m.nu = nu;
+  m.sigma_y = sigma_y_GPa * units::kGPa;
+  m.F = F_GPa * units::kGPa;
+  m.n = n;
+  m.hardening = hardening;
+  return m;
+}
+
+const std::vector<MaterialPreset>& material_presets() {
+  static const std::vector<MaterialPreset> presets = {kSaitoh2010, kLJConsistent};
+  return presets;
+}
+
+const MaterialPreset* find_material_preset(std::string_view name) {
+  for (const MaterialPreset& p : material_presets())
+    if (name == p.name) return &p;
+  return nullptr;
+}
+
+std::vector<PresetField> preset_fields(const MaterialPreset& p) {
+  return {{"E", p.E_GPa, "GPa"},
+          {"nu", p.nu, ""},
+          {"sigma_y", p.sigma_y_GPa, "GPa"},
+          {"F", p.F_GPa, "GPa"},
+          {"n", p.n, ""},
+          {"hardening", std::string(hardening_name(p.hardening)), ""}};
+}
+
+J2Material saitoh2010() {
+  return kSaitoh2010.material();
+}
+J2Material lj_consistent() {
+  return kLJConsistent.material();
+}
+
+}  // namespace mdsph::material

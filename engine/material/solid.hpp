@@ -1,0 +1,64 @@
+// The elastic-plastic solid of the SPH stress engines (SPHStress, TLSPH): one set-up from the
+// material table (material_params.hpp) and one per-particle constitutive update, so both engines
+// evaluate exactly the same law. Metal units (stress eV/Å³, density amu/Å³, speeds Å/ps).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/core/params.hpp"
+#include "engine/core/tensor.hpp"
+#include "engine/material/constitutive.hpp"
+#include "engine/material/material_params.hpp"
+
+namespace mdsph::material {
+
+// The per-particle fields the update reads and writes: deviatoric stress S, equivalent plastic
+// strain, yield flag (of the last increment), pressure and Cauchy stress sigma = -p I + S.
+struct SolidFields {
+  std::vector<Sym6>& S;
+  std::vector<double>& eps_p;
+  std::vector<int>& yielded;
+  std::vector<double>& pressure;
+  std::vector<Sym6>& stress;
+};
+
+struct SolidMaterial {
+  J2Material j2;
+  bool tait = false;    // eos = "tait" (else linear)
+  double tait_n = 7.0;  // exponent of the Tait/Murnaghan EOS
+
+  // The material table (j2_schema: E, nu, hardening, ..., eos, tait_n), and the material read from
+  // a table validated against it (ConfigError naming `owner` on a bad law).
+  static ParamSchema schema() { return j2_schema(); }
+  static SolidMaterial from_params(const ParamTable& p, const std::string& owner);
+
+  // EOS pressure p(rho) (compression positive).
+  double pressure(double rho, double rho0) const {
+    return tait ? pressure_tait(rho, rho0, j2.K(), tait_n) : pressure_linear(rho, rho0, j2.K());
+  }
+  // Bulk sound speed c0 = sqrt(K/rho0) and longitudinal wave speed cL = sqrt((K + 4G/3)/rho0).
+  double bulk_sound_speed(double rho0) const;
+  double longitudinal_wave_speed(double rho0) const;
+
+  // The constitutive update of particle i with velocity gradient L (1/ps) and density rho: when
+  // `advance`, the Jaumann-rate Hooke predictor and J2 radial return over dt (S, eps_p, yielded
+  // updated); then the EOS pressure and sigma = -p I + S. Returns sigma.
+  Mat3 update(const SolidFields& f, std::size_t i, const Mat3& L, double rho, double rho0,
+              double dt, bool advance) const {
+    Mat3 S = to_mat3(f.S[i]);
+    if (advance) {
+      const ReturnResult r = j2_update(S, f.eps_p[i], L, dt, j2);
+      S = r.S;
+      f.eps_p[i] += r.d_eps_p;
+      f.yielded[i] = r.yielded ? 1 : 0;
+      f.S[i] = to_sym6(S);
+    }
+    f.pressure[i] = pressure(rho, rho0);
+    const Mat3 s = S - f.pressure[i] * Mat3::Identity();
+    f.stress[i] = to_sym6(s);
+    return s;
+  }
+};
+
+}  // namespace mdsph::material
