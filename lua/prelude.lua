@@ -2,46 +2,24 @@
 -- Units: mdsph works in LAMMPS "metal" units (Å, ps, eV, amu, K; stress eV/Å³).
 -- Multiply a value by a unit to convert it into metal units: 5 * units.m_s is 0.05 Å/ps;
 -- divide to convert back: stress / units.GPa is the stress in GPa.
-units = {
-  -- length (Å)
-  A = 1.0, nm = 10.0, um = 1.0e4, m = 1.0e10,
-  -- time (ps)
-  ps = 1.0, fs = 1.0e-3, ns = 1.0e3, s = 1.0e12,
-  -- energy (eV), mass (amu), temperature (K)
-  eV = 1.0, meV = 1.0e-3, amu = 1.0, K = 1.0,
-  -- stress / pressure (eV/Å³); constants of docs/physics.md §0
-  eV_A3 = 1.0, GPa = 6.241509e-3, MPa = 6.241509e-6, Pa = 6.241509e-12, bar = 6.241509e-7,
-  -- velocity (Å/ps)
-  A_ps = 1.0, m_s = 0.01, km_s = 10.0,
-  -- density (amu/Å³)
-  amu_A3 = 1.0, g_cm3 = 1.0 / 1.660539, kg_m3 = 1.0 / 1660.539,
-  -- force (eV/Å)
-  eV_A = 1.0, nN = 1.0 / 1.602177,
-}
-
--- Aluminium in the Lennard-Jones model of docs/physics.md §8 (Halicioglu & Pound 1975).
-lj_aluminium = {
-  epsilon = 0.392,   -- eV
-  sigma = 2.620,     -- Å
-  cutoff = 6.55,     -- Å, 2.5 sigma
-  mass = 26.9815,    -- amu
-  a0 = 4.05996,      -- Å, 0 K lattice constant with rc = 2.5 sigma (zero stress)
-  atomic_volume = 4.05996^3 / 4,  -- Å³
-  rho0 = 26.9815 / (4.05996^3 / 4),  -- amu/Å³, 1.61273 (2678 kg/m³)
-  spacing = (4.05996^3 / 4)^(1 / 3),  -- Å, equivalent particle spacing Δx = Ω0^(1/3) = 2.5576
-}
-
--- Elastic-plastic materials for SPHStress (docs/physics.md §5, §13). The keys are SPHStress
--- parameter names, so a scene writes SPHStress(materials.saitoh2010) or, with changes,
--- SPHStress(with(materials.saitoh2010, { hardening = "ludwik" })).
-materials = {
-  -- Saitoh et al., Table 1: fitted to MD uniaxial tension of LJ Al (Saitoh, Akagi, Okada).
-  saitoh2010 = { E = 311.1 * units.GPa, nu = 0.361, sigma_y = 7.002 * units.GPa,
-                 F = 56.47 * units.GPa, n = 0.3605, hardening = "swift" },
-  -- Consistent with the LJ crystal's C11, C12 along [100] (docs/physics.md §7.4): same plastic constants.
-  lj_consistent = { E = 200.3 * units.GPa, nu = 0.363, sigma_y = 7.002 * units.GPa,
-                    F = 56.47 * units.GPa, n = 0.3605, hardening = "swift" },
-}
+-- The constants come from the C++ side, so they are defined once (load_scene pushes them as
+-- `mdsph_constants` before this file runs; `mdsph engines` does not list them, docs/user-guide.md
+-- does):
+--   units         engine/core/units.hpp: A nm um m | ps fs ns s | eV meV amu K |
+--                 eV_A3 GPa MPa Pa bar | A_ps m_s km_s | amu_A3 g_cm3 kg_m3 | eV_A nN
+--   lj_aluminium  engine/material/presets.hpp: the Lennard-Jones aluminium of docs/physics.md §8
+--                 (Halicioglu & Pound 1975): epsilon (eV), sigma, cutoff, a0 (Å), mass (amu),
+--                 atomic_volume (Å³), rho0 (amu/Å³), spacing (Å, Ω0^(1/3))
+--   materials     engine/material/presets.hpp: elastic-plastic materials for SPHStress and TLSPH
+--                 (docs/physics.md §5, §13), keys are their parameter names, stresses in eV/Å³:
+--                 saitoh2010 (Saitoh, Akagi, Okada, Table 1) and lj_consistent (the elastic
+--                 constants of the LJ crystal, the plastic ones of Table 1). A scene writes
+--                 SPHStress(materials.saitoh2010) or, with changes,
+--                 SPHStress(with(materials.saitoh2010, { hardening = "ludwik" })).
+units = mdsph_constants.units
+lj_aluminium = mdsph_constants.lj_aluminium
+materials = mdsph_constants.materials
+mdsph_constants = nil
 
 -- A copy of table t with the entries of changes set (neither argument is modified).
 function with(t, changes)

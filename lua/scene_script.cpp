@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "engine/core/registry.hpp"
+#include "engine/core/units.hpp"
+#include "engine/material/presets.hpp"
 #include "lua/binding.hpp"
 
 namespace mdsph::lua {
@@ -47,6 +49,49 @@ struct LuaState {
     if (L) lua_close(L);
   }
 };
+
+void set_number(lua_State* L, const char* key, double value) {
+  lua_pushnumber(L, value);
+  lua_setfield(L, -2, key);
+}
+
+// The global `mdsph_constants` = { units, lj_aluminium, materials }, from the C++ constants; the
+// prelude copies them into its tables. Stresses of a preset are multiplied by units.GPa exactly
+// as a scene would write them (311.1 * units.GPa).
+void push_constants(lua_State* L) {
+  lua_createtable(L, 0, 3);
+  lua_createtable(L, 0, int(units::kUnitTable.size()));
+  for (const auto& u : units::kUnitTable) set_number(L, u.name, u.value);
+  lua_setfield(L, -2, "units");
+  using material::LJAluminium;
+  lua_createtable(L, 0, 8);
+  set_number(L, "epsilon", LJAluminium::epsilon);
+  set_number(L, "sigma", LJAluminium::sigma);
+  set_number(L, "cutoff", LJAluminium::cutoff);
+  set_number(L, "mass", LJAluminium::mass);
+  set_number(L, "a0", LJAluminium::a0);
+  set_number(L, "atomic_volume", LJAluminium::atomic_volume);
+  set_number(L, "rho0", LJAluminium::rho0());
+  set_number(L, "spacing", LJAluminium::spacing());
+  lua_setfield(L, -2, "lj_aluminium");
+  lua_createtable(L, 0, int(material::material_presets().size()));
+  for (const auto& preset : material::material_presets()) {
+    const auto fields = material::preset_fields(preset);
+    lua_createtable(L, 0, int(fields.size()));
+    for (const auto& f : fields) {
+      if (const auto* s = std::get_if<std::string>(&f.value)) {
+        lua_pushlstring(L, s->data(), s->size());
+        lua_setfield(L, -2, f.key.c_str());
+      } else {
+        const double v = std::get<double>(f.value);
+        set_number(L, f.key.c_str(), f.unit == "GPa" ? v * units::kGPa : v);
+      }
+    }
+    lua_setfield(L, -2, preset.name);
+  }
+  lua_setfield(L, -2, "materials");
+  lua_setglobal(L, "mdsph_constants");
+}
 
 }  // namespace
 
@@ -89,6 +134,7 @@ LoadedScene load_scene(const std::string& path, const SceneOptions& options) {
   lua_newuserdatauv(L, 0, 0);
   luaL_setmetatable(L, kUnsetMeta);
   lua_setglobal(L, "unset");
+  push_constants(L);
   register_params(L);
   register_builders(L);
   register_engines(L);
