@@ -88,7 +88,10 @@ def plot_stress(runs, png):
     if len(runs) > 1:
         axd.legend(fontsize=8)
     axd.grid(alpha=0.3)
-    ax.set_title("control volumes under the indenter: MD above, SPH below the interface", fontsize=10)
+    title = "control volumes under the indenter: MD above, SPH below the interface"
+    if len(runs) == 1:
+        title += f"\n{runs[0][0]}"
+    ax.set_title(title, fontsize=10)
     fig.tight_layout()
     fig.savefig(png, dpi=120)
     print("wrote", png)

@@ -180,6 +180,7 @@ def main():
     ap.add_argument("--radius", type=float, help="indenter radius for the outline (Å)")
     ap.add_argument("--no-indenter", action="store_true", help="do not draw the indenter outline")
     ap.add_argument("--no-wrap", action="store_true", help="do not map x and z into one period")
+    ap.add_argument("--label", help="what ran (e.g. the scheme), a third title line")
     a = ap.parse_args()
 
     series = read_pvd(a.run)
@@ -278,7 +279,10 @@ def main():
     what = "○ MD atoms, □ SPH particles, dashed line: MD/SPH interface" if has_sph else "○ MD atoms"
     if track:
         what += ", grey: indenter"
-    fig.suptitle(f"von Mises stress, x–y section |z − {z0:.2f} Å| < {a.slab:g} Å\n{what}", fontsize=10)
+    title = f"von Mises stress, x–y section |z − {z0:.2f} Å| < {a.slab:g} Å\n{what}"
+    if a.label:
+        title += f"\n{a.label}"
+    fig.suptitle(title, fontsize=10)
     handles = [Line2D([], [], marker="o", ls="", color="0.4", label="MD atom")]
     if has_sph:
         handles.append(Line2D([], [], marker="s", ls="", color="0.4", label="SPH particle"))
