@@ -19,8 +19,9 @@ namespace mdsph {
 
 ParamSchema BridgeForce::schema() {
   ParamSchema s = {
-      p_choice("option", "B", {"A", "B", "C"},
-               "B: SPH pair term across the interface (seed eqs. 4-5); A: LJ across; C: mean"),
+      p_choice(
+          "option", "B", {"A", "B", "C"},
+          "B: SPH pair term across the interface (the paper's eqs. 4-5); A: LJ across; C: mean"),
       p_choice("atom_stress", "virtual_sites", {"virtual_sites", "interpolate"},
                "stress of transition atoms: LJ virial with SPH particles as virtual atoms, or "
                "the Shepard average of the SPH neighbours' stresses"),

@@ -1,7 +1,7 @@
 // BridgeForce: MD atom <-> SPH particle forces across the transition region (docs/physics.md §7,
-// seed §4.1 eqs. 4-5). MD-MD pairs stay with LJForce, SPH-SPH pairs with SPHForce; this engine
-// handles only the mixed pairs, each once, equal and opposite:
-//   option B (default): the SPH pair term (seed eq. 3) with the atom's stress and density,
+// Saitoh, Akagi, Okada §4.1 eqs. 4-5). MD-MD pairs stay with LJForce, SPH-SPH pairs with SPHForce;
+// this engine handles only the mixed pairs, each once, equal and opposite:
+//   option B (default): the SPH pair term (the paper's eq. 3) with the atom's stress and density,
 //   option A: LJ across the interface, option C: the mean of A and B.
 // Atoms with an SPH particle within 2h (the transition atoms) get a stress each step (§7.3):
 //   virtual_sites (default): sigma_i = -(1/(2 Omega_i)) sum_j x_ij (x) f_ij over LJ neighbours
@@ -30,7 +30,8 @@ namespace mdsph {
 class BridgeForce : public Engine {
  public:
   static constexpr const char* kDoc =
-      "MD-SPH force bridging (docs/physics.md §7): forces between MD atoms and SPH particles within 2h, "
+      "MD-SPH force bridging (docs/physics.md §7): forces between MD atoms and SPH particles "
+      "within 2h, "
       "each pair once, equal and opposite. option B (default): the SPH pair term with the "
       "atom's virial stress and summation density; A: LJ across the interface; C: mean of A "
       "and B. Transition atoms (an SPH particle within 2h) get their stress each step "

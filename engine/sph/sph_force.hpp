@@ -1,5 +1,6 @@
-// SPHForce: the SPH momentum equation (seed eq. 3, docs/physics.md §2.2) with Monaghan artificial
-// viscosity (§3) and Gray-Monaghan artificial stress (§4), plus the SPH time-step guard (§9.2).
+// SPHForce: the SPH momentum equation (Saitoh, Akagi, Okada eq. 3; docs/physics.md §2.2) with
+// Monaghan artificial viscosity (§3) and Gray-Monaghan artificial stress (§4), plus the SPH
+// time-step guard (§9.2).
 #pragma once
 
 #include <vector>

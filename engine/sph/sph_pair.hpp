@@ -1,5 +1,5 @@
 // SPH pair physics (docs/physics.md §2.2–§4), apart from any pair loop so that the MD–SPH
-// bridging of the coupling issue reuses exactly the same terms. Metal units.
+// bridging (BridgeForce) reuses exactly the same terms. Metal units.
 #pragma once
 
 #include <Eigen/Eigenvalues>
@@ -34,7 +34,7 @@ inline Mat3 artificial_stress(const Mat3& sigma, double rho, double eps) {
   return es.eigenvectors() * r.asDiagonal() * es.eigenvectors().transpose();
 }
 
-// Force on i from j (eV/Å), seed eq. 3: m_i m_j [ (σ_i/ρ_i² + σ_j/ρ_j² + (R_i + R_j) f^n)
+// Force on i from j (eV/Å), the paper's eq. 3: m_i m_j [ (σ_i/ρ_i² + σ_j/ρ_j² + (R_i + R_j) f^n)
 // − Π_ij I / FTM2V ] · ∇_i W_ij. `a_i` = σ_i/ρ_i², `a_j` = σ_j/ρ_j², `r_fn` = (R_i + R_j) f^n.
 // The force on j is exactly the opposite (∇_j W_ji = −∇_i W_ij).
 inline Vec3 momentum_pair_force(double mi, double mj, const Mat3& a_i, const Mat3& a_j,
