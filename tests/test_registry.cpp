@@ -35,7 +35,7 @@ TEST_CASE("every registered engine constructs from its default parameters") {
     auto e = Registry::instance().create(name, required);
     REQUIRE(e != nullptr);
     CHECK(e->name() == name);
-    FieldAccess access;
+    FieldAccess access = FieldAccess::for_documentation();
     e->declare(access);  // must not throw
   }
 }

@@ -100,7 +100,7 @@ void print_engines_markdown(std::ostream& out) {
   for (const auto& e : Registry::instance().engines()) {
     out << "\n## " << e.name << "\n\n" << e.doc << "\n\n";
     {  // fields, as declared by an instance with default parameters (where all have defaults)
-      FieldAccess access;
+      FieldAccess access = FieldAccess::for_documentation();
       bool all_defaults = true;
       for (const auto& p : e.schema) all_defaults = all_defaults && p.fallback.has_value();
       if (all_defaults)

@@ -1,7 +1,9 @@
 // The Engine interface. A simulation step is one pass over the scene's ordered list of engines.
 //
-//   declare()   states the particle fields the engine reads, writes, or provides on demand, and
-//               the neighbour cutoff it needs; the pipeline checks the order and allocates.
+//   declare()   states the particle fields and scene resources (neighbour list, wave speeds,
+//               pair forces, observables) the engine reads, writes, or provides on demand, and
+//               the neighbour cutoff it needs; it may look at the scene's SPH settings. The
+//               pipeline checks the order and allocates.
 //   setup()     once, after allocation: resolve fields to typed references, check the scene.
 //   pre_step()  at the start of every step, for every engine in list order (the integrator's
 //               half kick and drift); most engines leave it empty.
@@ -15,18 +17,41 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/core/errors.hpp"
 #include "engine/core/params.hpp"
+#include "engine/core/sph_settings.hpp"
 #include "engine/core/trigger.hpp"
 
 namespace mdsph {
 
 struct Scene;
 
-// What an engine does to the field store, recorded by declare().
+// What an engine does to the field store and to the scene's other resources, recorded by
+// declare(). Every name is an entry of field_catalogue(): a particle field, or a resource
+// (FieldType::Resource: "neighbors", "sph_wave_speed", "sph_pair_forces", "observables") that is
+// checked for order the same way but not allocated in the store.
 class FieldAccess {
  public:
+  FieldAccess() = default;  // a scene without SPH settings
+  explicit FieldAccess(const SPHSettings& sph) : sph_(&sph) {}
+  // For listing an engine's declarations outside a scene (docs, tests): SPH settings with
+  // h = 1 Å stand in for the scene's.
+  static FieldAccess for_documentation() {
+    static const SPHSettings placeholder{true, "cubic_spline", 1.0 / 1.3, 1.0, 1.0};
+    return FieldAccess(placeholder);
+  }
+
+  // The scene's SPH settings (kernel, h, rho0), for engines whose declaration depends on them
+  // (the neighbour cutoff 2h). ConfigError when the scene has no sph{...}.
+  const SPHSettings& sph() const {
+    if (!sph_ || !sph_->defined)
+      throw ConfigError("needs the SPH settings: call sph{ spacing = ..., rho0 = ... }");
+    return *sph_;
+  }
+
   void reads(std::string_view field) { reads_.emplace_back(field); }
-  // Read if some earlier engine provides it; otherwise the engine works without it.
+  // Read if some earlier engine writes or provides it; otherwise the engine works without it.
+  // Written only by a later engine is an error (the reader would see the previous step).
   void reads_if_available(std::string_view field) { optional_reads_.emplace_back(field); }
   // Read on the engine's own steps, and every earlier engine that provides the field on demand
   // computes its part then, even when other engines write the rest (e.g. atom stresses from
@@ -48,6 +73,7 @@ class FieldAccess {
   double neighbor_cutoff() const { return cutoff_; }
 
  private:
+  const SPHSettings* sph_ = nullptr;
   std::vector<std::string> reads_, optional_reads_, samples_, writes_, provides_;
   double cutoff_ = 0.0;
 };

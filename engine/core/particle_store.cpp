@@ -5,40 +5,67 @@
 namespace mdsph {
 
 const std::vector<FieldInfo>& field_catalogue() {
-  // name, type, unit, doc, core, initial
+  // name, type, unit, doc, flags. The order is the order of the arrays in VTU files.
+  constexpr unsigned kCoreInit = kCore | kInitial | kDefaultOutput;
   static const std::vector<FieldInfo> kFields = {
-      {"id", FieldType::Int, "", "particle id, unique, 0-based in creation order", true, true},
-      {"kind", FieldType::Int, "", "0 MD atom, 1 SPH particle", true, true},
-      {"group", FieldType::Int, "", "group bits (bit k = k-th group the scene defined)", true,
-       true},
-      {"position", FieldType::Vec3, "Å", "position", true, true},
-      {"velocity", FieldType::Vec3, "Å/ps", "velocity", true, true},
-      {"force", FieldType::Vec3, "eV/Å", "total force", true, false},
-      {"mass", FieldType::Real, "amu", "mass", true, true},
+      {"id", FieldType::Int, "", "particle id, unique, 0-based in creation order", kCoreInit},
+      {"kind", FieldType::Int, "", "0 MD atom, 1 SPH particle", kCoreInit},
+      {"group", FieldType::Int, "", "group bits (bit k = k-th group the scene defined)", kCoreInit},
+      {"position", FieldType::Vec3, "Å", "position (the points of a VTU file)", kCore | kInitial},
+      {"velocity", FieldType::Vec3, "Å/ps", "velocity", kCoreInit},
+      {"force", FieldType::Vec3, "eV/Å", "total force", kCore | kDefaultOutput},
+      {"mass", FieldType::Real, "amu", "mass", kCoreInit},
       {"potential_energy", FieldType::Real, "eV", "per-atom potential energy (half of each pair)",
-       false, false},
+       kDefaultOutput},
       {"stress", FieldType::Sym6, "eV/Å³",
        "per-particle Cauchy stress xx yy zz xy yz xz, tension positive (MD: virial / atomic "
        "volume)",
-       false, false},
-      {"density", FieldType::Real, "amu/Å³", "SPH density (continuity or summation)", false, false},
+       kDefaultOutput},
+      {"density", FieldType::Real, "amu/Å³", "SPH density (continuity or summation)",
+       kDefaultOutput},
       {"pressure", FieldType::Real, "eV/Å³",
-       "SPH pressure from the equation of state, compression positive", false, false},
-      {"deviatoric_stress", FieldType::Sym6, "eV/Å³", "SPH deviatoric stress S (xx yy zz xy yz xz)",
-       false, false},
+       "SPH pressure from the equation of state, compression positive", kDefaultOutput},
+      {"deviatoric_stress", FieldType::Sym6, "eV/Å³",
+       "SPH deviatoric stress S (xx yy zz xy yz xz)"},
       {"kernel_correction", FieldType::Sym6, "",
-       "SPH first-order kernel correction B = [sum V (x_j - x_i) (x) grad W]^-1 (symmetric)", false,
-       false},
-      {"plastic_strain", FieldType::Real, "", "SPH equivalent plastic strain", false, false},
+       "SPH first-order kernel correction B = [sum V (x_j - x_i) (x) grad W]^-1 (symmetric)"},
+      {"plastic_strain", FieldType::Real, "", "SPH equivalent plastic strain", kDefaultOutput},
       {"strain_rate", FieldType::Sym6, "1/ps",
-       "SPH strain rate D = sym(L) of the velocity gradient (xx yy zz xy yz xz)", false, false},
+       "SPH strain rate D = sym(L) of the velocity gradient (xx yy zz xy yz xz)"},
       {"spin", FieldType::Vec3, "rad/ps",
-       "SPH spin: the axial vector w of W = skew(L), W x = w x x (half the vorticity)", false,
-       false},
-      {"yielded", FieldType::Int, "", "1 if the SPH particle yielded in the last step", false,
-       false},
-      {"neighbors", FieldType::Resource, "", "half Verlet neighbour list (not a particle array)",
-       false, false},
+       "SPH spin: the axial vector w of W = skew(L), W x = w x x (half the vorticity)"},
+      {"yielded", FieldType::Int, "", "1 if the SPH particle yielded in the last step"},
+      {"atom_norm", FieldType::Real, "",
+       "SPHDensity: an atom's summation-density normalisation c_i = sum_j m_j W_ij / rho0 on its "
+       "first step (so that rho_i = rho0 then); 1 for SPH particles, 0 until set"},
+      {"reference_position", FieldType::Vec3, "Å",
+       "position X in the reference configuration (total-Lagrangian SPH)"},
+      {"reference_volume", FieldType::Real, "Å³",
+       "volume V0 = m / rho0 in the reference configuration (total-Lagrangian SPH)"},
+      {"deformation_gradient", FieldType::Mat3, "",
+       "deformation gradient F = dx/dX (total-Lagrangian SPH)"},
+      {"deformation_rate", FieldType::Mat3, "1/ps", "rate dF/dt of the deformation gradient"},
+      {"velocity_gradient", FieldType::Mat3, "1/ps", "velocity gradient L = dv/dx = dF/dt F^-1"},
+      {"reference_correction", FieldType::Mat3, "",
+       "kernel gradient correction B = M^-1 of the reference configuration, M = sum_j V0_j "
+       "(X_j - X_i) (x) grad W (total-Lagrangian SPH, full 3x3)"},
+      {"piola_stress_corrected", FieldType::Mat3, "eV/Å³",
+       "A = P B^T: first Piola-Kirchhoff stress P times the transposed reference correction, so "
+       "that a pair force is A grad W (total-Lagrangian SPH)"},
+      {"transition", FieldType::Int, "",
+       "1 for an atom with an SPH particle within 2h (MD-SPH transition region, BridgeForce)"},
+      {"ghost_force", FieldType::Vec3, "eV/Å",
+       "dead load of the ghost-force correction on a particle (BridgeForce ghost_correction = "
+       "initial)"},
+      {"neighbors", FieldType::Resource, "", "half Verlet neighbour list (Scene::neighbors)"},
+      {"sph_wave_speed", FieldType::Resource, "",
+       "SPH wave speeds c0 and cL (Scene::sph), set at setup from the material by SPHStress or "
+       "TLSPH"},
+      {"sph_pair_forces", FieldType::Resource, "",
+       "SPH pair force of each listed pair (Scene::sph_pair_forces), provided by SPHForce"},
+      {"observables", FieldType::Resource, "",
+       "global quantities reported to history.csv (Scene::observables): Indenter, RigidDriver, "
+       "BoxDeform, TorqueScaling and Probe write them, History reads them"},
   };
   return kFields;
 }
@@ -59,10 +86,29 @@ std::string_view type_name(FieldType t) {
       return "vector(3)";
     case FieldType::Sym6:
       return "symmetric tensor(6)";
+    case FieldType::Mat3:
+      return "tensor(3x3)";
     case FieldType::Resource:
       return "resource";
   }
   return "?";
+}
+
+int components(FieldType t) {
+  switch (t) {
+    case FieldType::Int:
+    case FieldType::Real:
+      return 1;
+    case FieldType::Vec3:
+      return 3;
+    case FieldType::Sym6:
+      return 6;
+    case FieldType::Mat3:
+      return 9;
+    case FieldType::Resource:
+      return 0;
+  }
+  return 0;
 }
 
 ParticleStore::ParticleStore() {
@@ -119,6 +165,9 @@ void ParticleStore::allocate(std::string_view name) {
       break;
     case FieldType::Sym6:
       data = std::vector<Sym6>(n, Sym6::Zero());
+      break;
+    case FieldType::Mat3:
+      data = std::vector<Mat3>(n, Mat3::Zero());
       break;
     case FieldType::Resource:
       return;  // not a particle array

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -21,24 +22,39 @@ namespace mdsph {
 using Vec3 = Eigen::Vector3d;
 // Symmetric tensor, components xx yy zz xy yz xz.
 using Sym6 = Eigen::Matrix<double, 6, 1>;
+// Full 3x3 tensor (deformation gradient, velocity gradient); outputs list it row by row.
+using Mat3 = Eigen::Matrix3d;
 
-enum class FieldType { Int, Real, Vec3, Sym6, Resource };
+// Int fields are stored as int, except id (int64) and group (uint32).
+enum class FieldType { Int, Real, Vec3, Sym6, Mat3, Resource };
 enum class Kind : int { MD = 0, SPH = 1 };
 
-// A field known to mdsph: its name is also its VTU array name.
+// Flags of a catalogue entry.
+enum FieldFlag : unsigned {
+  kCore = 1u,           // always allocated
+  kInitial = 2u,        // written by the scene when it builds particles
+  kDefaultOutput = 4u,  // written by VTKWriter when no `fields` list is given (if allocated)
+};
+
+// A field known to mdsph: its name is also its VTU array name and Probe's field name.
 struct FieldInfo {
   std::string name;
   FieldType type;
-  std::string unit;  // unit inside the code (metal units)
+  std::string unit;  // unit inside the code (metal units); outputs convert eV/Å³ to GPa
   std::string doc;
-  bool core = false;     // always allocated
-  bool initial = false;  // written by the scene when it builds particles
+  unsigned flags = 0;
+  bool core() const { return flags & kCore; }
+  bool initial() const { return flags & kInitial; }
+  bool default_output() const { return flags & kDefaultOutput; }
+  bool resource() const { return type == FieldType::Resource; }
 };
 
-// The catalogue of all fields (and non-particle resources such as "neighbors").
+// The catalogue of all particle fields and of the non-particle scene resources ("neighbors",
+// "sph_wave_speed", "sph_pair_forces", "observables"). Adding a particle field is one entry here.
 const std::vector<FieldInfo>& field_catalogue();
 const FieldInfo* find_field(std::string_view name);  // nullptr when unknown
 std::string_view type_name(FieldType t);
+int components(FieldType t);  // 1, 3, 6 or 9 (0 for a resource)
 
 class ParticleStore {
  public:
@@ -65,6 +81,16 @@ class ParticleStore {
   }
   FieldType type_of(std::string_view name) const;
 
+  // Call fn(const std::vector<T>&) with the allocated field `name`, whatever its element type T
+  // (int, int64, uint32, double, Vec3, Sym6, Mat3). For outputs that take any field by name.
+  template <class Fn>
+  void visit(std::string_view name, Fn&& fn) const {
+    auto it = columns_.find(name);
+    if (it == columns_.end())
+      throw std::logic_error("particle field '" + std::string(name) + "' is not allocated");
+    std::visit(fn, it->second);
+  }
+
   // Core fields.
   std::vector<std::int64_t>& id() { return *id_; }
   std::vector<int>& kind() { return *kind_; }
@@ -82,8 +108,9 @@ class ParticleStore {
   const std::vector<double>& m() const { return *m_; }
 
  private:
-  using Data = std::variant<std::vector<int>, std::vector<std::int64_t>, std::vector<std::uint32_t>,
-                            std::vector<double>, std::vector<Vec3>, std::vector<Sym6>>;
+  using Data =
+      std::variant<std::vector<int>, std::vector<std::int64_t>, std::vector<std::uint32_t>,
+                   std::vector<double>, std::vector<Vec3>, std::vector<Sym6>, std::vector<Mat3>>;
   std::map<std::string, Data, std::less<>> columns_;  // map nodes never move
   std::vector<std::int64_t>* id_;
   std::vector<int>* kind_;

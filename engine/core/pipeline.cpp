@@ -12,8 +12,19 @@ namespace mdsph {
 
 namespace {
 
-std::string located(const Engine& e) {
+std::string where(const Engine& e) {
   return e.origin().empty() ? e.name() : e.name() + " (" + e.origin() + ")";
+}
+
+// Run fn(); a ConfigError without a scene location gets the engine's name and file:line.
+template <class Fn>
+void located(const Engine& e, Fn&& fn) {
+  try {
+    fn();
+  } catch (const ConfigError& err) {
+    if (!err.where().empty()) throw;
+    throw ConfigError(e.name() + ": " + err.what(), e.origin());
+  }
 }
 
 bool contains(const std::vector<std::string>& v, const std::string& s) {
@@ -26,44 +37,69 @@ Pipeline::Pipeline(std::vector<std::unique_ptr<Engine>> engines) : engines_(std:
   access_.resize(engines_.size());
   resolved_optional_.resize(engines_.size());
   timing_.resize(engines_.size());
-  for (std::size_t k = 0; k < engines_.size(); ++k) engines_[k]->declare(access_[k]);
+}
+
+void Pipeline::declare(const Scene& scene) {
+  for (std::size_t k = 0; k < engines_.size(); ++k) {
+    const Engine& e = *engines_[k];
+    access_[k] = FieldAccess(scene.sph);
+    located(e, [&] { e.declare(access_[k]); });
+    const FieldAccess& a = access_[k];
+    for (const auto* names : {&a.reads(), &a.optional_reads(), &a.writes(), &a.provides()})
+      for (const auto& f : *names)
+        if (!find_field(f))
+          throw std::logic_error(e.name() + " declared '" + f +
+                                 "', which is not in field_catalogue()");
+  }
 }
 
 void Pipeline::setup(Scene& scene) {
   if (engines_.empty()) throw ConfigError("the scene lists no engines (call engines{...})");
+  declare(scene);
   std::set<std::string> available;
   for (const auto& f : field_catalogue())
-    if (f.initial) available.insert(f.name);
+    if (f.initial()) available.insert(f.name);
   std::set<std::string> provided;  // optional outputs of earlier engines
   std::set<std::string> used;      // fields some engine reads or writes
   std::map<std::string, std::vector<std::size_t>> readers;
+
+  // The first engine after k that writes or provides f, as "Name (file:line)"; empty if none.
+  auto later_writer = [&](std::size_t k, const std::string& f) {
+    for (std::size_t l = k + 1; l < engines_.size(); ++l)
+      if (contains(access_[l].writes(), f) || contains(access_[l].provides(), f))
+        return where(*engines_[l]);
+    return std::string();
+  };
+  auto written_later = [&](const Engine& e, const std::string& f, const std::string& later) {
+    return ConfigError(e.name() + " reads '" + f + "', which is written only by " + later +
+                           ", listed after it; move " + e.name() + " after it",
+                       e.origin());
+  };
 
   for (std::size_t k = 0; k < engines_.size(); ++k) {
     const Engine& e = *engines_[k];
     FieldAccess& acc = access_[k];
     for (const auto& f : acc.reads()) {
       if (available.count(f) || provided.count(f)) continue;
-      std::string later;
-      for (std::size_t l = k + 1; l < engines_.size(); ++l)
-        if (contains(access_[l].writes(), f) || contains(access_[l].provides(), f)) {
-          later = located(*engines_[l]);
-          break;
-        }
-      if (!later.empty())
-        throw ConfigError(e.name() + " reads '" + f + "', which is written only by " + later +
-                              ", listed after it; move " + engines_[k]->name() + " after it",
-                          e.origin());
+      const std::string later = later_writer(k, f);
+      if (!later.empty()) throw written_later(e, f, later);
+      const FieldInfo* info = find_field(f);
       throw ConfigError(e.name() + " reads '" + f +
-                            "', which neither the scene nor any engine in the list writes",
+                            "', which neither the scene nor any engine in the list writes" +
+                            (info->resource() ? " (" + info->doc + ")" : std::string()),
                         e.origin());
     }
     std::vector<std::string> reads = acc.reads();
     resolved_optional_[k].clear();
-    for (const auto& f : acc.optional_reads())
+    for (const auto& f : acc.optional_reads()) {
       if (available.count(f) || provided.count(f)) {
         reads.push_back(f);
         resolved_optional_[k].push_back(f);
+        continue;
       }
+      const std::string later = later_writer(k, f);
+      if (!later.empty()) throw written_later(e, f, later);
+    }
     // A provided field is demanded by readers that have no other source for it, and by
     // samplers and optional readers (outputs), which want every provider's part.
     for (const auto& f : reads) {
@@ -87,14 +123,7 @@ void Pipeline::setup(Scene& scene) {
     consumers_.emplace_back(f, ks);
     scene.demand_flag(f);
   }
-  for (auto& e : engines_) {
-    try {
-      e->setup(scene);
-    } catch (const ConfigError& err) {
-      if (!err.where().empty()) throw;
-      throw ConfigError(e->name() + ": " + err.what(), e->origin());
-    }
-  }
+  for (auto& e : engines_) located(*e, [&] { e->setup(scene); });
 }
 
 void Pipeline::update_demand(Scene& scene) {
@@ -110,7 +139,7 @@ void Pipeline::pass(Scene& scene, bool pre) {
   if (pre) {
     for (std::size_t k = 0; k < engines_.size(); ++k) {
       const auto t0 = clock::now();
-      engines_[k]->pre_step(scene);
+      located(*engines_[k], [&] { engines_[k]->pre_step(scene); });
       timing_[k].ns += std::chrono::duration<double, std::nano>(clock::now() - t0).count();
     }
   }
@@ -118,7 +147,7 @@ void Pipeline::pass(Scene& scene, bool pre) {
   for (std::size_t k = 0; k < engines_.size(); ++k) {
     if (!engines_[k]->trigger().fires(scene.step)) continue;
     const auto t0 = clock::now();
-    engines_[k]->step(scene);
+    located(*engines_[k], [&] { engines_[k]->step(scene); });
     timing_[k].ns += std::chrono::duration<double, std::nano>(clock::now() - t0).count();
     ++timing_[k].calls;
   }
@@ -154,16 +183,23 @@ void Pipeline::print_plan(std::ostream& os, const Scene& scene) const {
     os << "\n     runs: " << e.trigger().describe() << "\n";
     for (const auto& [key, value] : e.params().values())
       os << "     " << key << " = " << to_string(value) << "\n";
-    auto list = [&](const char* label, const std::vector<std::string>& v) {
-      if (v.empty()) return;
-      os << "     " << label << ":";
-      for (const auto& f : v) os << " " << f;
-      os << "\n";
+    // Particle fields and scene resources, each on its own lines.
+    auto list = [&](const char* label, const std::vector<std::string>& v, bool resources) {
+      std::string names;
+      for (const auto& f : v) {
+        const FieldInfo* info = find_field(f);
+        if (info && info->resource() == resources) names += " " + f;
+      }
+      if (!names.empty()) os << "     " << label << ":" << names << "\n";
     };
-    list("reads", a.reads());
-    list("reads (optional, present in this scene)", resolved_optional_[k]);
-    list("writes", a.writes());
-    list("provides on demand", a.provides());
+    for (bool res : {false, true}) {
+      list(res ? "reads resources" : "reads", a.reads(), res);
+      list(res ? "reads resources (optional, present in this scene)"
+               : "reads (optional, present in this scene)",
+           resolved_optional_[k], res);
+      list(res ? "writes resources" : "writes", a.writes(), res);
+      list(res ? "provides resources on demand" : "provides on demand", a.provides(), res);
+    }
     if (a.neighbor_cutoff() > 0) os << "     neighbour cutoff: " << a.neighbor_cutoff() << " Å\n";
   }
   if (scene.neighbors.cutoff > 0)

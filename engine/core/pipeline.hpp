@@ -1,8 +1,10 @@
 // Pipeline: the scene's ordered engine list, checked and run.
 //
-// setup() checks that every field an engine reads is written earlier in the list (or by the
+// setup() lets every engine declare its fields and resources (seeing the scene's SPH settings),
+// checks that every field or resource an engine reads is written earlier in the list (or by the
 // scene when it built the particles), allocates exactly the fields that are used, collects the
-// neighbour cutoff, and sets up each engine. run() is the step loop; per-engine timing is
+// neighbour cutoff, and sets up each engine. A ConfigError from an engine's declare, setup or
+// step carries the engine's name and scene file:line. run() is the step loop; per-engine timing is
 // always on.
 #pragma once
 
@@ -38,6 +40,7 @@ class Pipeline {
     long calls = 0;
     double ns = 0;
   };
+  void declare(const Scene& scene);
   void pass(Scene& scene, bool pre);
   void update_demand(Scene& scene);
 

@@ -9,23 +9,11 @@
 #include <vector>
 
 #include "engine/core/box.hpp"
-#include "engine/neighbor/neighbor_list.hpp"
 #include "engine/core/particle_store.hpp"
+#include "engine/core/sph_settings.hpp"
+#include "engine/neighbor/neighbor_list.hpp"
 
 namespace mdsph {
-
-// The SPH discretisation shared by all SPH engines of a scene, set by the Lua call sph{...}.
-struct SPHSettings {
-  bool defined = false;
-  std::string kernel = "cubic_spline";  // cubic_spline | wendland_c2
-  double spacing = 0;                   // Δx, initial particle spacing (Å)
-  double h = 0;                         // smoothing length = h_factor · Δx (Å)
-  double rho0 = 0;                      // reference density (amu/Å³)
-  double support() const { return 2.0 * h; }
-  // Set by SPHStress at setup from its material, read by SPHForce (viscosity, time step guard).
-  double c0 = 0;  // bulk sound speed sqrt(K/ρ0), Å/ps
-  double cL = 0;  // P-wave speed sqrt((K + 4G/3)/ρ0), Å/ps
-};
 
 // A global quantity an engine reports each step it runs; History writes one column per entry.
 struct Observable {
@@ -47,8 +35,9 @@ struct Scene {
   bool initial_pass = false;  // true during the step-0 pass (no time has elapsed)
   SPHSettings sph;
 
-  // Observables, in registration order (History columns). register_observable returns a stable
-  // index; engines write observables[index].value when they run.
+  // The resource "observables", in registration order (History columns). An engine that
+  // declares writes("observables") registers its entries at setup (register_observable returns
+  // a stable index) and writes observables[index].value when it runs.
   std::vector<Observable> observables;
   std::size_t register_observable(const std::string& name);
 
@@ -57,11 +46,11 @@ struct Scene {
   std::uint32_t group_bit(const std::string& name);         // creates the group if new
   std::uint32_t find_group(const std::string& name) const;  // ConfigError if unknown; 0 = all
 
-  // SPH pair forces of the last SPHForce step, per neighbour-list entry (eV/Å, the force on the
-  // row particle; zero for pairs SPHForce did not compute). Kept only while `keep` is set, by
-  // an engine that works on pair forces (TorqueScaling).
+  // The resource "sph_pair_forces": SPH pair forces of the last SPHForce step, per
+  // neighbour-list entry (eV/Å, the force on the row particle; zero for pairs SPHForce did not
+  // compute). SPHForce provides it on demand: it fills `f` on steps where an engine that reads
+  // it (TorqueScaling) runs.
   struct PairForces {
-    bool keep = false;
     std::vector<Vec3> f;
   } sph_pair_forces;
 

@@ -9,8 +9,6 @@
 
 namespace mdsph {
 
-using Mat3 = Eigen::Matrix3d;
-
 inline Mat3 to_mat3(const Sym6& s) {
   Mat3 m;
   m << s[0], s[3], s[5], s[3], s[1], s[4], s[5], s[4], s[2];

@@ -82,14 +82,13 @@ void BridgeForce::declare(FieldAccess& access) const {
   access.writes("force");
   // Reads the SPH particles' stress (SPHStress, checked at setup) and writes the atoms'.
   access.writes("stress");
+  access.reads("sph_wave_speed");  // set with the SPH stress by SPHStress or TLSPH
   access.needs_neighbors(cutoff_);
+  access.needs_neighbors(access.sph().support());
 }
 
 void BridgeForce::setup(Scene& scene) {
   kernel_ = sph::scene_kernel(scene, name());
-  if (!(scene.sph.c0 > 0))
-    throw ConfigError(
-        "BridgeForce needs SPHStress earlier in the engine list (the SPH particles' stress)");
   w_dp_ = kernel_.w(scene.sph.spacing);
   transition_.assign(scene.particles.size(), 0);
 }

@@ -30,6 +30,7 @@ void BoxDeform::declare(FieldAccess& access) const {
   access.reads("position");
   access.writes("position");
   if (zero_stress_) access.samples("stress");
+  access.writes("observables");  // strain_xx, strain_yy, strain_zz
 }
 
 void BoxDeform::setup(Scene& scene) {

@@ -30,6 +30,7 @@ void Indenter::declare(FieldAccess& access) const {
   access.reads("position");
   access.reads("force");
   access.writes("force");
+  access.writes("observables");  // indenter_y, indenter_depth, indenter_force
 }
 
 void Indenter::setup(Scene& scene) {

@@ -37,6 +37,7 @@ void RigidDriver::declare(FieldAccess& access) const {
   access.reads("force");
   access.writes("position");
   access.writes("velocity");
+  access.writes("observables");  // NAME_torque_x/y/z, NAME_angle
 }
 
 void RigidDriver::setup(Scene& scene) {

@@ -59,6 +59,7 @@ void History::declare(FieldAccess& access) const {
   access.reads("velocity");
   access.reads("mass");
   access.reads_if_available("potential_energy");
+  access.reads_if_available("observables");  // one column each; reporters must come first
 }
 
 void History::setup(Scene& scene) {

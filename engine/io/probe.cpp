@@ -2,26 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "engine/core/errors.hpp"
 #include "engine/core/scene.hpp"
 #include "engine/core/tensor.hpp"
-#include "engine/core/units.hpp"
+#include "engine/io/output_fields.hpp"
 
 namespace mdsph {
-
-namespace {
-
-const std::vector<std::string> kFields = {"position",       "velocity",         "force",
-                                          "stress",         "density",          "pressure",
-                                          "plastic_strain", "potential_energy", "von_mises"};
-
-}  // namespace
 
 ParamSchema Probe::schema() {
   return {
       p_string("name", std::nullopt, "column prefix in history.csv"),
-      p_choice("field", "position", kFields, "the particle field to reduce"),
+      p_choice("field", "position", io::output_field_names(),
+               "the particle field to reduce (any field of the catalogue, or von_mises)"),
       p_string("group", std::string("all"), "the particles to reduce over"),
       p_choice("reduce", "mean", {"mean", "sum", "max"},
                "mean, sum or maximum (per component) over the group"),
@@ -49,30 +43,24 @@ Probe::Probe(const ParamTable& p)
 
 void Probe::declare(FieldAccess& access) const {
   access.reads("group");
-  access.samples(field_ == "von_mises" ? std::string("stress") : field_);
+  access.samples(io::output_field(field_, "Probe").source->name);
+  access.writes("observables");  // NAME_<component>[unit]
 }
 
 void Probe::setup(Scene& scene) {
   mask_ = scene.find_group(group_);
+  field_info_ = io::output_field(field_, "Probe");
   slots_.clear();
-  auto add = [&](const std::string& comp, const std::string& unit) {
-    slots_.push_back(
-        scene.register_observable(name_ + (comp.empty() ? "" : "_" + comp) + "[" + unit + "]"));
+  std::string unit = "[";
+  unit.append(io::ascii_unit(field_info_.unit)).append("]");
+  auto add = [&](const std::string& comp) {
+    std::string column = name_;
+    if (!comp.empty()) column.append("_").append(comp);
+    slots_.push_back(scene.register_observable(column.append(unit)));
   };
-  if (field_ == "position" || field_ == "velocity" || field_ == "force") {
-    const std::string unit = field_ == "position" ? "A" : field_ == "velocity" ? "A/ps" : "eV/A";
-    for (const char* c : {"x", "y", "z"}) add(c, unit);
-  } else if (field_ == "stress") {
-    for (const char* c : {"xx", "yy", "zz", "xy", "yz", "xz"}) add(c, "GPa");
-  } else if (field_ == "von_mises") {
-    add("", "GPa");
-  } else {
-    const std::string unit = field_ == "density"            ? "amu/A^3"
-                             : field_ == "pressure"         ? "GPa"
-                             : field_ == "potential_energy" ? "eV"
-                                                            : "1";
-    add("", unit);
-  }
+  const auto comps = io::component_names(field_info_, false);
+  if (comps.empty()) add("");
+  for (const auto& c : comps) add(c);
 }
 
 void Probe::step(Scene& scene) {
@@ -86,37 +74,24 @@ void Probe::step(Scene& scene) {
     acc[c] = max ? std::max(acc[c], value) : acc[c] + value;
   };
   auto selected = [&](std::size_t i) { return mask_ == 0 || (g[i] & mask_); };
+  const io::OutputField& f = field_info_;
+  const double scale = f.scale;
+  const int nc = int(slots_.size());
   // The field is resolved once per call, not per particle.
-  if (field_ == "position" || field_ == "velocity" || field_ == "force") {
-    const auto& v = ps.get<Vec3>(field_);
-    for (std::size_t i = 0; i < n; ++i)
-      if (selected(i)) {
-        ++count;
-        for (int c = 0; c < 3; ++c) add(std::size_t(c), v[i][c]);
+  ps.visit(f.source->name, [&](const auto& v) {
+    using T = typename std::decay_t<decltype(v)>::value_type;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!selected(i)) continue;
+      ++count;
+      if constexpr (std::is_same_v<T, Sym6>) {
+        if (f.von_mises) {
+          add(0, von_mises(v[i]) * scale);
+          continue;
+        }
       }
-  } else if (field_ == "stress") {
-    const auto& s = ps.get<Sym6>("stress");
-    for (std::size_t i = 0; i < n; ++i)
-      if (selected(i)) {
-        ++count;
-        for (int c = 0; c < 6; ++c) add(std::size_t(c), s[i][c] * units::kEvPerA3ToGPa);
-      }
-  } else if (field_ == "von_mises") {
-    const auto& s = ps.get<Sym6>("stress");
-    for (std::size_t i = 0; i < n; ++i)
-      if (selected(i)) {
-        ++count;
-        add(0, von_mises(s[i]) * units::kEvPerA3ToGPa);
-      }
-  } else {
-    const auto& v = ps.get<double>(field_);
-    const double scale = field_ == "pressure" ? units::kEvPerA3ToGPa : 1.0;
-    for (std::size_t i = 0; i < n; ++i)
-      if (selected(i)) {
-        ++count;
-        add(0, scale * v[i]);
-      }
-  }
+      for (int c = 0; c < nc; ++c) add(std::size_t(c), io::component(v[i], c) * scale);
+    }
+  });
   if (count == 0) std::fill(acc.begin(), acc.end(), 0.0);  // an empty group reports 0
   const double norm = reduce_ != "mean" || count == 0 ? 1.0 : 1.0 / double(count);
   if (running_.size() != slots_.size()) running_.assign(slots_.size(), 0.0);

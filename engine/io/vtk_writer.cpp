@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <type_traits>
 
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
@@ -17,30 +18,73 @@
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include "engine/core/errors.hpp"
-#include "engine/io/output_files.hpp"
 #include "engine/core/scene.hpp"
 #include "engine/core/tensor.hpp"
 #include "engine/core/units.hpp"
+#include "engine/io/output_fields.hpp"
+#include "engine/io/output_files.hpp"
 
 namespace mdsph {
 
 namespace {
 
-const std::vector<std::string> kArrays = {
-    "id",     "kind",      "group",   "velocity", "force",         "mass", "potential_energy",
-    "stress", "von_mises", "density", "pressure", "plastic_strain"};
+// One point array from a field's values (value i -> tuple i), scaled to the output unit.
+template <class T>
+void add_array(vtkPointData* pd, const io::OutputField& f, const std::vector<T>& data,
+               std::size_t n) {
+  const vtkIdType count = static_cast<vtkIdType>(n);
+  if constexpr (std::is_same_v<T, std::int64_t>) {
+    vtkNew<vtkTypeInt64Array> arr;
+    arr->SetName(f.name.c_str());
+    arr->SetNumberOfTuples(count);
+    for (std::size_t i = 0; i < n; ++i) arr->SetValue(static_cast<vtkIdType>(i), data[i]);
+    pd->AddArray(arr);
+  } else if constexpr (std::is_integral_v<T>) {
+    vtkNew<vtkIntArray> arr;
+    arr->SetName(f.name.c_str());
+    arr->SetNumberOfTuples(count);
+    for (std::size_t i = 0; i < n; ++i)
+      arr->SetValue(static_cast<vtkIdType>(i), static_cast<int>(data[i]));
+    pd->AddArray(arr);
+  } else {
+    vtkNew<vtkDoubleArray> arr;
+    arr->SetName(f.name.c_str());
+    const int nc = f.components;
+    if (nc > 1) arr->SetNumberOfComponents(nc);
+    const auto names = io::component_names(f, true);
+    for (std::size_t c = 0; c < names.size(); ++c) arr->SetComponentName(int(c), names[c].c_str());
+    arr->SetNumberOfTuples(count);
+    const double scale = f.scale;
+    double tuple[9];
+    for (std::size_t i = 0; i < n; ++i) {
+      if (f.von_mises) {
+        if constexpr (std::is_same_v<T, Sym6>)
+          arr->SetValue(static_cast<vtkIdType>(i), von_mises(data[i]) * scale);
+      } else if constexpr (std::is_same_v<T, double>) {
+        arr->SetValue(static_cast<vtkIdType>(i), scale * data[i]);
+      } else {
+        for (int c = 0; c < nc; ++c) tuple[c] = io::component(data[i], c) * scale;
+        arr->SetTuple(static_cast<vtkIdType>(i), tuple);
+      }
+    }
+    pd->AddArray(arr);
+  }
+}
 
 }  // namespace
 
 std::vector<std::string> VTKWriter::valid_arrays() {
-  return kArrays;
+  return io::output_field_names();
 }
 
 ParamSchema VTKWriter::schema() {
   return {
       p_int("every", 100, 0, {}, "steps", "write every N steps (0 = never); step 0 included"),
       p_string("prefix", std::string("particles"), "file name prefix inside the output folder"),
-      p_list("fields", {}, "arrays to write (default: all the scene provides)"),
+      p_list("fields", {},
+             "arrays to write: any particle field by name, or von_mises (default: id, kind, "
+             "group, velocity, force, mass, potential_energy, stress, von_mises, density, "
+             "pressure, plastic_strain, as the scene provides them)"),
       p_int("average", 1, 1, {}, "steps",
             "stress and von_mises are the mean stress over the last `average` steps up to each "
             "file (<= every; 1 = instantaneous; PHYSICS §12 maps use 1000 steps = 1 ps)"),
@@ -54,15 +98,7 @@ VTKWriter::VTKWriter(const ParamTable& p)
   if (trigger_.every > 0 && trigger_.window > trigger_.every)
     throw ConfigError("VTKWriter: average (" + std::to_string(trigger_.window) +
                       " steps) must not exceed every (" + std::to_string(trigger_.every) + ")");
-  for (const auto& f : requested_) {
-    bool ok = false;
-    for (const auto& a : kArrays) ok = ok || a == f;
-    if (!ok) {
-      std::string valid;
-      for (const auto& a : kArrays) valid += (valid.empty() ? "" : ", ") + a;
-      throw ConfigError("VTKWriter: unknown array '" + f + "' in fields; valid arrays: " + valid);
-    }
-  }
+  for (const auto& f : requested_) io::output_field(f, "VTKWriter: fields");
   if (prefix_.empty() || prefix_.find('/') != std::string::npos)
     throw ConfigError("VTKWriter: prefix must be a non-empty file name without '/'");
 }
@@ -70,20 +106,21 @@ VTKWriter::VTKWriter(const ParamTable& p)
 void VTKWriter::declare(FieldAccess& access) const {
   access.reads("position");
   if (requested_.empty()) {
-    for (const auto& a : kArrays)
-      if (a != "von_mises") access.reads_if_available(a);
+    for (const auto& f : field_catalogue())
+      if (f.default_output()) access.reads_if_available(f.name);
     return;
   }
-  for (const auto& a : requested_) access.reads(a == "von_mises" ? "stress" : a);
+  for (const auto& a : requested_) access.reads(io::output_field(a, "VTKWriter").source->name);
 }
 
 void VTKWriter::setup(Scene& scene) {
   arrays_.clear();
-  for (const auto& a : kArrays) {
-    const bool wanted = requested_.empty() ||
-                        std::find(requested_.begin(), requested_.end(), a) != requested_.end();
-    const std::string field = a == "von_mises" ? "stress" : a;
-    if (wanted && scene.particles.has(field)) arrays_.push_back(a);
+  for (const auto& a : io::output_field_names()) {
+    io::OutputField f = io::output_field(a, "VTKWriter");
+    const bool wanted =
+        requested_.empty() ? f.von_mises || f.source->default_output()
+                           : std::find(requested_.begin(), requested_.end(), a) != requested_.end();
+    if (wanted && scene.particles.has(f.source->name)) arrays_.push_back(std::move(f));
   }
   written_.clear();
 }
@@ -120,64 +157,12 @@ void VTKWriter::step(Scene& scene) {
   grid->SetCells(VTK_VERTEX, cells);
 
   auto* pd = grid->GetPointData();
-  auto vec3 = [&](const char* name, const std::vector<Vec3>& data) {
-    vtkNew<vtkDoubleArray> arr;
-    arr->SetName(name);
-    arr->SetNumberOfComponents(3);
-    arr->SetNumberOfTuples(static_cast<vtkIdType>(n));
-    for (std::size_t i = 0; i < n; ++i) arr->SetTuple(static_cast<vtkIdType>(i), data[i].data());
-    pd->AddArray(arr);
-  };
-  for (const auto& a : arrays_) {
-    if (a == "id") {
-      vtkNew<vtkTypeInt64Array> arr;
-      arr->SetName("id");
-      arr->SetNumberOfTuples(static_cast<vtkIdType>(n));
-      for (std::size_t i = 0; i < n; ++i) arr->SetValue(static_cast<vtkIdType>(i), ps.id()[i]);
-      pd->AddArray(arr);
-    } else if (a == "kind" || a == "group") {
-      vtkNew<vtkIntArray> arr;
-      arr->SetName(a.c_str());
-      arr->SetNumberOfTuples(static_cast<vtkIdType>(n));
-      for (std::size_t i = 0; i < n; ++i)
-        arr->SetValue(static_cast<vtkIdType>(i),
-                      a == "kind" ? ps.kind()[i] : static_cast<int>(ps.group()[i]));
-      pd->AddArray(arr);
-    } else if (a == "velocity") {
-      vec3("velocity", ps.v());
-    } else if (a == "force") {
-      vec3("force", ps.f());
-    } else if (a == "mass" || a == "potential_energy" || a == "density" || a == "pressure" ||
-               a == "plastic_strain") {
-      const auto& data = ps.get<double>(a);
-      const double scale = a == "pressure" ? units::kEvPerA3ToGPa : 1.0;
-      vtkNew<vtkDoubleArray> arr;
-      arr->SetName(a.c_str());
-      arr->SetNumberOfTuples(static_cast<vtkIdType>(n));
-      for (std::size_t i = 0; i < n; ++i) arr->SetValue(static_cast<vtkIdType>(i), scale * data[i]);
-      pd->AddArray(arr);
-    } else if (a == "stress") {
-      const auto& s = *stress;
-      vtkNew<vtkDoubleArray> arr;
-      arr->SetName("stress");
-      arr->SetNumberOfComponents(6);
-      const char* comp[] = {"XX", "YY", "ZZ", "XY", "YZ", "XZ"};
-      for (int c = 0; c < 6; ++c) arr->SetComponentName(c, comp[c]);
-      arr->SetNumberOfTuples(static_cast<vtkIdType>(n));
-      for (std::size_t i = 0; i < n; ++i) {
-        const Sym6 g = s[i] * units::kEvPerA3ToGPa;
-        arr->SetTuple(static_cast<vtkIdType>(i), g.data());
-      }
-      pd->AddArray(arr);
-    } else if (a == "von_mises") {
-      const auto& s = *stress;
-      vtkNew<vtkDoubleArray> arr;
-      arr->SetName("von_mises");
-      arr->SetNumberOfTuples(static_cast<vtkIdType>(n));
-      for (std::size_t i = 0; i < n; ++i)
-        arr->SetValue(static_cast<vtkIdType>(i), von_mises(s[i]) * units::kEvPerA3ToGPa);
-      pd->AddArray(arr);
+  for (const auto& f : arrays_) {
+    if (f.source->name == "stress") {  // possibly the window mean
+      add_array(pd, f, *stress, n);
+      continue;
     }
+    ps.visit(f.source->name, [&](const auto& data) { add_array(pd, f, data, n); });
   }
   vtkNew<vtkDoubleArray> time;
   time->SetName("TimeValue");

@@ -9,6 +9,7 @@
 
 #include "engine/core/engine.hpp"
 #include "engine/core/tensor.hpp"
+#include "engine/io/output_fields.hpp"
 
 namespace mdsph {
 
@@ -16,10 +17,12 @@ class VTKWriter : public Engine {
  public:
   static constexpr const char* kDoc =
       "Writes PREFIX_NNNNNN.vtu (binary, zlib) every `every` steps and PREFIX.pvd listing them "
-      "with their simulated times (ps). Arrays: id, kind, group, velocity (Å/ps), force (eV/Å), "
-      "density (amu/Å³), pressure (GPa), plastic_strain, "
-      "mass (amu), potential_energy (eV), stress (GPa, xx yy zz xy yz xz, tension positive), "
-      "von_mises (GPa), as the scene's engines provide them.";
+      "with their simulated times (ps). Default arrays: id, kind, group, velocity (Å/ps), force "
+      "(eV/Å), mass (amu), potential_energy (eV), stress (GPa, xx yy zz xy yz xz, tension "
+      "positive), von_mises (GPa), density (amu/Å³), pressure (GPa), plastic_strain, as the "
+      "scene's engines provide them; `fields` names any particle field of the catalogue "
+      "instead (units as the catalogue's, eV/Å³ written as GPa; 3x3 tensors as 9 components, "
+      "row by row).";
   static ParamSchema schema();
   explicit VTKWriter(const ParamTable& p);
 
@@ -33,7 +36,7 @@ class VTKWriter : public Engine {
  private:
   std::string prefix_;
   std::vector<std::string> requested_;                   // empty = everything available
-  std::vector<std::string> arrays_;                      // resolved at setup
+  std::vector<io::OutputField> arrays_;                  // resolved at setup
   std::vector<std::pair<double, std::string>> written_;  // (time, file name)
   std::vector<Sym6> sum_, mean_;                         // stress window sum and mean
   long samples_ = 0;

@@ -1,5 +1,7 @@
 #include "engine/sph/sph_density.hpp"
 
+#include <algorithm>
+
 #include <omp.h>
 
 #include "engine/core/errors.hpp"
@@ -30,6 +32,8 @@ void SPHDensity::declare(FieldAccess& access) const {
   access.reads("kind");
   access.reads("neighbors");
   access.writes("density");
+  if (couple_atoms_) access.writes("atom_norm");
+  access.needs_neighbors(access.sph().support());
 }
 
 void SPHDensity::setup(Scene& scene) {
@@ -43,14 +47,18 @@ void SPHDensity::setup(Scene& scene) {
     rho[i] = scene.sph.rho0;  // atoms too: their first summation sets the normalisation
   }
   atoms_ = couple_atoms_ && md && sph;
-  atom_norm_.clear();
+  // The normalisation is taken on the first pass after setup (field atom_norm, 0 = not yet).
+  if (couple_atoms_) {
+    auto& norm = scene.particles.get<double>("atom_norm");
+    std::fill(norm.begin(), norm.end(), 0.0);
+  }
 }
 
 // SPH particles: continuity (or summation) over SPH neighbours and, with MD atoms in the scene
 // (atoms_), over atoms alike (atoms as points of mass m_j). Each atom then gets rho_i = (1/c_i)
-// sum_j m_j W_ij over all neighbours, self included, with c_i the same sum on the initial
-// configuration divided by rho0 (PHYSICS §7.3: c_lat = 1.0021 for the cubic spline at h = 1.3 dx in
-// the fcc bulk), so that rho_i = rho0 at t = 0.
+// sum_j m_j W_ij over all neighbours, self included, with c_i (field atom_norm) the same sum on
+// the initial configuration divided by rho0 (PHYSICS §7.3: c_lat = 1.0021 for the cubic spline
+// at h = 1.3 dx in the fcc bulk), so that rho_i = rho0 at t = 0.
 void SPHDensity::step(Scene& scene) {
   if (!summation_ && !atoms_ && scene.initial_pass) return;  // no time has elapsed
   auto& ps = scene.particles;
@@ -80,15 +88,14 @@ void SPHDensity::step(Scene& scene) {
                 });
   buf.reduce();
   const double w0 = k.w(0.0), rho0 = scene.sph.rho0, dt = scene.dt;
-  if (atoms_ && atom_norm_.size() != n) {
-    atom_norm_.assign(n, 1.0);
+  double* norm = atoms_ ? ps.get<double>("atom_norm").data() : nullptr;
+  if (atoms_)
     for (std::size_t i = 0; i < n; ++i)
-      if (kind[i] == 0) atom_norm_[i] = (acc[i] + m[i] * w0) / rho0;
-  }
+      if (norm[i] == 0.0) norm[i] = kind[i] == 0 ? (acc[i] + m[i] * w0) / rho0 : 1.0;
   for (std::size_t i = 0; i < n; ++i) {
     if (kind[i] == 0) {
       if (!atoms_) continue;  // uncoupled atoms keep rho0
-      rho[i] = (acc[i] + m[i] * w0) / atom_norm_[i];
+      rho[i] = (acc[i] + m[i] * w0) / norm[i];
     } else if (!continuity)
       rho[i] = acc[i] + m[i] * w0;
     else if (!scene.initial_pass)

@@ -1,8 +1,6 @@
 // SPHDensity: density of SPH particles by the continuity equation (default) or by summation.
 #pragma once
 
-#include <vector>
-
 #include "engine/core/engine.hpp"
 #include "engine/sph/sph_kernel.hpp"
 
@@ -26,8 +24,7 @@ class SPHDensity : public Engine {
 
  private:
   bool summation_, couple_atoms_;
-  bool atoms_ = false;             // coupling on and the scene has atoms and SPH particles
-  std::vector<double> atom_norm_;  // c_i of each atom (1 for SPH particles)
+  bool atoms_ = false;  // coupling on and the scene has atoms and SPH particles
   sph::Kernel kernel_;
 };
 

@@ -67,13 +67,13 @@ void SPHForce::declare(FieldAccess& access) const {
     access.reads("strain_rate");
     access.reads("spin");
   }
+  access.reads("sph_wave_speed");      // viscosity and time-step guard
+  access.provides("sph_pair_forces");  // on steps where a reader (TorqueScaling) runs
+  access.needs_neighbors(access.sph().support());
 }
 
 void SPHForce::setup(Scene& scene) {
   kernel_ = sph::scene_kernel(scene, name());
-  if (!(scene.sph.c0 > 0))
-    throw ConfigError(
-        "SPHForce needs SPHStress earlier in the engine list (it sets the sound speed)");
   w_dp_ = kernel_.w(scene.sph.spacing);
   guard_.at_setup(scene, kernel_.h, name());
   if (hourglass_ * scene.dt > 0.1)
@@ -128,7 +128,7 @@ void SPHForce::step(Scene& scene) {
   ScatterBuffer<Vec3> force(ps.f(), threads);
   const bool corrected = correction_;
   Vec3* pair_log = nullptr;
-  if (scene.sph_pair_forces.keep) {
+  if (scene.demanded("sph_pair_forces")) {
     scene.sph_pair_forces.f.assign(scene.neighbors.pairs(), Vec3::Zero());
     pair_log = scene.sph_pair_forces.f.data();
   }

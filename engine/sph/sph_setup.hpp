@@ -1,8 +1,8 @@
 // Set-up shared by the SPH engines: the scene's SPH settings must exist; the kernel they define;
-// the neighbour cutoff raised to the kernel support; the time-step guard.
+// the time-step guard. (Each SPH engine declares the neighbour cutoff, the kernel support
+// FieldAccess::sph().support(), in its declare().)
 #pragma once
 
-#include <algorithm>
 #include <string>
 
 #include "engine/core/errors.hpp"
@@ -12,15 +12,13 @@
 
 namespace mdsph::sph {
 
-inline Kernel scene_kernel(Scene& scene, const std::string& engine) {
+inline Kernel scene_kernel(const Scene& scene, const std::string& engine) {
   if (!scene.sph.defined)
     throw ConfigError(engine + " needs the SPH settings: call sph{ spacing = ..., rho0 = ... }");
   KernelType type{};
   if (!kernel_from_name(scene.sph.kernel, type))
     throw ConfigError(engine + ": unknown kernel '" + scene.sph.kernel + "'");
-  const Kernel k{type, scene.sph.h};
-  scene.neighbors.cutoff = std::max(scene.neighbors.cutoff, k.support());
-  return k;
+  return Kernel{type, scene.sph.h};
 }
 
 // The SPH time-step guard (docs/PHYSICS.md §9.2): throws NumericalError (exit 3) naming `engine`,

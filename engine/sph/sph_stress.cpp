@@ -49,6 +49,8 @@ void SPHStress::declare(FieldAccess& access) const {
   if (correction_) access.writes("kernel_correction");
   access.provides("strain_rate");
   access.provides("spin");
+  access.writes("sph_wave_speed");  // c0, cL from the material, at setup
+  access.needs_neighbors(access.sph().support());
 }
 
 void SPHStress::setup(Scene& scene) {

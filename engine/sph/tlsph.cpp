@@ -54,6 +54,10 @@ void TLSPH::declare(FieldAccess& access) const {
   access.writes("yielded");
   access.writes("pressure");
   access.writes("stress");
+  access.writes("sph_wave_speed");  // c0, cL from the material, at setup
+  // TLSPH keeps its own reference pairs; a CellBinner listed with it (coupled engines) builds
+  // at least the kernel support.
+  access.needs_neighbors(access.sph().support());
 }
 
 void TLSPH::setup(Scene& scene) {

@@ -57,8 +57,10 @@ void TorqueScaling::declare(FieldAccess& access) const {
   access.reads("kind");
   access.reads("group");
   access.reads("neighbors");
+  access.reads("sph_pair_forces");
   access.reads("force");
   access.writes("force");
+  access.writes("observables");
 }
 
 void TorqueScaling::setup(Scene& scene) {
@@ -69,7 +71,6 @@ void TorqueScaling::setup(Scene& scene) {
     if (bit == 0) throw ConfigError("TorqueScaling: excluding group 'all' leaves no body");
     exclude_ |= bit;
   }
-  scene.sph_pair_forces.keep = true;
   obs_ = scene.register_observable(name() + "_torque[eV]");
 }
 
