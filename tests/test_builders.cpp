@@ -7,8 +7,8 @@
 #include "approx.hpp"
 #include "engine/build/builders.hpp"
 #include "engine/core/errors.hpp"
-#include "engine/io/history.hpp"
 #include "engine/core/units.hpp"
+#include "engine/io/history.hpp"
 #include "lua/scene_script.hpp"
 #include "test_util.hpp"
 

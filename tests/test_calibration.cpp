@@ -1,7 +1,7 @@
-// Calibration of the SPH material to tension curves (engine/app/calibration.hpp, docs/physics.md §5.2, §8):
-// the 0 K LJ uniaxial-strain curve gives the paper's Table 1 E, nu, sigma_y; a curve made by the
-// SPH constitutive update itself is fitted back to its own constants; the written material file
-// loads in a scene.
+// Calibration of the SPH material to tension curves (engine/app/calibration.hpp, docs/physics.md
+// §5.2, §8): the 0 K LJ uniaxial-strain curve gives the paper's Table 1 E, nu, sigma_y; a curve
+// made by the SPH constitutive update itself is fitted back to its own constants; the written
+// material file loads in a scene.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -9,9 +9,9 @@
 
 #include "approx.hpp"
 #include "engine/app/calibration.hpp"
+#include "engine/core/units.hpp"
 #include "engine/material/constitutive.hpp"
 #include "engine/sph/sph_stress.hpp"
-#include "engine/core/units.hpp"
 #include "scene_util.hpp"
 
 using namespace mdsph;
@@ -62,9 +62,9 @@ calibration::Curve material_point_uniaxial_stress(const material::J2Material& m,
 
 TEST_CASE("Calibration: the 0 K LJ uniaxial-strain curve gives Table 1's E, nu, sigma_y") {
   // scenes/tension_md.lua, 240 atoms, to 20 % strain (quasi-static at 0 K). The paper's Table 1:
-  // E = 311.1 GPa, nu = 0.361, sigma_y = 7.002 GPa; asserted within 2 % (docs/physics.md §8: the secant
-  // modulus at the rc = 2.5 sigma cutoff event, sigma_xx / (sigma_xx + sigma_yy), and sigma_yy
-  // just before the drop).
+  // E = 311.1 GPa, nu = 0.361, sigma_y = 7.002 GPa; asserted within 2 % (docs/physics.md §8: the
+  // secant modulus at the rc = 2.5 sigma cutoff event, sigma_xx / (sigma_xx + sigma_yy), and
+  // sigma_yy just before the drop).
   const auto dir = test::temp_dir("calibration_md");
   std::ostringstream out, err;
   REQUIRE(run_cli({"run", test::source_path("scenes/tension_md.lua"), "--out", dir.string(),

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "approx.hpp"
-#include "engine/material/constitutive.hpp"
 #include "engine/core/units.hpp"
+#include "engine/material/constitutive.hpp"
 
 using namespace mdsph;
 using namespace mdsph::material;
@@ -127,7 +127,8 @@ double uniaxial_stress_sigma(const J2Material& m, double eps) {
 
 }  // namespace
 
-TEST_CASE("constitutive: paper constants, moduli and hardening curves (docs/physics.md §5.2, §5.6)") {
+TEST_CASE(
+    "constitutive: paper constants, moduli and hardening curves (docs/physics.md §5.2, §5.6)") {
   const J2Material m = saitoh2010();
   CHECK(m.hardening == Hardening::Swift);
   check_digits(m.E, 1.94173, 1e-5, "E [eV/A^3]");
@@ -252,8 +253,8 @@ TEST_CASE("constitutive: hardening names round trip, bad names rejected") {
 // of σ_yy (tension 15.92, compression 16.27 GPa vs the quoted 16.09), at 5% about 2%. So the
 // reference below keeps the quoted deviatoric answer, in ε = ln(stretch), and takes the volumetric
 // part as K(1 − ρ/ρ0) at the exact ρ/ρ0 = e^{−ε} (not the driver's ρ, so that the explicit density
-// update is tested too). The literal Kε form is asserted only at |ε| ≤ 1e-3 (docs/physics.md §2 test b),
-// where its second-order error is < 0.05%.
+// update is tested too). The literal Kε form is asserted only at |ε| ≤ 1e-3 (docs/physics.md §2
+// test b), where its second-order error is < 0.05%.
 TEST_CASE("constitutive: (a) uniaxial strain, every hardening law, tension and compression") {
   const double rate = 1e-2, dt = 1e-3;  // ε̇Δt = 1e-5
   const long steps = 5000;              // |ε| ≤ 5%
@@ -312,11 +313,11 @@ TEST_CASE("constitutive: (a) uniaxial strain, every hardening law, tension and c
   }
 }
 
-// docs/physics.md §5 test (b), with (c) monitored on every step. Lateral D_xx = D_zz = a is solved each
-// step (secant on a) so that σ_xx = σ_zz = 0 after the step. Here the small-strain answer
-// ε = σ/E + ε̄p is compared directly: the finite-strain form of the driver's answer is
-// ε = σ/(3G) − ln(1 − σ/(3K))/3 ± ε̄p (ε = ∫D_yy dt), whose difference from it, (σ/3K)²/6, is below
-// 1e-4 in strain up to 5%; it is checked too (residual in strain), as is the exact elastic slope.
+// docs/physics.md §5 test (b), with (c) monitored on every step. Lateral D_xx = D_zz = a is solved
+// each step (secant on a) so that σ_xx = σ_zz = 0 after the step. Here the small-strain answer ε =
+// σ/E + ε̄p is compared directly: the finite-strain form of the driver's answer is ε = σ/(3G) − ln(1
+// − σ/(3K))/3 ± ε̄p (ε = ∫D_yy dt), whose difference from it, (σ/3K)²/6, is below 1e-4 in strain up
+// to 5%; it is checked too (residual in strain), as is the exact elastic slope.
 TEST_CASE("constitutive: (b) uniaxial stress, every hardening law, tension and compression") {
   const double rate = 1e-2, dt = 1e-3;  // ε̇Δt = 1e-5
   const long steps = 5000;              // |ε| ≤ 5%
@@ -401,8 +402,9 @@ TEST_CASE("constitutive: (b) uniaxial stress, every hardening law, tension and c
   }
 }
 
-// docs/physics.md §5 test (c) on a non-proportional path with spin, unloading and reloading, larger steps,
-// with and without the flow-stress cap; also the Newton residual |g| < 1e-10 σ_y of every return.
+// docs/physics.md §5 test (c) on a non-proportional path with spin, unloading and reloading, larger
+// steps, with and without the flow-stress cap; also the Newton residual |g| < 1e-10 σ_y of every
+// return.
 TEST_CASE("constitutive: (c) consistency on a non-proportional path, Newton residual") {
   const double dt = 1e-3;
   for (Hardening h : kAllLaws) {
@@ -508,7 +510,8 @@ TEST_CASE("constitutive: return map converges over decades of eps_p and overstre
   CHECK(u.yielded == v.yielded);
 }
 
-TEST_CASE("constitutive: Jaumann rate, deviatoric trace and rigid rotation (docs/physics.md §2 test c)") {
+TEST_CASE(
+    "constitutive: Jaumann rate, deviatoric trace and rigid rotation (docs/physics.md §2 test c)") {
   const J2Material m = saitoh2010();
   Mat3 S0;
   S0 << 0.20, 0.15, -0.05, 0.15, -0.35, 0.10, -0.05, 0.10, 0.15;  // traceless, symmetric

@@ -6,8 +6,8 @@
 
 #include "approx.hpp"
 #include "engine/build/builders.hpp"
-#include "engine/md/lj_pair.hpp"
 #include "engine/core/units.hpp"
+#include "engine/md/lj_pair.hpp"
 #include "test_util.hpp"
 
 using namespace mdsph;

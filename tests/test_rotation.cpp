@@ -8,8 +8,8 @@
 
 #include "approx.hpp"
 #include "engine/core/errors.hpp"
-#include "engine/drive/rigid_driver.hpp"
 #include "engine/core/scene.hpp"
+#include "engine/drive/rigid_driver.hpp"
 #include "engine/sph/torque_scaling.hpp"
 #include "scene_util.hpp"
 
@@ -54,10 +54,17 @@ Vec3 momentum(const ParticleStore& ps, double* scale) {
 std::vector<std::pair<std::string, std::string>> coarse_free(const std::string& torque,
                                                              const std::string& formulation,
                                                              const std::string& correction) {
-  return {{"mode", "free"},         {"radius", "16"},      {"spacing", "4"},
-          {"dt", "0.01"},           {"rim_ratio", "0.05"}, {"elastic", "true"},
-          {"revolutions", "2"},     {"torque", torque},    {"formulation", formulation},
-          {"correction", correction}, {"vtk_every", "100000"}};
+  return {{"mode", "free"},
+          {"radius", "16"},
+          {"spacing", "4"},
+          {"dt", "0.01"},
+          {"rim_ratio", "0.05"},
+          {"elastic", "true"},
+          {"revolutions", "2"},
+          {"torque", torque},
+          {"formulation", formulation},
+          {"correction", correction},
+          {"vtk_every", "100000"}};
 }
 
 }  // namespace
@@ -104,9 +111,8 @@ TEST_CASE("Free spinning cylinder: angular momentum over two revolutions") {
   struct Case {
     std::string torque, formulation, correction;
   };
-  for (const Case& c :
-       {Case{"scale", "updated", "gradient"}, Case{"gauss", "updated", "gradient"},
-        Case{"none", "updated", "full"}, Case{"none", "total", "full"}}) {
+  for (const Case& c : {Case{"scale", "updated", "gradient"}, Case{"gauss", "updated", "gradient"},
+                        Case{"none", "updated", "full"}, Case{"none", "total", "full"}}) {
     INFO("torque " << c.torque << ", formulation " << c.formulation << ", " << c.correction);
     Loaded s = cylinder(coarse_free(c.torque, c.formulation, c.correction));
     Scene& sc = *s.scene.scene;
@@ -122,8 +128,8 @@ TEST_CASE("Free spinning cylinder: angular momentum over two revolutions") {
       worst = std::max(worst, std::abs(lz(sc.particles) - l0) / std::abs(l0));
       worst_p = std::max(worst_p, (momentum(sc.particles, &ps) - p0).norm() / p_scale);
     }
-    MESSAGE(c.torque << "/" << c.formulation << "/" << c.correction << ": max |Lz - Lz0|/|Lz0| = " << worst
-                     << ", max |P - P0| / sum m|v| = " << worst_p);
+    MESSAGE(c.torque << "/" << c.formulation << "/" << c.correction << ": max |Lz - Lz0|/|Lz0| = "
+                     << worst << ", max |P - P0| / sum m|v| = " << worst_p);
     CHECK(worst < 1e-8);
     if (c.torque != "none") CHECK(worst_p < 1e-12);
   }

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "approx.hpp"
-#include "engine/sph/sph_kernel.hpp"
 #include "engine/core/tensor.hpp"
+#include "engine/sph/sph_kernel.hpp"
 
 using namespace mdsph;
 using mdsph::sph::Kernel;

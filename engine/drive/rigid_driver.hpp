@@ -1,7 +1,7 @@
 // RigidDriver: moves a group of particles as a rigid body with a prescribed angular velocity about
 // an axis through a centre, and optionally a translation (e.g. the rigid core inside a rotating
-// cylinder, docs/physics.md §6). Positions and velocities are set each step before the forces: x_i =
-// c + R(omega t) (x_i0 - c0), v_i = v + omega x (x_i - c). List the group in the Integrator's
+// cylinder, docs/physics.md §6). Positions and velocities are set each step before the forces: x_i
+// = c + R(omega t) (x_i0 - c0), v_i = v + omega x (x_i - c). List the group in the Integrator's
 // `fixed` so that nothing else moves it. History: NAME_torque_{x,y,z}[eV], the torque the driver
 // applies to the rest of the system about its centre (minus the torque of the forces on its
 // particles), and NAME_angle[rad].

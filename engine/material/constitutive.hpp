@@ -10,7 +10,8 @@
 
 namespace mdsph::material {
 
-// Isotropic hardening law σ_f(ε̄p) of docs/physics.md §5.2/§5.3. None = purely elastic (never yields).
+// Isotropic hardening law σ_f(ε̄p) of docs/physics.md §5.2/§5.3. None = purely elastic (never
+// yields).
 enum class Hardening { None, Linear, Swift, Ludwik };
 
 // "none", "linear", "swift", "ludwik" (exact, lower case). Returns false and leaves `out` untouched

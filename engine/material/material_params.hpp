@@ -5,8 +5,8 @@
 
 #include <string>
 
-#include "engine/material/constitutive.hpp"
 #include "engine/core/params.hpp"
+#include "engine/material/constitutive.hpp"
 
 namespace mdsph::material {
 

@@ -5,8 +5,8 @@
 #include <omp.h>
 
 #include "engine/core/errors.hpp"
-#include "engine/neighbor/pair_loop.hpp"
 #include "engine/core/scene.hpp"
+#include "engine/neighbor/pair_loop.hpp"
 #include "engine/sph/sph_setup.hpp"
 
 namespace mdsph {
@@ -57,8 +57,8 @@ void SPHDensity::setup(Scene& scene) {
 // SPH particles: continuity (or summation) over SPH neighbours and, with MD atoms in the scene
 // (atoms_), over atoms alike (atoms as points of mass m_j). Each atom then gets rho_i = (1/c_i)
 // sum_j m_j W_ij over all neighbours, self included, with c_i (field atom_norm) the same sum on
-// the initial configuration divided by rho0 (docs/physics.md §7.3: c_lat = 1.0021 for the cubic spline
-// at h = 1.3 dx in the fcc bulk), so that rho_i = rho0 at t = 0.
+// the initial configuration divided by rho0 (docs/physics.md §7.3: c_lat = 1.0021 for the cubic
+// spline at h = 1.3 dx in the fcc bulk), so that rho_i = rho0 at t = 0.
 void SPHDensity::step(Scene& scene) {
   if (!summation_ && !atoms_ && scene.initial_pass) return;  // no time has elapsed
   auto& ps = scene.particles;

@@ -29,12 +29,12 @@ ParamSchema SPHForce::schema() {
              "counter-moving neighbours (6.8 gamma on a simple cubic lattice, h = 1.3 dp). "
              "Damps dynamic zero-energy modes; does not hold a statically loaded one (docs/"
              "results.md). Needs hourglass * dt <= 0.1. Equal and opposite."));
-  s.push_back(
-      p_bool("correction", false,
-             "angular-momentum-conserving corrected form (docs/physics.md §6.3): F_ij = V_i V_j (sigma_i "
-             "B_i + sigma_j B_j) grad_i W_ij with the kernel correction B of SPHStress{correction "
-             "= true}, so the internal torque vanishes (exactly with artificial_stress = false; "
-             "the artificial stress term keeps the standard form)"));
+  s.push_back(p_bool(
+      "correction", false,
+      "angular-momentum-conserving corrected form (docs/physics.md §6.3): F_ij = V_i V_j (sigma_i "
+      "B_i + sigma_j B_j) grad_i W_ij with the kernel correction B of SPHStress{correction "
+      "= true}, so the internal torque vanishes (exactly with artificial_stress = false; "
+      "the artificial stress term keeps the standard form)"));
   sph::TimeStepGuard::add_params(s);
   return s;
 }
@@ -137,7 +137,8 @@ void SPHForce::step(Scene& scene) {
           const double fn = art.stress_weight(k.w(r), w_dp);
           return sph::momentum_pair_force(m[i], m[j], ai, aj, fn * (r_[i] + r_[j]), pi, g);
         };
-        // Corrected (docs/physics.md §6.3): V_i V_j (sigma_i B_i + sigma_j B_j) g, with a_ = sigma B / rho.
+        // Corrected (docs/physics.md §6.3): V_i V_j (sigma_i B_i + sigma_j B_j) g, with a_ = sigma
+        // B / rho.
         Vec3 fij = corrected ? pair_force(Mat3(a_[i] / rho[j]), Mat3(a_[j] / rho[i]))
                              : pair_force(a_[i], a_[j]);
         if (hg) {  // damp what the two velocity gradients do not explain

@@ -22,7 +22,8 @@ namespace mdsph {
 class TorqueScaling : public Engine {
  public:
   static constexpr const char* kDoc =
-      "Hoover torque scaling (docs/physics.md §6.2): removes the internal torque of the SPH pair forces "
+      "Hoover torque scaling (docs/physics.md §6.2): removes the internal torque of the SPH pair "
+      "forces "
       "within a body. torque_fix = scale (T1): pairwise scaling of the non-central parts of the "
       "pair forces (equal and opposite, linear momentum exact); gauss (T2): global Gaussian "
       "correction m_i alpha x r_i. Pairs with particles outside `group` or in `exclude` (rigid "
