@@ -18,16 +18,18 @@ shift $(($# > 2 ? 2 : $#))
 mdsph="$build/mdsph"
 [[ -x $mdsph ]] || { echo "no mdsph in $build: build it first (bash .ci/build.sh)" >&2; exit 1; }
 mkdir -p "$out"
+# Every hybrid case starts from scheme=paper and names what it changes, so the cases do not
+# depend on the scene's default scheme (b_ljc_tl is scheme=recommended).
 declare -A sets=(
   [md]="--set sph_layers=0 --set md_layers=26"
-  [b_ljc]="--set bridge=B --set material=lj_consistent"
-  [b]="--set bridge=B"
-  [a]="--set bridge=A"
-  [c]="--set bridge=C"
-  [b_cur]="--set bridge=B --set ghost=current"
-  [b_ljc_cur]="--set bridge=B --set material=lj_consistent --set ghost=current"
-  [b_tl]="--set bridge=B --set ghost=current --set formulation=total"
-  [b_ljc_tl]="--set bridge=B --set material=lj_consistent --set ghost=current --set formulation=total"
+  [b_ljc]="--set scheme=paper --set bridge=B --set material=lj_consistent"
+  [b]="--set scheme=paper --set bridge=B"
+  [a]="--set scheme=paper --set bridge=A"
+  [c]="--set scheme=paper --set bridge=C"
+  [b_cur]="--set scheme=paper --set bridge=B --set ghost=current"
+  [b_ljc_cur]="--set scheme=paper --set bridge=B --set material=lj_consistent --set ghost=current"
+  [b_tl]="--set scheme=paper --set bridge=B --set ghost=current --set formulation=total"
+  [b_ljc_tl]="--set scheme=paper --set bridge=B --set material=lj_consistent --set ghost=current --set formulation=total"
 )
 for c in ${CASES-md b_ljc b a c}; do
   [[ -v "sets[$c]" ]] || { echo "unknown case '$c'; valid: ${!sets[*]}" >&2; exit 2; }

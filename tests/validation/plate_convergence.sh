@@ -18,9 +18,9 @@ cases=("4.0 0.01" "2.857142857142857 0.007" "2.0 0.005" "1.4285714285714286 0.00
 # consistent pair) or "standard" (updated Lagrangian, the paper's eq. 3, uncorrected).
 formulation=${FORMULATION:-total}
 case $formulation in
-  total) sets=(--set formulation=total --set hourglass="${HOURGLASS:-10}") ;;
-  corrected) sets=(--set formulation=updated --set correction=true) ;;
-  standard) sets=(--set formulation=updated --set correction=false) ;;
+  total) sets=(--set formulation=total --set hourglass_stiffness="${HOURGLASS:-10}") ;;
+  corrected) sets=(--set formulation=updated --set correction=full) ;;
+  standard) sets=(--set formulation=updated --set correction=none) ;;
   *) echo "FORMULATION must be total, corrected or standard" >&2; exit 2 ;;
 esac
 alpha=${ALPHA:-0.2}  # artificial viscosity of the plate scene
