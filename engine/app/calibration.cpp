@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "engine/core/errors.hpp"
+#include "engine/material/presets.hpp"
 
 namespace mdsph::calibration {
 
@@ -252,25 +253,27 @@ Fit fit(const Curve& c, const Options& o) {
 }
 
 std::string table(const Fit& f) {
+  const material::MaterialPreset& t1 = material::kSaitoh2010;  // the paper's column
   char buf[2048];
   std::snprintf(buf, sizeof buf,
                 "Table 1: SPH material constants from the %s tension curve (%s hardening, %s "
                 "convention)\n"
                 "| quantity                      | symbol   | this fit   | paper (Table 1) |\n"
                 "|-------------------------------|----------|------------|-----------------|\n"
-                "| Young's modulus               | E (GPa)  | %10.2f | 311.1           |\n"
-                "| Poisson's ratio               | nu       | %10.4f | 0.361           |\n"
-                "| yield stress                  | s_y (GPa)| %10.3f | 7.002           |\n",
-                f.mode.c_str(), f.hardening.c_str(), f.convention.c_str(), f.E, f.nu, f.sigma_y);
+                "| Young's modulus               | E (GPa)  | %10.2f | %-15g |\n"
+                "| Poisson's ratio               | nu       | %10.4f | %-15g |\n"
+                "| yield stress                  | s_y (GPa)| %10.3f | %-15g |\n",
+                f.mode.c_str(), f.hardening.c_str(), f.convention.c_str(), f.E, t1.E_GPa, f.nu,
+                t1.nu, f.sigma_y, t1.sigma_y_GPa);
   std::string out = buf;
   if (f.hardening == "linear") {
     std::snprintf(buf, sizeof buf,
                   "| hardening modulus             | H (GPa)  | %10.2f | -               |\n", f.H);
   } else {
     std::snprintf(buf, sizeof buf,
-                  "| n-value (hardening exponent)  | n        | %10.4f | 0.3605          |\n"
-                  "| F-value (plastic coefficient) | F (GPa)  | %10.2f | 56.47           |\n",
-                  f.n, f.F);
+                  "| n-value (hardening exponent)  | n        | %10.4f | %-15g |\n"
+                  "| F-value (plastic coefficient) | F (GPa)  | %10.2f | %-15g |\n",
+                  f.n, t1.n, f.F, t1.F_GPa);
   }
   out += buf;
   std::snprintf(buf, sizeof buf,
