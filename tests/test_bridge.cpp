@@ -1,14 +1,14 @@
-// MD-SPH force bridging (engine/coupling/bridge_force.hpp, docs/physics.md §7) and the nanoindentation
-// scene: exact linear momentum of an isolated coupled slab, the interface patch test under
-// uniform uniaxial strain, option A/C consistency, and a short indentation run.
+// MD-SPH force bridging (engine/coupling/bridge_force.hpp, docs/physics.md §7) and the
+// nanoindentation scene: exact linear momentum of an isolated coupled slab, the interface patch
+// test under uniform uniaxial strain, option A/C consistency, and a short indentation run.
 #include <doctest/doctest.h>
 
 #include <cmath>
 #include <random>
 
 #include "approx.hpp"
-#include "engine/coupling/bridge_force.hpp"
 #include "engine/core/units.hpp"
+#include "engine/coupling/bridge_force.hpp"
 #include "scene_util.hpp"
 
 using namespace mdsph;
@@ -86,6 +86,41 @@ TEST_CASE("Bridge: an isolated coupled slab keeps its linear momentum over 10^4 
     CHECK(worst < 1e-12);
     for (const auto& v : ps.v()) REQUIRE(std::isfinite(v.norm()));
   }
+}
+
+TEST_CASE("Bridge: the ghost-force dead loads and the transition flags are in the field store") {
+  // ghost_correction = initial: after the first steps, `ghost_force` is nonzero exactly on the
+  // atoms that were in the transition region on the first step (the corrected ones).
+  Loaded s = load_text("bridge_store", column(8, 8, false, "saitoh2010", "B", "", "initial") +
+                                           "engines { engines_list, Integrator {} }\n");
+  auto& ps = s.scene.scene->particles;
+  const auto& bridge = test::engine<BridgeForce>(*s.pipeline, "BridgeForce");
+  REQUIRE(ps.has("transition"));
+  REQUIRE(ps.has("ghost_force"));
+  const std::vector<int> first = ps.get<int>("transition");  // after the step-0 pass
+  std::size_t flagged = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (first[i]) ++flagged;
+    if (first[i]) CHECK(ps.kind()[i] == int(Kind::MD));
+  }
+  CHECK(flagged == bridge.transition_atoms());
+  CHECK(flagged == 24);
+  s.pipeline->run(*s.scene.scene, 5);
+  const auto& g = ps.get<Vec3>("ghost_force");
+  std::size_t nonzero = 0;
+  Vec3 sum = Vec3::Zero();
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    CHECK((g[i].squaredNorm() > 0) == bool(first[i]));
+    nonzero += g[i].squaredNorm() > 0;
+    sum += g[i];
+  }
+  CHECK(nonzero == 24);
+  CHECK(sum.norm() < 1e-12);  // mean removed: linear momentum stays exact
+  // Without the correction the field is not allocated.
+  Loaded n = load_text("bridge_store_none", column(8, 8, false, "saitoh2010") +
+                                                "engines { engines_list, Integrator {} }\n");
+  CHECK(!n.scene.scene->particles.has("ghost_force"));
+  CHECK(n.scene.scene->particles.has("transition"));
 }
 
 TEST_CASE("Bridge patch test: uniform uniaxial strain across the interface (lj_consistent)") {
@@ -210,10 +245,10 @@ TEST_CASE("Bridge patch test: uniform uniaxial strain across the interface (lj_c
                                 << " GPa");
     CHECK(vmax < 2e-3);
     // Measured: B 1.431 vs 1.528 GPa (6.3 %: the interface atoms' free-surface forces relax the
-    // strain next to the interface and the bulk, docs/physics.md §7 (b) not met by the paper's bridge);
-    // B+initial 1.616 vs 1.689 (4.3 %), B+current 1.603 vs 1.677 (4.5 %). The rest is the SPH
-    // lattice sum: a relaxed SPH block carries its stress through a plane ~4 % less effectively.
-    // B+current with the TLSPH side: 1.6420 vs 1.6406 (0.08 %).
+    // strain next to the interface and the bulk, docs/physics.md §7 (b) not met by the paper's
+    // bridge); B+initial 1.616 vs 1.689 (4.3 %), B+current 1.603 vs 1.677 (4.5 %). The rest is the
+    // SPH lattice sum: a relaxed SPH block carries its stress through a plane ~4 % less
+    // effectively. B+current with the TLSPH side: 1.6420 vs 1.6406 (0.08 %).
     const double gap = std::abs(md_r - sph_r) / std::abs(sph_r);
     CHECK(gap < (ghost == "none" ? 0.08 : tl ? 0.01 : 0.05));
   }
@@ -295,14 +330,14 @@ TEST_CASE("nanoindent scene: sph_layers = 0, md_layers = 26 is the hybrid slab i
 }
 
 TEST_CASE("Bridge: a compressive pulse crosses the interface with the impedance transmission") {
-  // docs/physics.md §7 test (c). Column periodic in x, z: 80 MD layers over 40 SPH layers (saitoh2010).
-  // A band of atoms 40 layers above the interface starts with v_y = -v0 (Gaussian, 1/e half width
-  // 12 layers = 24 Å); it splits into two pulses of amplitude v0/2, the downward one crosses the
-  // interface. The interface and the free ends also move on their own from t = 0 (unbalanced LJ
-  // forces of the missing bonds, see the patch test), so the pulse is the difference between
-  // this run and the same column without the band. Peak particle velocity at a probe layer 8.5
-  // layers above (incident) and 8.5 below (transmitted) the interface; for velocity
-  // T = 2 Z_MD / (Z_MD + Z_SPH), Z = rho c, c_MD = sqrt(C11/rho0) = 112.9 Å/ps along [010]
+  // docs/physics.md §7 test (c). Column periodic in x, z: 80 MD layers over 40 SPH layers
+  // (saitoh2010). A band of atoms 40 layers above the interface starts with v_y = -v0 (Gaussian,
+  // 1/e half width 12 layers = 24 Å); it splits into two pulses of amplitude v0/2, the downward one
+  // crosses the interface. The interface and the free ends also move on their own from t = 0
+  // (unbalanced LJ forces of the missing bonds, see the patch test), so the pulse is the difference
+  // between this run and the same column without the band. Peak particle velocity at a probe
+  // layer 8.5 layers above (incident) and 8.5 below (transmitted) the interface; for velocity T = 2
+  // Z_MD / (Z_MD + Z_SPH), Z = rho c, c_MD = sqrt(C11/rho0) = 112.9 Å/ps along [010]
   // (docs/physics.md §7.4), c_SPH = c_L = 140.07 Å/ps: T = 0.8925. Measured 0.861 (-3.5 %); shorter
   // pulses transmit less (half width 4 / 8 layers: 0.796 / 0.835): the bridged interface acts
   // as a thin compliant layer (docs/results.md).

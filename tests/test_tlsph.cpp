@@ -1,7 +1,7 @@
-// Total-Lagrangian SPH (engine/sph/tlsph.hpp) against exact answers: the deformation gradient and the
-// velocity gradient of linear motions on every particle (surface included), zero stress and force
-// under rigid rotation, the uniaxial-strain modulus, exact linear and angular momentum, det F <= 0
-// as a numerical failure, and the plate period at coarse resolution.
+// Total-Lagrangian SPH (engine/sph/tlsph.hpp) against exact answers: the deformation gradient and
+// the velocity gradient of linear motions on every particle (surface included), zero stress and
+// force under rigid rotation, the uniaxial-strain modulus, exact linear and angular momentum, det F
+// <= 0 as a numerical failure, and the plate period at coarse resolution.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -55,8 +55,9 @@ TEST_CASE("TLSPH: linear motions give the exact F and L on every particle, surfa
   Mat3 L;
   L << 0.1, -0.3, 0.05, 0.2, -0.05, 0.0, 0.01, 0.07, 0.02;
   impose(s, F, L);
-  const auto& Fs = tl(s).deformation_gradient();
-  const auto& Ls = tl(s).velocity_gradient();
+  const auto& ps = s.scene.scene->particles;
+  const auto& Fs = ps.get<Mat3>("deformation_gradient");
+  const auto& Ls = ps.get<Mat3>("velocity_gradient");
   REQUIRE(Fs.size() == 216);
   double eF = 0, eL = 0;
   for (std::size_t i = 0; i < Fs.size(); ++i) {
@@ -68,6 +69,45 @@ TEST_CASE("TLSPH: linear motions give the exact F and L on every particle, surfa
   // density = rho0 / det F
   const auto& rho = s.scene.scene->particles.get<double>("density");
   CHECK(rho[0] == test::rel(1.6 / F.determinant(), 1e-12));
+}
+
+TEST_CASE("TLSPH: the per-particle state is in the field store") {
+  // A uniform stretch held for a few steps (no integrator): the store's deformation_gradient is
+  // the imposed F on every particle, and the reference configuration is the initial one.
+  Loaded s = load_text("tl_store", std::string(kBlock) +
+                                       "engines { ForceReset {}, TLSPH(with(materials.saitoh2010, "
+                                       "{ hardening = \"none\" })) }\n");
+  auto& ps = s.scene.scene->particles;
+  const std::vector<Vec3> x0 = ps.x();
+  const Mat3 F = Eigen::Vector3d(1.004, 0.997, 1.002).asDiagonal();
+  impose(s, F, Mat3::Zero());
+  for (int k = 0; k < 3; ++k)
+    for (auto& e : s.pipeline->engines()) e->step(*s.scene.scene);
+  const auto& Fs = ps.get<Mat3>("deformation_gradient");
+  REQUIRE(Fs.size() == ps.size());
+  CHECK(&tl(s).deformation_gradient() == &Fs);  // the accessor returns the field
+  CHECK(&tl(s).velocity_gradient() == &ps.get<Mat3>("velocity_gradient"));
+  double eF = 0, eX = 0, eV = 0, eL = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    eF = std::max(eF, (Fs[i] - F).norm());
+    eX = std::max(eX, (ps.get<Vec3>("reference_position")[i] - x0[i]).norm());
+    eV = std::max(eV, std::abs(ps.get<double>("reference_volume")[i] - ps.m()[i] / 1.6));
+    eL = std::max(eL, ps.get<Mat3>("velocity_gradient")[i].norm());
+  }
+  CHECK(eF < 1e-12);
+  CHECK(eX == 0.0);
+  CHECK(eV < 1e-12);
+  CHECK(eL < 1e-12);
+  // Rebuilding the reference pairs from the fields gives the same pairs.
+  const std::size_t pairs = tl(s).reference_pairs();
+  REQUIRE(pairs > 0);
+  auto& engine = const_cast<TLSPH&>(tl(s));
+  engine.rebuild_reference_pairs(*s.scene.scene);
+  CHECK(tl(s).reference_pairs() == pairs);
+  for (auto& e : s.pipeline->engines()) e->step(*s.scene.scene);
+  eF = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) eF = std::max(eF, (Fs[i] - F).norm());
+  CHECK(eF < 1e-12);
 }
 
 TEST_CASE("TLSPH: a rigid rotation leaves stress and forces zero") {

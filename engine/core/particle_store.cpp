@@ -39,24 +39,29 @@ const std::vector<FieldInfo>& field_catalogue() {
        "SPHDensity: an atom's summation-density normalisation c_i = sum_j m_j W_ij / rho0 on its "
        "first step (so that rho_i = rho0 then); 1 for SPH particles, 0 until set"},
       {"reference_position", FieldType::Vec3, "Å",
-       "position X in the reference configuration (total-Lagrangian SPH)"},
+       "position X in the reference configuration (TLSPH: every particle's position at setup; the "
+       "reference pairs are rebuilt from it)"},
       {"reference_volume", FieldType::Real, "Å³",
-       "volume V0 = m / rho0 in the reference configuration (total-Lagrangian SPH)"},
+       "volume V0 = m / rho0 in the reference configuration (TLSPH; 0 for atoms)"},
       {"deformation_gradient", FieldType::Mat3, "",
-       "deformation gradient F = dx/dX (total-Lagrangian SPH)"},
-      {"deformation_rate", FieldType::Mat3, "1/ps", "rate dF/dt of the deformation gradient"},
-      {"velocity_gradient", FieldType::Mat3, "1/ps", "velocity gradient L = dv/dx = dF/dt F^-1"},
+       "deformation gradient F = dx/dX of the last step (TLSPH; identity for atoms)"},
+      {"deformation_rate", FieldType::Mat3, "1/ps",
+       "rate dF/dt of the deformation gradient (TLSPH; zero for atoms)"},
+      {"velocity_gradient", FieldType::Mat3, "1/ps",
+       "velocity gradient L = dv/dx = dF/dt F^-1, F at mid-step unless TLSPH{midpoint = false} "
+       "(TLSPH; zero for atoms)"},
       {"reference_correction", FieldType::Mat3, "",
        "kernel gradient correction B = M^-1 of the reference configuration, M = sum_j V0_j "
-       "(X_j - X_i) (x) grad W (total-Lagrangian SPH, full 3x3)"},
+       "(X_j - X_i) (x) grad_i W (TLSPH, full 3x3; identity for atoms)"},
       {"piola_stress_corrected", FieldType::Mat3, "eV/Å³",
        "A = P B^T: first Piola-Kirchhoff stress P times the transposed reference correction, so "
-       "that a pair force is A grad W (total-Lagrangian SPH)"},
+       "that a pair force is A grad W (TLSPH; zero for atoms)"},
       {"transition", FieldType::Int, "",
-       "1 for an atom with an SPH particle within 2h (MD-SPH transition region, BridgeForce)"},
+       "1 for an atom with an SPH particle within 2h at the last step (MD-SPH transition region, "
+       "BridgeForce), else 0"},
       {"ghost_force", FieldType::Vec3, "eV/Å",
-       "dead load of the ghost-force correction on a particle (BridgeForce ghost_correction = "
-       "initial)"},
+       "dead load of the ghost-force correction on a particle, recorded on the first step and "
+       "subtracted at every step (BridgeForce ghost_correction = initial); zero where none"},
       {"neighbors", FieldType::Resource, "", "half Verlet neighbour list (Scene::neighbors)"},
       {"sph_wave_speed", FieldType::Resource, "",
        "SPH wave speeds c0 and cL (Scene::sph), set at setup from the material by SPHStress or "

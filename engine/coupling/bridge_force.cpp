@@ -84,6 +84,8 @@ void BridgeForce::declare(FieldAccess& access) const {
   access.writes("force");
   // Reads the SPH particles' stress (SPHStress, checked at setup) and writes the atoms'.
   access.writes("stress");
+  access.writes("transition");
+  if (ghost_ == Ghost::Initial) access.writes("ghost_force");
   access.reads("sph_wave_speed");  // set with the SPH stress by SPHStress or TLSPH
   access.needs_neighbors(cutoff_);
   access.needs_neighbors(access.sph().support());
@@ -92,7 +94,15 @@ void BridgeForce::declare(FieldAccess& access) const {
 void BridgeForce::setup(Scene& scene) {
   kernel_ = sph::scene_kernel(scene, name());
   w_dp_ = kernel_.w(scene.sph.spacing);
-  transition_.assign(scene.particles.size(), 0);
+  transition_ = &scene.particles.get<int>("transition");
+  if (ghost_ == Ghost::Initial) {
+    ghost_force_ = &scene.particles.get<Vec3>("ghost_force");
+    ghost_recorded_ = any_ghost_force(*ghost_force_);
+  }
+}
+
+bool BridgeForce::any_ghost_force(const std::vector<Vec3>& g) {
+  return std::any_of(g.begin(), g.end(), [](const Vec3& v) { return !v.isZero(0.0); });
 }
 
 // At each neighbour-list rebuild: the listed MD-SPH pairs, and the listed MD-MD pairs with an atom
@@ -132,6 +142,7 @@ void BridgeForce::step(Scene& scene) {
   const double reach2 = lj_needed ? std::max(support2, rc2) : support2;
 
   refresh_candidates(scene);
+  std::vector<int>& transition = *transition_;
   const auto& x = ps.x();
   const Vec3* shift = scene.neighbors.shift.data();
   // Pass 1: the MD-SPH pairs of this step (atom first) and the transition atoms.
@@ -147,11 +158,11 @@ void BridgeForce::step(Scene& scene) {
   });
   const std::vector<Vec3>& dxp = pairs_.dx;
   const std::vector<double>& r2p = pairs_.r2;
-  transition_.assign(n, 0);
+  std::fill(transition.begin(), transition.end(), 0);
   for_each_pair_in(pairs_, [&](std::size_t p, std::size_t a, std::size_t) {
-    if (r2p[p] < support2) transition_[a] = 1;
+    if (r2p[p] < support2) transition[a] = 1;
   });
-  n_transition_ = std::size_t(std::count(transition_.begin(), transition_.end(), char(1)));
+  n_transition_ = std::size_t(std::count(transition.begin(), transition.end(), 1));
 
   // Pass 2: stress of the transition atoms (tension positive, eV/Å³).
   std::vector<Mat3> acc(n, Mat3::Zero());
@@ -160,13 +171,13 @@ void BridgeForce::step(Scene& scene) {
     // W_i = sum_j x_ij (x) f_ij over LJ neighbours: atoms (pair loop) and SPH particles as
     // virtual atoms (the cached pairs). sigma_i = -W_i / (2 Omega_i).
     for_each_pair_in(md_md_, [&](std::size_t c, std::size_t i, std::size_t j) {
-      if (!(transition_[i] || transition_[j])) return;
+      if (!(transition[i] || transition[j])) return;
       const Vec3 d = md_md_.separation(c, x, shift);
       const double r2 = d.squaredNorm();
       if (r2 >= rc2) return;
       const Mat3 w = lj_.fpair(r2) * (d * d.transpose());
-      if (transition_[i]) acc[i] += w;
-      if (transition_[j]) acc[j] += w;
+      if (transition[i]) acc[i] += w;
+      if (transition[j]) acc[j] += w;
     });
     for_each_pair_in(pairs_, [&](std::size_t p, std::size_t a, std::size_t) {
       if (r2p[p] < rc2) acc[a] += lj_.fpair(r2p[p]) * (dxp[p] * dxp[p].transpose());
@@ -186,7 +197,7 @@ void BridgeForce::step(Scene& scene) {
   const bool as = art.stressed() && option_ != Option::A;
   if (as) R.assign(n, Mat3::Zero());
   for (std::size_t i = 0; i < n; ++i) {
-    if (!transition_[i]) continue;
+    if (!transition[i]) continue;
     const double rho_i = density_volume_ ? rho[i] : rho0;
     const Mat3 s = virtual_sites_ ? Mat3(-acc[i] * (rho_i / (2.0 * m[i]))) : Mat3(acc[i] / wsum[i]);
     sigma[i] = to_sym6(s);
@@ -250,7 +261,7 @@ void BridgeForce::step(Scene& scene) {
     const Vec3 share = total / double(n_transition_);
     auto& f = ps.f();
     for (std::size_t i = 0; i < n; ++i)
-      if (transition_[i]) f[i] -= share;
+      if (transition[i]) f[i] -= share;
   }
 }
 
@@ -258,25 +269,30 @@ void BridgeForce::step(Scene& scene) {
 // of a transition atom is what the coupled model gives it beyond the reference full-MD model on
 // the initial configuration, i.e. its bridge force minus the LJ force the SPH particles would
 // exert as atoms (option A). SPH partners get none: their bridge force is what full SPH would
-// give them. Recorded on the first step, mean removed (so linear momentum stays exact),
-// subtracted at every step. `before` holds f before this step's bridge forces (first step).
+// give them. Recorded on the first step into the field `ghost_force` (zero on particles that
+// are not corrected), mean removed (so linear momentum stays exact), subtracted at every step.
+// `before` holds f before this step's bridge forces (first step).
 void BridgeForce::correct_ghost_forces(std::vector<Vec3>& f, const std::vector<Vec3>& before) {
+  const std::vector<int>& transition = *transition_;
+  std::vector<Vec3>& ghost = *ghost_force_;
   if (!ghost_recorded_) {
     std::vector<Vec3> r(f.size(), Vec3::Zero());
     for (std::size_t i = 0; i < f.size(); ++i)
-      if (transition_[i]) r[i] = f[i] - before[i];
+      if (transition[i]) r[i] = f[i] - before[i];
     for_each_pair_in(pairs_, [&](std::size_t p, std::size_t a, std::size_t) {
-      if (pairs_.r2[p] < lj_.rc2 && transition_[a]) r[a] -= lj_.fpair(pairs_.r2[p]) * pairs_.dx[p];
+      if (pairs_.r2[p] < lj_.rc2 && transition[a]) r[a] -= lj_.fpair(pairs_.r2[p]) * pairs_.dx[p];
     });
     Vec3 mean = Vec3::Zero();
+    std::size_t corrected = 0;
     for (std::size_t i = 0; i < f.size(); ++i)
-      if (transition_[i]) ghost_index_.push_back(std::int32_t(i)), mean += r[i];
-    if (!ghost_index_.empty()) mean /= double(ghost_index_.size());
-    for (const std::int32_t i : ghost_index_) ghost_force_.push_back(r[std::size_t(i)] - mean);
+      if (transition[i]) ++corrected, mean += r[i];
+    if (corrected > 0) mean /= double(corrected);
+    for (std::size_t i = 0; i < f.size(); ++i)
+      ghost[i] = transition[i] ? Vec3(r[i] - mean) : Vec3(Vec3::Zero());
     ghost_recorded_ = true;
   }
-  for (std::size_t k = 0; k < ghost_index_.size(); ++k)
-    f[std::size_t(ghost_index_[k])] -= ghost_force_[k];
+  // Zero where no correction was recorded: f - 0 leaves f unchanged, to the bit.
+  for (std::size_t i = 0; i < f.size(); ++i) f[i] -= ghost[i];
 }
 
 }  // namespace mdsph

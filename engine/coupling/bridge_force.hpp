@@ -10,9 +10,10 @@
 // Omega_i = m_i/rho_i with rho_i from SPHDensity (atom_volume = "density") or m_i/rho0
 // ("constant"). The atom stress is written to `stress` (read by outputs and control volumes).
 // ghost_correction = "initial" subtracts the first step's ghost forces of the transition atoms
-// (bridge minus LJ across) as dead loads, so the unstrained interface is in equilibrium;
-// "current" subtracts this step's ghost forces (force-based coupling: the atoms feel LJ across,
-// the SPH particles the bridge force, the pair imbalance spread over the transition atoms).
+// (bridge minus LJ across) as dead loads (the field `ghost_force`), so the unstrained interface is
+// in equilibrium; "current" subtracts this step's ghost forces (force-based coupling: the atoms
+// feel LJ across, the SPH particles the bridge force, the pair imbalance spread over the
+// transition atoms). Per-particle state is in the store (`transition`, `ghost_force`).
 #pragma once
 
 #include <cstdint>
@@ -51,6 +52,7 @@ class BridgeForce : public Engine {
  private:
   void refresh_candidates(const Scene& scene);
   void correct_ghost_forces(std::vector<Vec3>& f, const std::vector<Vec3>& before);
+  static bool any_ghost_force(const std::vector<Vec3>& g);
 
   enum class Option { A, B, C };
   Option option_ = Option::B;
@@ -59,18 +61,21 @@ class BridgeForce : public Engine {
   double cutoff_, core_;
   enum class Ghost { None, Initial, Current };
   Ghost ghost_ = Ghost::None;
+  // Whether the dead loads are recorded: false until the first step, and at setup derived from
+  // the store (some `ghost_force` entry nonzero), so restored fields would give it back.
   bool ghost_recorded_ = false;
-  std::vector<std::int32_t> ghost_index_;  // particles corrected, and their dead loads (eV/Å)
-  std::vector<Vec3> ghost_force_;
+  std::vector<Vec3>* ghost_force_ = nullptr;  // the field: dead load per particle (eV/Å), or zero
   LJPair lj_;
   sph::Kernel kernel_;
   double w_dp_ = 1.0;
-  // MD-SPH pairs within max(2h, rc) of this step: i the atom, j the SPH particle, dx = x_atom -
-  // x_sph.
+  // Derived data, rebuilt from the positions and the neighbour list (not state): the MD-SPH pairs
+  // within max(2h, rc) of this step (i the atom, j the SPH particle, dx = x_atom - x_sph) and the
+  // candidate pairs (neighbour-list entries) since the last list build.
   SeparatedPairs pairs_;
-  ImagePairs mixed_, md_md_;      // candidates (neighbour-list entries) since the last list build
-  long built_ = -1;               // NeighborList::builds() they were taken from
-  std::vector<char> transition_;  // per particle: atom with an SPH particle within 2h
+  ImagePairs mixed_, md_md_;
+  long built_ = -1;  // NeighborList::builds() the candidates were taken from
+  // The field `transition`: 1 for an atom with an SPH particle within 2h (this step), else 0.
+  std::vector<int>* transition_ = nullptr;
   std::size_t n_transition_ = 0;
 };
 

@@ -1,5 +1,6 @@
 #include "engine/sph/tlsph.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -51,6 +52,14 @@ void TLSPH::declare(FieldAccess& access) const {
   access.writes("pressure");
   access.writes("stress");
   access.writes("sph_wave_speed");  // c0, cL from the material, at setup
+  // The reference configuration (setup) and the per-particle state of each step.
+  access.writes("reference_position");
+  access.writes("reference_volume");
+  access.writes("reference_correction");
+  access.writes("deformation_gradient");
+  access.writes("deformation_rate");
+  access.writes("velocity_gradient");
+  access.writes("piola_stress_corrected");
   // TLSPH keeps its own reference pairs; a CellBinner listed with it (coupled engines) builds
   // at least the kernel support.
   access.needs_neighbors(access.sph().support());
@@ -60,6 +69,14 @@ void TLSPH::setup(Scene& scene) {
   kernel_ = sph::scene_kernel(scene, name());
   scene.sph.c0 = solid_.bulk_sound_speed(scene.sph.rho0);
   scene.sph.cL = solid_.longitudinal_wave_speed(scene.sph.rho0);
+  auto& ps = scene.particles;
+  X_ = &ps.get<Vec3>("reference_position");
+  V0_ = &ps.get<double>("reference_volume");
+  B_ = &ps.get<Mat3>("reference_correction");
+  F_ = &ps.get<Mat3>("deformation_gradient");
+  Fdot_ = &ps.get<Mat3>("deformation_rate");
+  L_ = &ps.get<Mat3>("velocity_gradient");
+  A_ = &ps.get<Mat3>("piola_stress_corrected");
   build_reference(scene);
   auto& rho = scene.particles.get<double>("density");
   const auto& kind = scene.particles.kind();
@@ -68,18 +85,51 @@ void TLSPH::setup(Scene& scene) {
   guard_.at_setup(scene, kernel_.h, name());
 }
 
-// Reference pairs from a one-off neighbour list of the initial positions (periodic images
-// explicit, so boxes shorter than the kernel support are exact), and the correction B = M^-1.
+// The reference configuration: X = the positions at setup, V0 = m / rho0, the reference pairs,
+// and the correction B = M^-1.
 void TLSPH::build_reference(Scene& scene) {
   auto& ps = scene.particles;
   const std::size_t n = ps.size();
+  const int* kind = ps.kind().data();
+  n_ref_ = n;
+  std::vector<Vec3>& X = *X_;
+  std::vector<double>& V0 = *V0_;
+  std::vector<Mat3>& B = *B_;
+  X = ps.x();
+  rebuild_reference_pairs(scene);
+  for (std::size_t i = 0; i < n; ++i)
+    V0[i] = kind[i] == int(Kind::SPH) ? ps.m()[i] / scene.sph.rho0 : 0.0;
+  std::vector<Mat3> M(n, Mat3::Zero());
+  for_each_pair_in(ref_, [&](std::size_t p, std::size_t i, std::size_t j) {
+    const Mat3 xg = ref_.X[p] * ref_.grad[p].transpose();  // (X_j - X_i) (x) grad_i W: same for j
+    M[i] += V0[j] * xg;
+    M[j] += V0[i] * xg;
+  });
+  for (std::size_t i = 0; i < n; ++i) {
+    B[i] = Mat3::Identity();
+    if (kind[i] != int(Kind::SPH)) continue;
+    const double det = M[i].determinant();
+    if (!(std::abs(det) > 1e-3)) {
+      std::ostringstream os;
+      os << "the reference neighbourhood is too incomplete for the gradient correction (det M = "
+         << det << ", " << ref_.size() << " pairs in all); check the spacing and h_factor";
+      throw NumericalError(name(), scene.step, ps.id()[i], os.str());
+    }
+    B[i] = M[i].inverse();
+  }
+}
+
+// Reference pairs from a one-off neighbour list of the reference positions (periodic images
+// explicit, so boxes shorter than the kernel support are exact).
+void TLSPH::rebuild_reference_pairs(const Scene& scene) {
+  const auto& ps = scene.particles;
   const int* kind = ps.kind().data();
   const sph::KernelTable k(kernel_);
   const double rc = k.support();
   NeighborList list;
   list.cutoff = rc;
   list.skin = 1e-6 * rc;
-  std::vector<Vec3> x = ps.x();
+  std::vector<Vec3> x = ps.get<Vec3>("reference_position");  // a copy: build() wraps it
   list.build(scene.box, x, omp_get_max_threads());
   ref_.clear();
   for_each_list_entry(list, [&](std::size_t e, std::size_t i, std::size_t j) {
@@ -89,41 +139,23 @@ void TLSPH::build_reference(Scene& scene) {
     if (!(r < rc) || r == 0.0) return;
     ref_.add(i, j, X, k.grad(-X, r), k.w(r));  // grad_i W(X_i - X_j)
   });
-  V0_.assign(n, 0.0);
-  for (std::size_t i = 0; i < n; ++i)
-    if (kind[i] == int(Kind::SPH)) V0_[i] = ps.m()[i] / scene.sph.rho0;
-  std::vector<Mat3> M(n, Mat3::Zero());
-  for_each_pair_in(ref_, [&](std::size_t p, std::size_t i, std::size_t j) {
-    const Mat3 xg = ref_.X[p] * ref_.grad[p].transpose();  // (X_j - X_i) (x) grad_i W: same for j
-    M[i] += V0_[j] * xg;
-    M[j] += V0_[i] * xg;
-  });
-  B_.assign(n, Mat3::Identity());
-  for (std::size_t i = 0; i < n; ++i) {
-    if (kind[i] != int(Kind::SPH)) continue;
-    const double det = M[i].determinant();
-    if (!(std::abs(det) > 1e-3)) {
-      std::ostringstream os;
-      os << "the reference neighbourhood is too incomplete for the gradient correction (det M = "
-         << det << ", " << ref_.size() << " pairs in all); check the spacing and h_factor";
-      throw NumericalError(name(), scene.step, ps.id()[i], os.str());
-    }
-    B_[i] = M[i].inverse();
-  }
 }
 
 void TLSPH::step(Scene& scene) {
   auto& ps = scene.particles;
   const std::size_t n = ps.size();
-  if (V0_.size() != n)
+  if (n_ref_ != n)
     throw ConfigError(name() + ": the particle count changed after setup (" +
-                      std::to_string(V0_.size()) + " -> " + std::to_string(n) +
+                      std::to_string(n_ref_) + " -> " + std::to_string(n) +
                       "); total-Lagrangian SPH keeps its reference configuration");
   const auto& x = ps.x();
   const auto& v = ps.v();
   const auto& m = ps.m();
   const int* kind = ps.kind().data();
   const int threads = omp_get_max_threads();
+  const std::vector<double>& V0 = *V0_;
+  const std::vector<Mat3>& B = *B_;
+  std::vector<Mat3>&F_s = *F_, &Fdot_s = *Fdot_, &L_s = *L_, &A_s = *A_;
   const std::vector<Vec3>& X0 = ref_.X;
   const std::vector<Vec3>& gw = ref_.grad;
   const Vec3 box_len = scene.box.length();
@@ -146,8 +178,8 @@ void TLSPH::step(Scene& scene) {
       Mat3* fd = bd.for_thread(t);
       const Mat3 xg = current(p, i, j) * gw[p].transpose();
       const Mat3 vg = (v[j] - v[i]) * gw[p].transpose();
-      f[i] += V0_[j] * xg, f[j] += V0_[i] * xg;
-      fd[i] += V0_[j] * vg, fd[j] += V0_[i] * vg;
+      f[i] += V0[j] * xg, f[j] += V0[i] * xg;
+      fd[i] += V0[j] * vg, fd[j] += V0[i] * vg;
     });
     bf.reduce();
     bd.reduce();
@@ -161,15 +193,15 @@ void TLSPH::step(Scene& scene) {
   const material::SolidMaterial& solid = solid_;
   const double rho0 = scene.sph.rho0, dt = scene.dt;
   const bool advance = !scene.initial_pass;
-  F_.assign(n, Mat3::Identity());
-  Fdot_.assign(n, Mat3::Zero());
-  L_.assign(n, Mat3::Zero());
-  A_.assign(n, Mat3::Zero());
+  std::fill(F_s.begin(), F_s.end(), Mat3::Identity());
+  std::fill(Fdot_s.begin(), Fdot_s.end(), Mat3::Zero());
+  std::fill(L_s.begin(), L_s.end(), Mat3::Zero());
+  std::fill(A_s.begin(), A_s.end(), Mat3::Zero());
   std::vector<char> bad(n, 0);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (kind[i] != int(Kind::SPH)) continue;
-    const Mat3 F = Fraw[i] * B_[i];
+    const Mat3 F = Fraw[i] * B[i];
     const double J = F.determinant();
     if (!(J > 0.0) || !std::isfinite(J)) {
       bad[i] = 1;
@@ -179,13 +211,13 @@ void TLSPH::step(Scene& scene) {
     // L = dF/dt F^-1 with F at the middle of the step (the velocities are the mid-step ones):
     // a rigid rotation increment then gives an exactly antisymmetric L (the Cayley transform),
     // where F at the end of the step would give a spurious D of -omega^2 dt / 2.
-    const Mat3 Fdot = Fdraw[i] * B_[i];
+    const Mat3 Fdot = Fdraw[i] * B[i];
     const Mat3 L =
         advance && midpoint_ ? Mat3(Fdot * (F - 0.5 * dt * Fdot).inverse()) : Mat3(Fdot * Finv);
-    F_[i] = F, Fdot_[i] = Fdot, L_[i] = L;
+    F_s[i] = F, Fdot_s[i] = Fdot, L_s[i] = L;
     rho[i] = rho0 / J;
     const Mat3 s = solid.update(fields, i, L, rho[i], rho0, dt, advance);
-    A_[i] = J * s * Finv.transpose() * B_[i].transpose();
+    A_s[i] = J * s * Finv.transpose() * B[i].transpose();
   }
   for (std::size_t i = 0; i < n; ++i)
     if (bad[i])
@@ -202,8 +234,8 @@ void TLSPH::step(Scene& scene) {
   const std::vector<double>& w0 = ref_.w;
   for_each_pair_in(ref_, threads, [&](int t, std::size_t p, std::size_t i, std::size_t j) {
     Vec3* f = force.for_thread(t);
-    const double vv = V0_[i] * V0_[j];
-    Vec3 fij = vv * ((A_[i] + A_[j]) * gw[p]);
+    const double vv = V0[i] * V0[j];
+    Vec3 fij = vv * ((A_s[i] + A_s[j]) * gw[p]);
     if (hg > 0 || viscous) {
       const Vec3 xij = current(p, i, j);
       const double r = xij.norm();
@@ -211,7 +243,7 @@ void TLSPH::step(Scene& scene) {
       const double X2 = X0[p].squaredNorm();
       if (hg > 0) {
         // Parts of x_ij that the linear fields of i and j do not predict, along the pair.
-        const double di = (xij - F_[i] * X0[p]).dot(e), dj = (xij - F_[j] * X0[p]).dot(e);
+        const double di = (xij - F_s[i] * X0[p]).dot(e), dj = (xij - F_s[j] * X0[p]).dot(e);
         fij += (hg * vv * w0[p] / X2 * (di + dj)) * e;
       }
       if (viscous) {

@@ -48,10 +48,16 @@ class TLSPH : public Engine {
   void step(Scene& scene) override;
 
   const material::J2Material& material() const { return solid_.j2; }
-  // Deformation gradient and velocity gradient (1/ps) of each particle at the last step, for tests.
-  const std::vector<Mat3>& deformation_gradient() const { return F_; }
-  const std::vector<Mat3>& velocity_gradient() const { return L_; }
+  // Deformation gradient and velocity gradient (1/ps) of each particle at the last step: the
+  // store's fields `deformation_gradient` and `velocity_gradient` (identity and zero for atoms).
+  const std::vector<Mat3>& deformation_gradient() const { return *F_; }
+  const std::vector<Mat3>& velocity_gradient() const { return *L_; }
   std::size_t reference_pairs() const { return ref_.size(); }
+
+  // Rebuilds the reference pairs from the fields `reference_position` and `kind` alone (the box
+  // must be the one at setup): setup calls it after writing the reference configuration, and a
+  // restart with the fields restored would call it to get the same pairs in the same order.
+  void rebuild_reference_pairs(const Scene& scene);
 
  private:
   void build_reference(Scene& scene);
@@ -62,12 +68,16 @@ class TLSPH : public Engine {
   sph::ArtificialTerms terms_;  // Monaghan viscosity only (no artificial stress)
   sph::TimeStepGuard guard_;
   sph::Kernel kernel_;
-  // Reference pairs (i < j or images), each once: X = X_j + image shift - X_i (Å), grad_i W(X)
+  // Derived cache, rebuilt exactly from the field `reference_position` (rebuild_reference_pairs):
+  // reference pairs (i < j or images), each once: X = X_j + image shift - X_i (Å), grad_i W(X)
   // (1/Å⁴), W(X) (1/Å³).
   ReferencePairs ref_;
-  // Per particle: reference volume (Å³), B = M^-1, F, dF/dt, L, and A = P B^T (so P G = A grad W).
-  std::vector<double> V0_;
-  std::vector<Mat3> B_, F_, Fdot_, L_, A_;
+  std::size_t n_ref_ = 0;  // particle count at setup
+  // The evolving per-particle state lives in the store (resolved at setup): reference volume
+  // (Å³), B = M^-1, F, dF/dt, L, and A = P B^T (so P G = A grad W).
+  std::vector<Vec3>* X_ = nullptr;
+  std::vector<double>* V0_ = nullptr;
+  std::vector<Mat3>*B_ = nullptr, *F_ = nullptr, *Fdot_ = nullptr, *L_ = nullptr, *A_ = nullptr;
 };
 
 }  // namespace mdsph
