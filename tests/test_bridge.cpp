@@ -28,8 +28,9 @@ std::string column(int md, int sph, bool periodic, const std::string& material,
                                     "\", ghost_correction = \"" + ghost + "\"" + visc + " }";
   const std::string sph_side =
       total ? "  SPHDensity {}, TLSPH(materials." + material + "), " + bridge_engine + " }\n"
-            : "  SPHDensity {}, SPHStress(materials." + material + "), " + bridge_engine +
-                  ",\n  SPHForce { " + viscosity + " } }\n";
+            : "  SPHDensity {}, SPHStress(with(materials." + material +
+                  ", { correction = false })), " + bridge_engine + ",\n  SPHForce { " + viscosity +
+                  " } }\n";
   const int cells_y = (md + sph) / 2;
   const std::string per = periodic ? "true" : "false";
   const std::string pad = periodic ? "0" : "20";
@@ -398,7 +399,8 @@ TEST_CASE("BridgeForce core: an overlapping atom-SPH pair gets F_LJ(r) - F_LJ(co
         "select { region = { lo = {-1, 1.5, -1}, hi = {2, 4, 2} }, kind = \"md\" }\n"
         "sph { spacing = lj_aluminium.spacing, h_factor = 1.3, rho0 = lj_aluminium.rho0 }\n"
         "simulation { dt = 0.001, steps = 1 }\n"
-        "engines { ForceReset {}, CellBinner {}, SPHDensity {}, SPHStress(materials.saitoh2010),\n"
+        "engines { ForceReset {}, CellBinner {}, SPHDensity {},\n"
+        "  SPHStress(with(materials.saitoh2010, { correction = false })),\n"
         "  BridgeForce { core = " +
             std::to_string(core) + ", artificial_stress = false } }\n");
     return s.scene.scene->particles.f();

@@ -16,8 +16,10 @@ namespace mdsph {
 ParamSchema SPHStress::schema() {
   ParamSchema s = material::SolidMaterial::schema();
   s.push_back(
-      p_bool("correction", false,
-             "first-order kernel gradient correction (Randles-Libersky) of the velocity gradient"));
+      p_bool("correction", true,
+             "first-order kernel gradient correction (Randles-Libersky) of the velocity gradient: "
+             "exact for linear velocity fields, also at free surfaces (false: the plain SPH "
+             "gradient of the paper, which gives a rigidly rotating body a spurious strain rate)"));
   s.push_back(
       p_bool("atoms", true,
              "MD-SPH coupling (docs/physics.md §7.2): MD atoms count as neighbours in the velocity "

@@ -20,7 +20,7 @@ engines {
   ForceReset {},
   CellBinner { skin = 0.5 },
   SPHDensity {},
-  SPHStress(materials.saitoh2010),
+  SPHStress(with(materials.saitoh2010, { correction = false })),
   SPHForce {},
   Integrator {},
   Probe { name = "eps_p", field = "plastic_strain", every = p.steps },
