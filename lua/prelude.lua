@@ -55,8 +55,9 @@ end
 --               | "total"    [SPHDensity], TLSPH, [BridgeForce] (total-Lagrangian, hourglass control)
 --   material    the material table (materials.saitoh2010, load_material(...))
 --   hardening   replaces the material's hardening law ("none" runs elastic)
---   correction  updated only: "none" (plain SPH), "gradient" (kernel-corrected velocity
---               gradient) or "full" (also the corrected, angular-momentum-conserving force)
+--   correction  updated only: "none" (plain SPH, the paper's), "gradient" (kernel-corrected
+--               velocity gradient, the default) or "full" (also the corrected,
+--               angular-momentum-conserving force)
 --   alpha, beta artificial viscosity; artificial_stress (updated only, boolean)
 --   hourglass_stiffness   TLSPH's hourglass-control coefficient (total only)
 --   hourglass_damping     SPHForce's zero-energy-mode damping, 1/ps (updated only)
@@ -96,7 +97,7 @@ function sph_solid(o)
     error("sph_solid: formulation = " .. tostring(o.formulation) .. " is not valid; valid: updated, total", 2)
   end
   only("total", "hourglass_stiffness")
-  local corr = o.correction
+  local corr = o.correction or "gradient"  -- the engines' defaults: SPHStress corrected
   if corr ~= "none" and corr ~= "gradient" and corr ~= "full" then
     error("sph_solid: correction = " .. tostring(corr) .. " is not valid; valid: none, gradient, full", 2)
   end

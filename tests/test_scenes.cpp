@@ -162,6 +162,49 @@ TEST_CASE("params{}: choices, unset, presets and renamed parameters; plan prints
              "params: s = c is not valid; valid values: a");
 }
 
+TEST_CASE("sph_solid{}: the SPH engines of a solid, and its keys checked") {
+  const std::string sph = "sph { spacing = 2.5, rho0 = 1.6 }\n";
+  {  // updated: SPHDensity, SPHStress (corrected gradient by default), SPHForce
+    const std::string text =
+        scene_text(sph,
+                   "  ForceReset {}, CellBinner {},\n"
+                   "  sph_solid { formulation = \"updated\", material = materials.saitoh2010 },\n"
+                   "  Integrator {},\n");
+    LoadedScene loaded = load_scene(write_scene("sph_solid_updated", text), {});
+    std::vector<std::string> names;
+    for (const auto& e : loaded.engines) names.push_back(e->name());
+    CHECK(names == std::vector<std::string>{"ForceReset", "CellBinner", "SPHDensity", "SPHStress",
+                                            "SPHForce", "Integrator"});
+    CHECK(loaded.engines[3]->params().get_bool("correction"));
+    CHECK_FALSE(loaded.engines[4]->params().get_bool("correction"));
+  }
+  {  // total with a bridge: SPHDensity (the atoms' densities), TLSPH, BridgeForce
+    const std::string text = scene_text(
+        sph,
+        "  ForceReset {}, CellBinner {},\n"
+        "  sph_solid { formulation = \"total\", material = materials.saitoh2010,\n"
+        "              hourglass_stiffness = 3, bridge = { ghost_correction = \"current\" } },\n"
+        "  Integrator {},\n");
+    LoadedScene loaded = load_scene(write_scene("sph_solid_total", text), {});
+    REQUIRE(loaded.engines.size() == 6);
+    CHECK(loaded.engines[2]->name() == "SPHDensity");
+    CHECK(loaded.engines[3]->name() == "TLSPH");
+    CHECK(loaded.engines[3]->params().get_real("hourglass") == 3.0);
+    CHECK(loaded.engines[4]->name() == "BridgeForce");
+    CHECK(loaded.engines[4]->params().get_string("ghost_correction") == "current");
+  }
+  expect_bad("sph_solid_key",
+             scene_text(sph,
+                        "  sph_solid { formulation = \"total\", material = materials.saitoh2010,"
+                        " colour = 1 },\n"),
+             7, "sph_solid: unknown key 'colour'");
+  expect_bad("sph_solid_mix",
+             scene_text(sph,
+                        "  sph_solid { formulation = \"total\", material = materials.saitoh2010,"
+                        " correction = \"full\" },\n"),
+             7, "sph_solid: correction applies to formulation = updated, not total");
+}
+
 TEST_CASE("bad extended-XYZ input names the data file line") {
   const auto dir = test::temp_dir("bad_xyz");
   const auto xyz = (dir / "bad.xyz").string();
