@@ -191,7 +191,8 @@ TEST_CASE("RigidDriver: the group turns rigidly, and an unfixed group is an erro
     CHECK(ev < 1e-12);
   }
 
-  // Without the group in the Integrator's fixed list another engine moves it: exit-2 error.
+  // Without the group in the Integrator's fixed list the Integrator moves it too: a ConfigError
+  // (exit 2) when the pipeline is set up, so `mdsph plan` finds it, naming the RigidDriver's line.
   const std::string text =
       "box { lo = {-10, -10, -10}, hi = {10, 10, 10}, periodic = {false, false, false} }\n"
       "block { lo = {-4, -4, -4}, hi = {4, 4, 4}, spacing = 2, density = 1.6, group = \"c\" }\n"
@@ -199,8 +200,16 @@ TEST_CASE("RigidDriver: the group turns rigidly, and an unfixed group is an erro
       "simulation { dt = 0.001, steps = 2 }\n"
       "engines { ForceReset {}, Integrator {}, RigidDriver { group = \"c\", omega = 0.1, x = 0, "
       "y = 0, z = 0 } }\n";
-  Loaded bad = test::load_text("rigid_unfixed", text);
-  CHECK_THROWS_AS(bad.pipeline->run(*bad.scene.scene, 2), ConfigError);
+  std::string message;
+  try {
+    test::load_text("rigid_unfixed", text);
+  } catch (const ConfigError& e) {
+    message = e.message();
+  }
+  INFO(message);
+  CHECK(message.find("rigid_unfixed.lua:5: RigidDriver places group 'c', which Integrator") !=
+        std::string::npos);
+  CHECK(message.find("list it in Integrator{ fixed = { \"c\" } }") != std::string::npos);
 }
 
 TEST_CASE("Driven cylinder keeps turning with the driver for three revolutions (fix on)") {

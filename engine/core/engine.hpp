@@ -64,6 +64,14 @@ class FieldAccess {
   // An optional output, computed only on steps where an engine that reads it runs.
   void provides(std::string_view field) { provides_.emplace_back(field); }
   void needs_neighbors(double cutoff) { cutoff_ = cutoff > cutoff_ ? cutoff : cutoff_; }
+  // Who moves which particles: an engine that places a group itself (RigidDriver), and a time
+  // integrator that moves every particle except the groups it holds. The pipeline checks that
+  // no integrator moves a placed group.
+  void places_group(std::string_view group) { placed_groups_.emplace_back(group); }
+  void integrates_all_but(std::vector<std::string> held) {
+    integrates_ = true;
+    held_groups_ = std::move(held);
+  }
 
   const std::vector<std::string>& reads() const { return reads_; }
   const std::vector<std::string>& optional_reads() const { return optional_reads_; }
@@ -71,10 +79,15 @@ class FieldAccess {
   const std::vector<std::string>& writes() const { return writes_; }
   const std::vector<std::string>& provides() const { return provides_; }
   double neighbor_cutoff() const { return cutoff_; }
+  const std::vector<std::string>& placed_groups() const { return placed_groups_; }
+  bool integrates() const { return integrates_; }
+  const std::vector<std::string>& held_groups() const { return held_groups_; }
 
  private:
   const SPHSettings* sph_ = nullptr;
   std::vector<std::string> reads_, optional_reads_, samples_, writes_, provides_;
+  std::vector<std::string> placed_groups_, held_groups_;
+  bool integrates_ = false;
   double cutoff_ = 0.0;
 };
 

@@ -56,6 +56,15 @@ void Pipeline::declare(const Scene& scene) {
 void Pipeline::setup(Scene& scene) {
   if (engines_.empty()) throw ConfigError("the scene lists no engines (call engines{...})");
   declare(scene);
+  // A group placed by one engine (RigidDriver) must be held by every time integrator.
+  for (std::size_t k = 0; k < engines_.size(); ++k)
+    for (const auto& g : access_[k].placed_groups())
+      for (std::size_t l = 0; l < engines_.size(); ++l)
+        if (access_[l].integrates() && !contains(access_[l].held_groups(), g))
+          throw ConfigError(engines_[k]->name() + " places group '" + g + "', which " +
+                                where(*engines_[l]) + " also moves; list it in " +
+                                engines_[l]->name() + "{ fixed = { \"" + g + "\" } }",
+                            engines_[k]->origin());
   std::set<std::string> available;
   for (const auto& f : field_catalogue())
     if (f.initial()) available.insert(f.name);

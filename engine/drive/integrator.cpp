@@ -34,6 +34,7 @@ void Integrator::declare(FieldAccess& access) const {
   access.reads("group");
   access.writes("position");
   access.writes("velocity");
+  access.integrates_all_but(params().get_list("fixed"));
 }
 
 void Integrator::setup(Scene& scene) {

@@ -38,6 +38,7 @@ void RigidDriver::declare(FieldAccess& access) const {
   access.writes("position");
   access.writes("velocity");
   access.writes("observables");  // NAME_torque_x/y/z, NAME_angle
+  access.places_group(params().get_string("group"));
 }
 
 void RigidDriver::setup(Scene& scene) {
