@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/core/params.hpp"
+#include "engine/core/sph_settings.hpp"
 #include "engine/core/tensor.hpp"
 #include "engine/material/constitutive.hpp"
 #include "engine/material/material_params.hpp"
@@ -40,6 +41,11 @@ struct SolidMaterial {
   // Bulk sound speed c0 = sqrt(K/rho0) and longitudinal wave speed cL = sqrt((K + 4G/3)/rho0).
   double bulk_sound_speed(double rho0) const;
   double longitudinal_wave_speed(double rho0) const;
+  // Set the scene's SPH wave speeds c0, cL (the resource sph_wave_speed) from this material.
+  void publish_wave_speeds(SPHSettings& sph) const {
+    sph.c0 = bulk_sound_speed(sph.rho0);
+    sph.cL = longitudinal_wave_speed(sph.rho0);
+  }
 
   // The constitutive update of particle i with velocity gradient L (1/ps) and density rho: when
   // `advance`, the Jaumann-rate Hooke predictor and J2 radial return over dt (S, eps_p, yielded

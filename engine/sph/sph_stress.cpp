@@ -54,8 +54,7 @@ void SPHStress::declare(FieldAccess& access) const {
 
 void SPHStress::setup(Scene& scene) {
   kernel_ = sph::scene_kernel(scene, name());
-  scene.sph.c0 = solid_.bulk_sound_speed(scene.sph.rho0);
-  scene.sph.cL = solid_.longitudinal_wave_speed(scene.sph.rho0);
+  solid_.publish_wave_speeds(scene.sph);
   atoms_ = false;
   for (int k : scene.particles.kind()) atoms_ = atoms_ || (couple_atoms_ && k == int(Kind::MD));
   want_rate_ = scene.particles.has("strain_rate") ? scene.demand_flag("strain_rate") : nullptr;

@@ -67,8 +67,7 @@ void TLSPH::declare(FieldAccess& access) const {
 
 void TLSPH::setup(Scene& scene) {
   kernel_ = sph::scene_kernel(scene, name());
-  scene.sph.c0 = solid_.bulk_sound_speed(scene.sph.rho0);
-  scene.sph.cL = solid_.longitudinal_wave_speed(scene.sph.rho0);
+  solid_.publish_wave_speeds(scene.sph);
   auto& ps = scene.particles;
   X_ = &ps.get<Vec3>("reference_position");
   V0_ = &ps.get<double>("reference_volume");
