@@ -89,7 +89,8 @@ function sph_solid(o)
   local function add(e) list[#list + 1] = e end
   if o.formulation == "total" then
     for _, k in ipairs({ "correction", "artificial_stress", "hourglass_damping", "skin" }) do only("updated", k) end
-    if o.bridge ~= nil then add(SPHDensity {}) end
+    -- The bridge needs the atoms' density; TLSPH sets the SPH particles' own (rho0 / det F).
+    if o.bridge ~= nil then add(SPHDensity { sph = false }) end
     add(TLSPH(with(mat, { hourglass = o.hourglass_stiffness, alpha = o.alpha, beta = o.beta })))
     if o.bridge ~= nil then add(BridgeForce(o.bridge)) end
     return list

@@ -165,8 +165,9 @@ void BridgeForce::step(Scene& scene) {
   n_transition_ = std::size_t(std::count(transition.begin(), transition.end(), 1));
 
   // Pass 2: stress of the transition atoms (tension positive, eV/Å³).
-  std::vector<Mat3> acc(n, Mat3::Zero());
-  std::vector<double> wsum;
+  std::vector<Mat3>& acc = acc_;
+  std::vector<double>& wsum = wsum_;
+  acc.assign(n, Mat3::Zero());
   if (virtual_sites_) {
     // W_i = sum_j x_ij (x) f_ij over LJ neighbours: atoms (pair loop) and SPH particles as
     // virtual atoms (the cached pairs). sigma_i = -W_i / (2 Omega_i).
@@ -192,7 +193,8 @@ void BridgeForce::step(Scene& scene) {
     });
   }
   const double rho0 = scene.sph.rho0;
-  std::vector<Mat3> a_over(n), R;  // sigma/rho^2 of atoms and SPH partners; artificial stress
+  std::vector<Mat3>&a_over = a_over_, &R = R_;  // sigma/rho^2 of atoms and SPH partners; R
+  a_over.resize(n);
   const sph::ArtificialTerms art = terms_;
   const bool as = art.stressed() && option_ != Option::A;
   if (as) R.assign(n, Mat3::Zero());
@@ -205,7 +207,8 @@ void BridgeForce::step(Scene& scene) {
     if (as) R[i] = art.stress_tensor(s, rho_i);
   }
   // SPH partners within 2h: once each (an SPH particle has tens of atom partners).
-  std::vector<char> partner(n, 0);
+  std::vector<char>& partner = partner_;
+  partner.assign(n, 0);
   for_each_pair_in(pairs_, [&](std::size_t p, std::size_t, std::size_t s) {
     if (r2p[p] < support2) partner[s] = 1;
   });
@@ -223,10 +226,11 @@ void BridgeForce::step(Scene& scene) {
   // Hard core: |F| = F_LJ(r) - F_LJ(core) for r < core (continuous at the core radius).
   const double core2 = core_ * core_, fcore = core_ > 0 ? lj_.fpair(core2) * core_ : 0.0;
   const bool initial = ghost_ == Ghost::Initial, current = ghost_ == Ghost::Current;
-  std::vector<Vec3> before;  // forces before the bridge, for the ghost-force residual
+  std::vector<Vec3>& before = before_;  // forces before the bridge, for the ghost-force residual
   if (initial && !ghost_recorded_) before = ps.f();
-  ScatterBuffer<Vec3> force(ps.f(), threads);
-  std::vector<Vec3> imbalance(std::size_t(threads), Vec3::Zero());  // sum of atom + SPH forces
+  ScatterBuffer<Vec3> force(ps.f(), threads, scratch_);
+  std::vector<Vec3>& imbalance = imbalance_;  // per thread: sum of atom + SPH forces
+  imbalance.assign(std::size_t(threads), Vec3::Zero());
   for_each_pair_in(pairs_, threads, [&](int t, std::size_t p, std::size_t i, std::size_t j) {
     Vec3* f = force.for_thread(t);
     const Vec3& dx = dxp[p];

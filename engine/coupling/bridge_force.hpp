@@ -23,6 +23,7 @@
 #include "engine/core/tensor.hpp"
 #include "engine/md/lj_pair.hpp"
 #include "engine/neighbor/pair_list.hpp"
+#include "engine/neighbor/pair_loop.hpp"
 #include "engine/sph/artificial_terms.hpp"
 #include "engine/sph/sph_kernel.hpp"
 
@@ -72,6 +73,12 @@ class BridgeForce : public Engine {
   // within max(2h, rc) of this step (i the atom, j the SPH particle, dx = x_atom - x_sph) and the
   // candidate pairs (neighbour-list entries) since the last list build.
   SeparatedPairs pairs_;
+  // Per-step scratch, kept so that a step allocates nothing once sized.
+  std::vector<Mat3> acc_, a_over_, R_;
+  std::vector<double> wsum_;
+  std::vector<char> partner_;
+  std::vector<Vec3> before_, imbalance_;
+  ScatterScratch<Vec3> scratch_;
   ImagePairs mixed_, md_md_;
   long built_ = -1;  // NeighborList::builds() the candidates were taken from
   // The field `transition`: 1 for an atom with an SPH particle within 2h (this step), else 0.

@@ -18,6 +18,7 @@
 // beyond the first a private copy and sums them after.
 #pragma once
 
+#include <algorithm>
 #include <type_traits>
 #include <vector>
 
@@ -66,20 +67,38 @@ void for_each_pair(const NeighborList& list, const std::vector<Vec3>& x, double 
                            double r2) { body(t, i, j, dx, r2); });
 }
 
-// Per-thread accumulation into a particle array. Thread 0 writes into the target directly.
+// Per-thread accumulation into a particle array. Thread 0 writes into the target directly; each
+// further thread gets a private zeroed copy, summed into the target in thread order by reduce()
+// (so a result depends on the thread count, never on timing). Engines keep a ScatterScratch as a
+// member and pass it in: the copies are then allocated once, not at every step.
+template <class T>
+using ScatterScratch = std::vector<std::vector<T>>;
+
 template <class T>
 class ScatterBuffer {
  public:
-  ScatterBuffer(std::vector<T>& target, int threads) : target_(target), extra_(threads - 1) {
-    for (auto& e : extra_) e.assign(target.size(), zero());
-  }
-  T* for_thread(int t) { return t == 0 ? target_.data() : extra_[t - 1].data(); }
-  void reduce() {
-    const std::size_t n = target_.size();
-    for (auto& e : extra_) {
+  ScatterBuffer(std::vector<T>& target, int threads, ScatterScratch<T>& scratch)
+      : target_(target), extra_(scratch), count_(std::size_t(std::max(threads, 1) - 1)) {
+    if (extra_.size() < count_) extra_.resize(count_);
+    const std::size_t n = target.size();
+    for (std::size_t e = 0; e < count_; ++e) extra_[e].resize(n);
+    if (count_ > 0) {
 #pragma omp parallel for schedule(static)
-      for (std::size_t i = 0; i < n; ++i) target_[i] += e[i];
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t e = 0; e < count_; ++e) extra_[e][i] = zero();
     }
+  }
+  // With copies of its own (allocated at each construction; for code that runs once).
+  ScatterBuffer(std::vector<T>& target, int threads) : ScatterBuffer(target, threads, own_) {}
+  ScatterBuffer(const ScatterBuffer&) = delete;
+  ScatterBuffer& operator=(const ScatterBuffer&) = delete;
+  T* for_thread(int t) { return t == 0 ? target_.data() : extra_[std::size_t(t) - 1].data(); }
+  void reduce() {
+    if (count_ == 0) return;
+    const std::size_t n = target_.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t e = 0; e < count_; ++e) target_[i] += extra_[e][i];
   }
 
  private:
@@ -89,8 +108,10 @@ class ScatterBuffer {
     else
       return T::Zero();
   }
+  ScatterScratch<T> own_;  // constructed before the members below
   std::vector<T>& target_;
-  std::vector<std::vector<T>> extra_;
+  ScatterScratch<T>& extra_;
+  std::size_t count_;
 };
 
 // Central pair forces f_ij = fpair(i, j, r2) * dx with Newton's third law, the common case of

@@ -17,13 +17,21 @@ ParamSchema SPHDensity::schema() {
           p_bool("atoms", true,
                  "MD-SPH coupling (docs/physics.md §7.2-7.3): MD atoms count as neighbours of SPH "
                  "particles, and atoms get a summation density normalised to rho0 on the "
-                 "initial configuration. Only acts when the scene has both kinds.")};
+                 "initial configuration. Only acts when the scene has both kinds."),
+          p_bool("sph", true,
+                 "compute the SPH particles' density (false: only the atoms' summation density, "
+                 "for a coupled scene whose SPH side is TLSPH, which sets its own density "
+                 "rho0/det F; needs atoms = true)")};
 }
 
 SPHDensity::SPHDensity(const ParamTable& p)
     : Engine(p),
       summation_(p.get_string("mode") == "summation"),
-      couple_atoms_(p.get_bool("atoms")) {}
+      couple_atoms_(p.get_bool("atoms")),
+      sph_particles_(p.get_bool("sph")) {
+  if (!sph_particles_ && !couple_atoms_)
+    throw ConfigError("SPHDensity: sph = false with atoms = false leaves nothing to compute");
+}
 
 void SPHDensity::declare(FieldAccess& access) const {
   access.reads("position");
@@ -61,6 +69,7 @@ void SPHDensity::setup(Scene& scene) {
 // spline at h = 1.3 dx in the fcc bulk), so that rho_i = rho0 at t = 0.
 void SPHDensity::step(Scene& scene) {
   if (!summation_ && !atoms_ && scene.initial_pass) return;  // no time has elapsed
+  if (!sph_particles_ && !atoms_) return;                    // nothing of ours in the scene
   auto& ps = scene.particles;
   auto& rho = ps.get<double>("density");
   const auto& m = ps.m();
@@ -71,39 +80,49 @@ void SPHDensity::step(Scene& scene) {
   const sph::KernelTable k(kernel_);
   const std::size_t n = ps.size();
   const bool continuity = !summation_;
-  std::vector<double> acc(n, 0.0);  // SPH: drho/dt or sum m W; atoms: sum m W
-  ScatterBuffer<double> buf(acc, threads);
+  const bool sph_too = sph_particles_, atoms = atoms_;
+  acc_.assign(n, 0.0);  // SPH: drho/dt or sum m W; atoms: sum m W
+  ScatterBuffer<double> buf(acc_, threads, scratch_);
   for_each_pair(scene.neighbors, ps.x(), rc2, threads,
                 [&](int t, std::size_t i, std::size_t j, const Vec3& dx, double r2) {
                   const bool si = kind[i] == 1, sj = kind[j] == 1;
-                  if (!(si && sj) && !atoms_) return;
+                  if (si && sj ? !sph_too : !atoms) return;
                   const double r = std::sqrt(r2);
                   double* a = buf.for_thread(t);
                   double w = 0, term = 0;
                   if (!si || !sj || !continuity) w = k.w(r);
                   // (v_i - v_j).grad_i W_ij is the same for i and j (both factors flip).
-                  if (continuity && (si || sj)) term = (v[i] - v[j]).dot(k.grad(dx, r));
+                  if (continuity && sph_too && (si || sj))
+                    term = (v[i] - v[j]).dot(k.grad(dx, r));
                   a[i] += m[j] * (si && continuity ? term : w);
                   a[j] += m[i] * (sj && continuity ? term : w);
                 });
   buf.reduce();
   const double w0 = k.w(0.0), rho0 = scene.sph.rho0, dt = scene.dt;
-  double* norm = atoms_ ? ps.get<double>("atom_norm").data() : nullptr;
-  if (atoms_)
-    for (std::size_t i = 0; i < n; ++i)
-      if (norm[i] == 0.0) norm[i] = kind[i] == 0 ? (acc[i] + m[i] * w0) / rho0 : 1.0;
+  double* norm = atoms ? ps.get<double>("atom_norm").data() : nullptr;
+  const double* acc = acc_.data();
+  const bool advance = !scene.initial_pass;
+  bool bad = false;
+#pragma omp parallel for schedule(static) reduction(|| : bad)
   for (std::size_t i = 0; i < n; ++i) {
+    if (atoms && norm[i] == 0.0) norm[i] = kind[i] == 0 ? (acc[i] + m[i] * w0) / rho0 : 1.0;
     if (kind[i] == 0) {
-      if (!atoms_) continue;  // uncoupled atoms keep rho0
+      if (!atoms) continue;  // uncoupled atoms keep rho0
       rho[i] = (acc[i] + m[i] * w0) / norm[i];
-    } else if (!continuity)
+    } else if (!sph_too) {
+      continue;
+    } else if (!continuity) {
       rho[i] = acc[i] + m[i] * w0;
-    else if (!scene.initial_pass)
+    } else if (advance) {
       rho[i] += dt * acc[i];
-    if (!(rho[i] > 0))
-      throw NumericalError(name(), scene.step, ps.id()[i],
-                           "density became " + std::to_string(rho[i]) + " amu/Å³");
+    }
+    bad = bad || !(rho[i] > 0);
   }
+  if (bad)
+    for (std::size_t i = 0; i < n; ++i)
+      if ((kind[i] == 0 ? atoms : sph_too) && !(rho[i] > 0))
+        throw NumericalError(name(), scene.step, ps.id()[i],
+                             "density became " + std::to_string(rho[i]) + " amu/Å³");
 }
 
 }  // namespace mdsph

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "engine/core/engine.hpp"
+#include "engine/neighbor/pair_loop.hpp"
 #include "engine/sph/sph_kernel.hpp"
 
 namespace mdsph {
@@ -23,9 +24,11 @@ class SPHDensity : public Engine {
   void step(Scene& scene) override;
 
  private:
-  bool summation_, couple_atoms_;
+  bool summation_, couple_atoms_, sph_particles_;
   bool atoms_ = false;  // coupling on and the scene has atoms and SPH particles
   sph::Kernel kernel_;
+  std::vector<double> acc_;  // per-step scratch: the pair sums
+  ScatterScratch<double> scratch_;
 };
 
 }  // namespace mdsph

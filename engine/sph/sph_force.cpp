@@ -118,7 +118,7 @@ void SPHForce::step(Scene& scene) {
   const sph::KernelTable k(kernel_);
   const double rc2 = k.support() * k.support();
   const double c0 = scene.sph.c0, w_dp = w_dp_;
-  ScatterBuffer<Vec3> force(ps.f(), threads);
+  ScatterBuffer<Vec3> force(ps.f(), threads, scratch_);
   const bool corrected = correction_;
   Vec3* pair_log = nullptr;
   if (scene.demanded("sph_pair_forces")) {

@@ -7,6 +7,7 @@
 
 #include "engine/core/engine.hpp"
 #include "engine/core/tensor.hpp"
+#include "engine/neighbor/pair_loop.hpp"
 #include "engine/sph/artificial_terms.hpp"
 #include "engine/sph/sph_kernel.hpp"
 #include "engine/sph/sph_setup.hpp"
@@ -39,6 +40,7 @@ class SPHForce : public Engine {
   double w_dp_ = 1.0;            // W(Δp)
   std::vector<Mat3> a_, r_, L_;  // per particle sigma/rho^2, R and (hourglass) L = D + W
   std::vector<char> tensile_;    // per particle: R != 0
+  ScatterScratch<Vec3> scratch_;  // per-thread copies of the forces, kept between steps
 };
 
 }  // namespace mdsph

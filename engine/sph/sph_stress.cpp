@@ -78,8 +78,8 @@ void SPHStress::step(Scene& scene) {
   if (correction_) moment_.assign(n, Mat3::Zero());
   auto pass1 = [&](auto with_moment) {
     constexpr bool kMoment = decltype(with_moment)::value;
-    ScatterBuffer<Mat3> grd(grad_, threads);
-    ScatterBuffer<Mat3> mom(kMoment ? moment_ : grad_, kMoment ? threads : 1);
+    ScatterBuffer<Mat3> grd(grad_, threads, scratch_grad_);
+    ScatterBuffer<Mat3> mom(kMoment ? moment_ : grad_, kMoment ? threads : 1, scratch_moment_);
     for_each_pair(scene.neighbors, ps.x(), rc2, threads,
                   [&](int t, std::size_t i, std::size_t j, const Vec3& dx, double r2) {
                     // SPH particles sum over SPH neighbours, and over atoms when coupled.

@@ -7,6 +7,7 @@
 #include "engine/core/engine.hpp"
 #include "engine/core/tensor.hpp"
 #include "engine/material/solid.hpp"
+#include "engine/neighbor/pair_loop.hpp"
 #include "engine/sph/sph_kernel.hpp"
 
 namespace mdsph {
@@ -38,6 +39,7 @@ class SPHStress : public Engine {
   sph::Kernel kernel_;
   // Per particle: sum V (x_j - x_i) (x) gradW, sum V (v_j - v_i) (x) gradW, and the result L.
   std::vector<Mat3> moment_, grad_, L_;
+  ScatterScratch<Mat3> scratch_grad_, scratch_moment_;  // per-thread copies, kept between steps
 };
 
 }  // namespace mdsph

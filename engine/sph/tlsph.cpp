@@ -138,6 +138,13 @@ void TLSPH::rebuild_reference_pairs(const Scene& scene) {
     if (!(r < rc) || r == 0.0) return;
     ref_.add(i, j, X, k.grad(-X, r), k.w(r));  // grad_i W(X_i - X_j)
   });
+  // Per-pair constants of the force pass: the hourglass weight W(|X|)/|X|^2 and |grad W|.
+  hg_weight_.resize(ref_.size());
+  grad_norm_.resize(ref_.size());
+  for (std::size_t p = 0; p < ref_.size(); ++p) {
+    hg_weight_[p] = ref_.w[p] / ref_.X[p].squaredNorm();
+    grad_norm_[p] = ref_.grad[p].norm();
+  }
 }
 
 void TLSPH::step(Scene& scene) {
@@ -158,27 +165,35 @@ void TLSPH::step(Scene& scene) {
   const std::vector<Vec3>& X0 = ref_.X;
   const std::vector<Vec3>& gw = ref_.grad;
   const Vec3 box_len = scene.box.length();
+  const Vec3 inv_len = box_len.cwiseInverse();
   const std::array<bool, 3> periodic = scene.box.periodic;
+  // Raw arrays for the pair loops (no reloads through the vectors between scattered writes).
+  const Vec3 *xp = x.data(), *vp = v.data(), *X0p = X0.data(), *gp = gw.data();
+  const double* V0p = V0.data();
   // Current separation x_j - x_i of reference pair p: the reference X plus the relative
   // displacement, taken as the nearest periodic image (positions may have been wrapped).
-  auto current = [&](std::size_t p, std::size_t i, std::size_t j) {
-    Vec3 d = x[j] - x[i] - X0[p];
+  auto current = [=](std::size_t p, std::size_t i, std::size_t j) {
+    Vec3 d = xp[j] - xp[i] - X0p[p];
     for (int a = 0; a < 3; ++a)
-      if (periodic[a]) d[a] -= box_len[a] * std::round(d[a] / box_len[a]);
-    return Vec3(X0[p] + d);
+      if (periodic[a]) d[a] -= box_len[a] * std::nearbyint(d[a] * inv_len[a]);
+    return Vec3(X0p[p] + d);
   };
 
   // Pass 1: raw deformation gradient and its rate (both partners get + V_partner x_ij (x) g).
-  std::vector<Mat3> Fraw(n, Mat3::Zero()), Fdraw(n, Mat3::Zero());
+  std::vector<Mat3>&Fraw = Fraw_, &Fdraw = Fdraw_;
+  Fraw.assign(n, Mat3::Zero());
+  Fdraw.assign(n, Mat3::Zero());
   {
-    ScatterBuffer<Mat3> bf(Fraw, threads), bd(Fdraw, threads);
+    ScatterBuffer<Mat3> bf(Fraw, threads, scratch_mat_[0]), bd(Fdraw, threads, scratch_mat_[1]);
     for_each_pair_in(ref_, threads, [&](int t, std::size_t p, std::size_t i, std::size_t j) {
       Mat3* f = bf.for_thread(t);
       Mat3* fd = bd.for_thread(t);
-      const Mat3 xg = current(p, i, j) * gw[p].transpose();
-      const Mat3 vg = (v[j] - v[i]) * gw[p].transpose();
-      f[i] += V0[j] * xg, f[j] += V0[i] * xg;
-      fd[i] += V0[j] * vg, fd[j] += V0[i] * vg;
+      const Vec3 g = gp[p];
+      const Mat3 xg = current(p, i, j) * g.transpose();
+      const Mat3 vg = (vp[j] - vp[i]) * g.transpose();
+      const double vi = V0p[i], vj = V0p[j];
+      f[i] += vj * xg, f[j] += vi * xg;
+      fd[i] += vj * vg, fd[j] += vi * vg;
     });
     bf.reduce();
     bd.reduce();
@@ -196,7 +211,8 @@ void TLSPH::step(Scene& scene) {
   std::fill(Fdot_s.begin(), Fdot_s.end(), Mat3::Zero());
   std::fill(L_s.begin(), L_s.end(), Mat3::Zero());
   std::fill(A_s.begin(), A_s.end(), Mat3::Zero());
-  std::vector<char> bad(n, 0);
+  std::vector<char>& bad = bad_;
+  bad.assign(n, 0);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (kind[i] != int(Kind::SPH)) continue;
@@ -229,26 +245,29 @@ void TLSPH::step(Scene& scene) {
   const double hg = 0.5 * hourglass_ * solid_.j2.E, h = kernel_.h, c0 = scene.sph.c0;
   const sph::ArtificialTerms art = terms_;
   const bool viscous = art.viscous();
-  ScatterBuffer<Vec3> force(ps.f(), threads);
-  const std::vector<double>& w0 = ref_.w;
+  ScatterBuffer<Vec3> force(ps.f(), threads, scratch_vec_);
+  const Mat3 *Ap = A_s.data(), *Fp = F_s.data();
+  const double *hwp = hg_weight_.data(), *gnp = grad_norm_.data(), *mp = m.data(),
+               *rhop = rho.data();
   for_each_pair_in(ref_, threads, [&](int t, std::size_t p, std::size_t i, std::size_t j) {
     Vec3* f = force.for_thread(t);
-    const double vv = V0[i] * V0[j];
-    Vec3 fij = vv * ((A_s[i] + A_s[j]) * gw[p]);
+    const double vv = V0p[i] * V0p[j];
+    Vec3 fij = vv * ((Ap[i] + Ap[j]) * gp[p]);
     if (hg > 0 || viscous) {
       const Vec3 xij = current(p, i, j);
-      const double r = xij.norm();
-      const Vec3 e = xij / r;
-      const double X2 = X0[p].squaredNorm();
+      const double r2 = xij.squaredNorm();
+      const double inv_r = 1.0 / std::sqrt(r2);
+      const Vec3 e = inv_r * xij;
       if (hg > 0) {
-        // Parts of x_ij that the linear fields of i and j do not predict, along the pair.
-        const double di = (xij - F_s[i] * X0[p]).dot(e), dj = (xij - F_s[j] * X0[p]).dot(e);
-        fij += (hg * vv * w0[p] / X2 * (di + dj)) * e;
+        // Parts of x_ij that the linear fields of i and j do not predict, along the pair:
+        // (x_ij - F_i X) . e + (x_ij - F_j X) . e, with x_ij . e = r.
+        const double d = 2.0 * r2 * inv_r - ((Fp[i] + Fp[j]) * X0p[p]).dot(e);
+        fij += (hg * vv * hwp[p] * d) * e;
       }
       if (viscous) {
-        const double pv = art.viscosity(v[i] - v[j], -xij, r * r, h, c0, 0.5 * (rho[i] + rho[j]));
+        const double pv = art.viscosity(vp[i] - vp[j], -xij, r2, h, c0, 0.5 * (rhop[i] + rhop[j]));
         // grad_i W along the current separation, with the reference magnitude |W'(|X|)|.
-        fij -= (m[i] * m[j] * units::kMvv2e * pv * gw[p].norm()) * e;
+        fij -= (mp[i] * mp[j] * units::kMvv2e * pv * gnp[p]) * e;
       }
     }
     f[i] += fij;

@@ -24,6 +24,7 @@
 #include "engine/core/tensor.hpp"
 #include "engine/material/solid.hpp"
 #include "engine/neighbor/pair_list.hpp"
+#include "engine/neighbor/pair_loop.hpp"
 #include "engine/sph/artificial_terms.hpp"
 #include "engine/sph/sph_kernel.hpp"
 #include "engine/sph/sph_setup.hpp"
@@ -72,12 +73,19 @@ class TLSPH : public Engine {
   // reference pairs (i < j or images), each once: X = X_j + image shift - X_i (Å), grad_i W(X)
   // (1/Å⁴), W(X) (1/Å³).
   ReferencePairs ref_;
+  std::vector<double> hg_weight_, grad_norm_;  // per reference pair: W/|X|^2 (1/Å⁵), |grad W|
   std::size_t n_ref_ = 0;  // particle count at setup
   // The evolving per-particle state lives in the store (resolved at setup): reference volume
   // (Å³), B = M^-1, F, dF/dt, L, and A = P B^T (so P G = A grad W).
   std::vector<Vec3>* X_ = nullptr;
   std::vector<double>* V0_ = nullptr;
   std::vector<Mat3>*B_ = nullptr, *F_ = nullptr, *Fdot_ = nullptr, *L_ = nullptr, *A_ = nullptr;
+  // Per-step scratch, kept so that a step allocates nothing: the uncorrected sums of F and
+  // dF/dt, the inverted-particle flags, the per-thread copies of the scatters.
+  std::vector<Mat3> Fraw_, Fdraw_;
+  std::vector<char> bad_;
+  ScatterScratch<Mat3> scratch_mat_[2];
+  ScatterScratch<Vec3> scratch_vec_;
 };
 
 }  // namespace mdsph

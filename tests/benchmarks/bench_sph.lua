@@ -8,6 +8,7 @@ local p = params {
   h_factor = { 1.3, doc = "h / spacing" },
   kernel = { "cubic_spline", doc = "cubic_spline or wendland_c2" },
   rate = { 0.25, unit = "1/ps", doc = "compressive strain rate along y (yields after ~0.12 ps)" },
+  formulation = { "updated", choices = { "updated", "total" }, doc = "updated (SPHDensity + SPHStress + SPHForce, plain velocity gradient) or total (TLSPH with hourglass control)" },
 }
 local dx = al.spacing
 local L = p.n * dx
@@ -19,9 +20,8 @@ simulation { dt = 1.0e-3, steps = p.steps }
 engines {
   ForceReset {},
   CellBinner { skin = 0.5 },
-  SPHDensity {},
-  SPHStress(with(materials.saitoh2010, { correction = false })),
-  SPHForce {},
+  p.formulation == "total" and TLSPH(materials.saitoh2010)
+    or { SPHDensity {}, SPHStress(with(materials.saitoh2010, { correction = false })), SPHForce {} },
   Integrator {},
   Probe { name = "eps_p", field = "plastic_strain", every = p.steps },
   History { every = p.steps },

@@ -11,6 +11,10 @@
 # A refactor or a move must change no result: run this with the binary before and after the change.
 # Every case sets the options it depends on explicitly, so a change of a scene's defaults does not
 # show up as a difference. Prints one line per case (same / DIFFERENT) and exits 1 on any difference.
+#
+# TOL=1e-9 (say): a speed-up that reorders sums changes results at the rounding level; a case whose
+# files differ is then compared numerically (compare_outputs.py: worst difference relative to each
+# column's or array's magnitude, particles matched by id) and counts as "close" within TOL.
 set -uo pipefail
 old=$1 new=$2
 out=${3:-$(mktemp -d)}
@@ -24,13 +28,13 @@ cases=(
   "nanoindent_paper|scenes/nanoindent.lua --steps 300 --set cells_x=4 --set cells_z=4 --set formulation=updated --set ghost=none --set material=saitoh2010 --set bridge=B --set vtk_every=150"
   "nanoindent_recommended|scenes/nanoindent.lua --steps 300 --set cells_x=4 --set cells_z=4 --set formulation=total --set ghost=current --set material=lj_consistent --set bridge=B --set vtk_every=150"
   "nanoindent_initial_c|scenes/nanoindent.lua --steps 200 --set cells_x=4 --set cells_z=4 --set formulation=updated --set ghost=initial --set material=saitoh2010 --set bridge=C --set vtk_every=100"
-  "nanoindent_paper_flag|scenes/nanoindent.lua --steps 300 --set cells_x=4 --set cells_z=4 --set vtk_every=150|scenes/nanoindent.lua --steps 300 --set cells_x=4 --set cells_z=4 --set vtk_every=150 --set scheme=paper"
+  "nanoindent_paper_flag|scenes/nanoindent.lua --steps 300 --set cells_x=4 --set cells_z=4 --set vtk_every=150 --set scheme=paper"
   "nanoindent_full_md|scenes/nanoindent.lua --steps 200 --set cells_x=4 --set cells_z=4 --set sph_layers=0 --set md_layers=26 --set vtk_every=100"
   "plate_updated|scenes/plate.lua --steps 200 --set formulation=updated --set vtk_every=100"
   "plate_total|scenes/plate.lua --steps 200 --set formulation=total --set vtk_every=100"
-  "rotation_driven_scale|scenes/rotating_cylinder.lua --steps 100 --set radius=20 --set core_radius=8 --set torque=scale --set formulation=standard|scenes/rotating_cylinder.lua --steps 100 --set radius=20 --set core_radius=8 --set torque=scale --set correction=gradient"
-  "rotation_free_corrected|scenes/rotating_cylinder.lua --steps 100 --set radius=20 --set mode=free --set formulation=corrected|scenes/rotating_cylinder.lua --steps 100 --set radius=20 --set mode=free --set correction=full"
-  "rotation_driven_plain|scenes/rotating_cylinder.lua --steps 100 --set radius=20 --set core_radius=8 --set l_correction=false|scenes/rotating_cylinder.lua --steps 100 --set radius=20 --set core_radius=8 --set correction=none"
+  "rotation_driven_scale|scenes/rotating_cylinder.lua --steps 100 --set radius=20 --set core_radius=8 --set torque=scale --set correction=gradient"
+  "rotation_free_corrected|scenes/rotating_cylinder.lua --steps 100 --set radius=20 --set mode=free --set correction=full"
+  "rotation_driven_plain|scenes/rotating_cylinder.lua --steps 100 --set radius=20 --set core_radius=8 --set correction=none"
   "rotation_total|scenes/rotating_cylinder.lua --steps 100 --set radius=20 --set core_radius=8 --set formulation=total"
   "wave|scenes/wave.lua --steps 200 --set vtk_every=100"
   "hertz_updated|scenes/hertz.lua --steps 100 --set width=16 --set depth_particles=10 --set formulation=updated"
@@ -64,10 +68,18 @@ for c in "${cases[@]}"; do
       [[ $f == *.pvd ]] && continue  # lists file names only
       if ! cmp -s "$out/old/$name/$f" "$out/new/$name/$f"; then verdict="DIFFERENT ($f)"; break; fi
     done
+    if [[ $verdict == DIFFERENT* && -n ${TOL:-} ]]; then
+      if report=$(/usr/bin/python3 "$root/tests/validation/compare_outputs.py" "$out/old/$name" \
+        "$out/new/$name" "$TOL" | tail -n1); then
+        verdict="close: $report"
+      else
+        verdict="DIFFERENT: $report"
+      fi
+    fi
     n_old=$(ls "$out/old/$name" | wc -l) n_new=$(ls "$out/new/$name" | wc -l)
     [[ $verdict == same && $n_old != "$n_new" ]] && verdict="DIFFERENT (files: $n_old vs $n_new)"
   fi
-  [[ $verdict == same ]] || status=1
+  [[ $verdict == same || $verdict == close* ]] || status=1
   printf '%-26s exit %s  %s\n' "$name" "$rc_new" "$verdict"
 done
 exit $status
