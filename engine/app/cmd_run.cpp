@@ -1,5 +1,6 @@
 // `mdsph run SCENE.lua`: the simulation itself, with a progress line and the timing summary.
 #include <chrono>
+#include <cstdlib>
 #include <iomanip>
 #include <iostream>
 #include <system_error>
@@ -28,7 +29,9 @@ int run_command(const SceneArgs& args, std::ostream& out, std::ostream& err) {
   pipeline.setup(scene);
   err << "mdsph: " << args.scene_path << ": " << scene.particles.size() << " particles, "
       << loaded.steps << " steps of " << scene.dt << " ps, " << omp_get_max_threads()
-      << " threads, output in " << out_dir.string() << "\n";
+      << " threads (" << (args.threads > 0 ? "--threads" : "default: all cores")
+      << ", OMP_WAIT_POLICY " << (std::getenv("OMP_WAIT_POLICY") ? std::getenv("OMP_WAIT_POLICY") : "unset")
+      << "), output in " << out_dir.string() << "\n";
   Progress progress(err, &err == &std::cerr && isatty(STDERR_FILENO));
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();

@@ -45,6 +45,8 @@ void Pipeline::declare(const Scene& scene) {
     access_[k] = FieldAccess(scene.sph);
     located(e, [&] { e.declare(access_[k]); });
     const FieldAccess& a = access_[k];
+    moves_.resize(engines_.size());
+    moves_[k] = contains(a.writes(), "position");
     for (const auto* names : {&a.reads(), &a.optional_reads(), &a.writes(), &a.provides()})
       for (const auto& f : *names)
         if (!find_field(f))
@@ -149,6 +151,7 @@ void Pipeline::pass(Scene& scene, bool pre) {
     for (std::size_t k = 0; k < engines_.size(); ++k) {
       const auto t0 = clock::now();
       located(*engines_[k], [&] { engines_[k]->pre_step(scene); });
+      if (moves_[k]) ++scene.position_version;
       timing_[k].ns += std::chrono::duration<double, std::nano>(clock::now() - t0).count();
     }
   }
@@ -157,6 +160,7 @@ void Pipeline::pass(Scene& scene, bool pre) {
     if (!engines_[k]->trigger().fires(scene.step)) continue;
     const auto t0 = clock::now();
     located(*engines_[k], [&] { engines_[k]->step(scene); });
+    if (moves_[k]) ++scene.position_version;
     timing_[k].ns += std::chrono::duration<double, std::nano>(clock::now() - t0).count();
     ++timing_[k].calls;
   }

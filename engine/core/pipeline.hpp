@@ -46,6 +46,7 @@ class Pipeline {
 
   std::vector<std::unique_ptr<Engine>> engines_;
   std::vector<FieldAccess> access_;
+  std::vector<char> moves_;  // per engine: declares writes("position") (Scene::position_version)
   std::vector<std::vector<std::string>> resolved_optional_;  // optional reads found at setup
   std::vector<Timing> timing_;
   // For each provided field: the engines that read it (indices), to set demand flags per step.

@@ -54,6 +54,21 @@ struct Scene {
     std::vector<Vec3> f;
   } sph_pair_forces;
 
+  // Bumped by the pipeline after every engine call that may have moved particles (an engine that
+  // declares writes("position")). Caches of position-derived data (sph::pair_cache) compare it.
+  long position_version = 0;
+
+  // Kernel values of the neighbour-list pairs at the current positions (engine/sph/sph_pairs.hpp
+  // computes and reads them), per list entry e: W (1/Å³) and W'(r)/r (1/Å⁵, so grad_i W_ij =
+  // dwr x_ij); both 0 for entries beyond the kernel support.
+  struct SPHPairs {
+    std::vector<double> w, dwr;
+    // What they were computed from.
+    long version = -1, builds = -1, step = -1;
+    std::size_t particles = 0;
+    double h = 0;
+  } sph_pairs;
+
   // Demand flags for optional ("provided") fields; true on steps where a reader runs.
   std::map<std::string, bool, std::less<>> demand;
   bool demanded(std::string_view field) const {

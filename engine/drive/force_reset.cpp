@@ -1,4 +1,5 @@
 #include "engine/drive/force_reset.hpp"
+#include "engine/neighbor/thread_range.hpp"
 
 #include "engine/core/scene.hpp"
 
@@ -7,8 +8,7 @@ namespace mdsph {
 void ForceReset::step(Scene& scene) {
   auto& f = scene.particles.f();
   const std::size_t n = f.size();
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) f[i].setZero();
+  parallel_for(n, [&](std::size_t i) { f[i].setZero(); });
 }
 
 }  // namespace mdsph

@@ -1,4 +1,5 @@
 #include "engine/drive/indenter.hpp"
+#include "engine/neighbor/thread_range.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -54,16 +55,14 @@ void Indenter::step(Scene& scene) {
   auto& f = scene.particles.f();
   const auto& x = scene.particles.x();
   const double r2max = radius_ * radius_;
-  double reaction = 0.0;
-  const std::size_t n = x.size();
-#pragma omp parallel for reduction(+ : reaction) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+  // Reaction on the indenter: minus the y forces on the particles, summed in a fixed order.
+  const double reaction = parallel_sum(x.size(), 0.0, [&](std::size_t i) {
     const Vec3 d = x[i] - c;
-    if (d.squaredNorm() >= r2max) continue;
+    if (d.squaredNorm() >= r2max) return 0.0;
     const Vec3 fi = force_on(d);
     f[i] += fi;
-    reaction -= fi[1];
-  }
+    return -fi[1];
+  });
   scene.observables[obs_y_].value = c[1];
   scene.observables[obs_depth_].value = surface_ - (c[1] - radius_);
   scene.observables[obs_force_].value = reaction;

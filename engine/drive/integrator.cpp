@@ -1,4 +1,5 @@
 #include "engine/drive/integrator.hpp"
+#include "engine/neighbor/thread_range.hpp"
 
 #include <cmath>
 
@@ -72,13 +73,10 @@ double Integrator::kick(Scene& scene) {
   const double scale = damping_ > 0 && scene.time <= damping_until_ + 0.5 * scene.dt
                            ? std::exp(-damping_ * scene.dt)
                            : 1.0;
-  double sum = 0.0;
-#pragma omp parallel for reduction(+ : sum) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+  return parallel_sum(n, 0.0, [&](std::size_t i) {
     if (!(g[i] & mask)) v[i] = scale * (v[i] + (half / m[i]) * f[i]);
-    sum += v[i].squaredNorm();
-  }
-  return sum;
+    return v[i].squaredNorm();
+  });
 }
 
 void Integrator::pre_step(Scene& scene) {
@@ -92,12 +90,11 @@ void Integrator::pre_step(Scene& scene) {
   const double dt = scene.dt;
   const std::size_t n = x.size();
   const std::uint32_t fixed = fixed_mask_, moving = moving_mask_;
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (g[i] & fixed) continue;
+  parallel_for(n, [&](std::size_t i) {
+    if (g[i] & fixed) return;
     if (!(g[i] & moving)) v[i] += (half / m[i]) * f[i];
     x[i] += dt * v[i];
-  }
+  });
   kicked_ = true;
 }
 

@@ -1,4 +1,5 @@
 #include "engine/md/lj_force.hpp"
+#include "engine/neighbor/thread_range.hpp"
 
 #include <cmath>
 
@@ -142,9 +143,7 @@ void LJForce::compute(Scene& scene) {
 void LJForce::check_finite(const Scene& scene) const {
   const auto& f = scene.particles.f();
   const std::size_t n = f.size();
-  double sum = 0.0;
-#pragma omp parallel for reduction(+ : sum) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) sum += f[i].squaredNorm();
+  const double sum = parallel_sum(n, 0.0, [&](std::size_t i) { return f[i].squaredNorm(); });
   if (std::isfinite(sum)) return;
   for (std::size_t i = 0; i < n; ++i)
     if (!f[i].allFinite())

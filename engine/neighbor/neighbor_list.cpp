@@ -187,11 +187,10 @@ double NeighborList::mean_neighbors(const std::vector<Vec3>& x, double r) const 
 bool NeighborList::needs_rebuild(const std::vector<Vec3>& x) const {
   if (builds_ == 0 || x.size() != x_at_build_.size()) return true;
   const double limit2 = 0.25 * skin * skin;
-  double worst = 0.0;
-  const std::size_t n = x.size();
-#pragma omp parallel for reduction(max : worst) schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
-    worst = std::max(worst, (x[i] - x_at_build_[i]).squaredNorm());
+  const double worst = parallel_reduce(
+      x.size(), omp_get_max_threads(), 0.0,
+      [&](std::size_t i) { return (x[i] - x_at_build_[i]).squaredNorm(); },
+      [](double a, double b) { return std::max(a, b); });
   return worst > limit2;
 }
 

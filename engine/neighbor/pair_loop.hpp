@@ -74,19 +74,24 @@ void for_each_pair(const NeighborList& list, const std::vector<Vec3>& x, double 
 template <class T>
 using ScatterScratch = std::vector<std::vector<T>>;
 
+// Pass kZeroTarget to start from a zeroed target (zeroed together with the copies, in parallel).
+enum ScatterStart { kKeepTarget, kZeroTarget };
+
 template <class T>
 class ScatterBuffer {
  public:
-  ScatterBuffer(std::vector<T>& target, int threads, ScatterScratch<T>& scratch)
+  ScatterBuffer(std::vector<T>& target, int threads, ScatterScratch<T>& scratch,
+                ScatterStart start = kKeepTarget)
       : target_(target), extra_(scratch), count_(std::size_t(std::max(threads, 1) - 1)) {
     if (extra_.size() < count_) extra_.resize(count_);
     const std::size_t n = target.size();
     for (std::size_t e = 0; e < count_; ++e) extra_[e].resize(n);
-    if (count_ > 0) {
-#pragma omp parallel for schedule(static)
-      for (std::size_t i = 0; i < n; ++i)
+    const bool zero_target = start == kZeroTarget;
+    if (count_ > 0 || zero_target)
+      parallel_for(n, int(count_) + 1, [&](std::size_t i) {
+        if (zero_target) target_[i] = zero();
         for (std::size_t e = 0; e < count_; ++e) extra_[e][i] = zero();
-    }
+      });
   }
   // With copies of its own (allocated at each construction; for code that runs once).
   ScatterBuffer(std::vector<T>& target, int threads) : ScatterBuffer(target, threads, own_) {}
@@ -95,10 +100,9 @@ class ScatterBuffer {
   T* for_thread(int t) { return t == 0 ? target_.data() : extra_[std::size_t(t) - 1].data(); }
   void reduce() {
     if (count_ == 0) return;
-    const std::size_t n = target_.size();
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
+    parallel_for(target_.size(), int(count_) + 1, [&](std::size_t i) {
       for (std::size_t e = 0; e < count_; ++e) target_[i] += extra_[e][i];
+    });
   }
 
  private:

@@ -4,7 +4,9 @@
 // the thread count.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
+#include <vector>
 
 #include <omp.h>
 
@@ -27,6 +29,54 @@ void parallel_ranges(std::size_t n, int threads, Body&& body) {
     const IndexRange r = thread_range(n, t, omp_get_num_threads());
     body(t, r.begin, r.end);
   }
+}
+
+// body(i) for every i < n: a loop over particles, each thread its contiguous share.
+template <class Body>
+void parallel_for(std::size_t n, int threads, Body&& body) {
+  parallel_ranges(n, threads, [&](int, std::size_t i0, std::size_t i1) {
+    for (std::size_t i = i0; i < i1; ++i) body(i);
+  });
+}
+template <class Body>
+void parallel_for(std::size_t n, Body&& body) {
+  parallel_for(n, omp_get_max_threads(), body);
+}
+
+// combine(term(0), term(1), ...) over i < n in a fixed order: each thread combines its share in
+// index order, the shares are combined in thread order. The same result run to run (an OpenMP
+// reduction combines in the order the threads finish); it depends on the thread count only.
+template <class T, class Term, class Combine>
+T parallel_reduce(std::size_t n, int threads, T zero, Term&& term, Combine&& combine) {
+  threads = std::max(threads, 1);
+  constexpr int kStack = 64;
+  T stack[kStack];
+  std::vector<T> heap;
+  T* part = stack;
+  if (threads > kStack) {
+    heap.assign(std::size_t(threads), zero);
+    part = heap.data();
+  }
+  for (int t = 0; t < std::min(threads, kStack); ++t) part[t] = zero;
+  int used = 1;
+  parallel_ranges(n, threads, [&](int t, std::size_t i0, std::size_t i1) {
+    T acc = zero;
+    for (std::size_t i = i0; i < i1; ++i) acc = combine(acc, term(i));
+    part[t] = acc;
+    if (t == 0) used = omp_get_num_threads();
+  });
+  T total = part[0];
+  for (int t = 1; t < used; ++t) total = combine(total, part[t]);
+  return total;
+}
+
+template <class T, class Term>
+T parallel_sum(std::size_t n, int threads, T zero, Term&& term) {
+  return parallel_reduce(n, threads, zero, term, [](const T& a, const T& b) -> T { return a + b; });
+}
+template <class T, class Term>
+T parallel_sum(std::size_t n, T zero, Term&& term) {
+  return parallel_sum(n, omp_get_max_threads(), zero, term);
 }
 
 }  // namespace mdsph

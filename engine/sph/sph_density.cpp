@@ -7,6 +7,7 @@
 #include "engine/core/errors.hpp"
 #include "engine/core/scene.hpp"
 #include "engine/neighbor/pair_loop.hpp"
+#include "engine/sph/sph_pairs.hpp"
 #include "engine/sph/sph_setup.hpp"
 
 namespace mdsph {
@@ -76,49 +77,49 @@ void SPHDensity::step(Scene& scene) {
   const auto& v = ps.v();
   const int* kind = ps.kind().data();
   const int threads = omp_get_max_threads();
-  const double rc2 = kernel_.support() * kernel_.support();
   const sph::KernelTable k(kernel_);
   const std::size_t n = ps.size();
   const bool continuity = !summation_;
   const bool sph_too = sph_particles_, atoms = atoms_;
-  acc_.assign(n, 0.0);  // SPH: drho/dt or sum m W; atoms: sum m W
-  ScatterBuffer<double> buf(acc_, threads, scratch_);
-  for_each_pair(scene.neighbors, ps.x(), rc2, threads,
-                [&](int t, std::size_t i, std::size_t j, const Vec3& dx, double r2) {
-                  const bool si = kind[i] == 1, sj = kind[j] == 1;
-                  if (si && sj ? !sph_too : !atoms) return;
-                  const double r = std::sqrt(r2);
-                  double* a = buf.for_thread(t);
-                  double w = 0, term = 0;
-                  if (!si || !sj || !continuity) w = k.w(r);
-                  // (v_i - v_j).grad_i W_ij is the same for i and j (both factors flip).
-                  if (continuity && sph_too && (si || sj))
-                    term = (v[i] - v[j]).dot(k.grad(dx, r));
-                  a[i] += m[j] * (si && continuity ? term : w);
-                  a[j] += m[i] * (sj && continuity ? term : w);
-                });
+  acc_.resize(n);  // SPH: drho/dt or sum m W; atoms: sum m W
+  ScatterBuffer<double> buf(acc_, threads, scratch_, kZeroTarget);
+  // The shared kernel values when the SPH particles' pairs are wanted; for the atoms alone (few
+  // of the list's pairs, sph = false) the kernel is evaluated here.
+  const double* pw = sph_too ? sph::pair_cache(scene, k).w.data() : nullptr;
+  const double* pdwr = sph_too ? scene.sph_pairs.dwr.data() : nullptr;
+  for_each_listed_pair(
+      scene.neighbors, ps.x(), k.support() * k.support(), threads,
+      [&](int t, std::size_t e, std::size_t i, std::size_t j, const Vec3& dx, double r2) {
+        const bool si = kind[i] == 1, sj = kind[j] == 1;
+        if (si && sj ? !sph_too : !atoms) return;
+        double* a = buf.for_thread(t);
+        double w = 0, term = 0;
+        if (!si || !sj || !continuity) w = pw ? pw[e] : k.w(std::sqrt(r2));
+        // (v_i - v_j).grad_i W_ij is the same for i and j (both factors flip).
+        if (continuity && sph_too && (si || sj)) term = (v[i] - v[j]).dot(pdwr[e] * dx);
+        a[i] += m[j] * (si && continuity ? term : w);
+        a[j] += m[i] * (sj && continuity ? term : w);
+      });
   buf.reduce();
   const double w0 = k.w(0.0), rho0 = scene.sph.rho0, dt = scene.dt;
   double* norm = atoms ? ps.get<double>("atom_norm").data() : nullptr;
   const double* acc = acc_.data();
   const bool advance = !scene.initial_pass;
-  bool bad = false;
-#pragma omp parallel for schedule(static) reduction(|| : bad)
-  for (std::size_t i = 0; i < n; ++i) {
+  const int bad = parallel_sum(n, threads, 0, [&](std::size_t i) {
     if (atoms && norm[i] == 0.0) norm[i] = kind[i] == 0 ? (acc[i] + m[i] * w0) / rho0 : 1.0;
     if (kind[i] == 0) {
-      if (!atoms) continue;  // uncoupled atoms keep rho0
+      if (!atoms) return 0;  // uncoupled atoms keep rho0
       rho[i] = (acc[i] + m[i] * w0) / norm[i];
     } else if (!sph_too) {
-      continue;
+      return 0;
     } else if (!continuity) {
       rho[i] = acc[i] + m[i] * w0;
     } else if (advance) {
       rho[i] += dt * acc[i];
     }
-    bad = bad || !(rho[i] > 0);
-  }
-  if (bad)
+    return rho[i] > 0 ? 0 : 1;
+  });
+  if (bad > 0)
     for (std::size_t i = 0; i < n; ++i)
       if ((kind[i] == 0 ? atoms : sph_too) && !(rho[i] > 0))
         throw NumericalError(name(), scene.step, ps.id()[i],

@@ -11,6 +11,7 @@
 #include "engine/neighbor/pair_loop.hpp"
 #include "engine/sph/artificial_terms.hpp"
 #include "engine/sph/sph_pair.hpp"
+#include "engine/sph/sph_pairs.hpp"
 #include "engine/sph/sph_setup.hpp"
 
 namespace mdsph {
@@ -87,36 +88,34 @@ void SPHForce::step(Scene& scene) {
   const int* kind = ps.kind().data();
   a_.resize(n);
   r_.resize(n);
-  tensile_.assign(n, 0);
+  tensile_.resize(n);
   const sph::ArtificialTerms art = terms_;
   const bool as = art.stressed();
   const std::vector<Sym6>* correction = correction_ ? &ps.get<Sym6>("kernel_correction") : nullptr;
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (kind[i] != 1) continue;
+  parallel_for(n, [&](std::size_t i) {
+    tensile_[i] = 0;
+    if (kind[i] != 1) return;
     const Mat3 s = to_mat3(sigma[i]);
     a_[i] =
         correction_ ? Mat3(s * to_mat3((*correction)[i]) / rho[i]) : Mat3(s / (rho[i] * rho[i]));
     r_[i] = as ? art.stress_tensor(s, rho[i]) : Mat3::Zero();
     tensile_[i] = r_[i].squaredNorm() > 0;  // the artificial stress term is zero otherwise
-  }
+  });
   const bool hg = hourglass_ > 0;
   if (hg) {  // L = D + W from SPHStress's strain rate and spin
     const auto& D = ps.get<Sym6>("strain_rate");
     const auto& w = ps.get<Vec3>("spin");
     L_.resize(n);
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      if (kind[i] != 1) continue;
+    parallel_for(n, [&](std::size_t i) {
+      if (kind[i] != 1) return;
       Mat3 W;
       W << 0, -w[i][2], w[i][1], w[i][2], 0, -w[i][0], -w[i][1], w[i][0], 0;
       L_[i] = to_mat3(D[i]) + W;
-    }
+    });
   }
   const double gamma = hourglass_ / units::kFtm2v;  // force = gamma mu w dv (eV/Å)
   const int threads = omp_get_max_threads();
   const sph::KernelTable k(kernel_);
-  const double rc2 = k.support() * k.support();
   const double c0 = scene.sph.c0, w_dp = w_dp_;
   ScatterBuffer<Vec3> force(ps.f(), threads, scratch_);
   const bool corrected = correction_;
@@ -125,16 +124,19 @@ void SPHForce::step(Scene& scene) {
     scene.sph_pair_forces.f.assign(scene.neighbors.pairs(), Vec3::Zero());
     pair_log = scene.sph_pair_forces.f.data();
   }
+  const Scene::SPHPairs& pc = sph::pair_cache(scene, k);
+  const double* pw = pc.w.data();
+  const double* pdwr = pc.dwr.data();
   for_each_listed_pair(
-      scene.neighbors, ps.x(), rc2, threads,
+      scene.neighbors, ps.x(), k.support() * k.support(), threads,
       [&](int t, std::size_t e, std::size_t i, std::size_t j, const Vec3& dx, double r2) {
         if (kind[i] != 1 || kind[j] != 1) return;
-        const double r = std::sqrt(r2);
-        const Vec3 g = k.grad(dx, r);
+        const double w = pw[e];
+        const Vec3 g = pdwr[e] * dx;
         const double pi = art.viscosity(v[i] - v[j], dx, r2, k.h, c0, 0.5 * (rho[i] + rho[j]));
         auto pair_force = [&](const Mat3& ai, const Mat3& aj) {
           if (!as) return sph::momentum_pair_force(m[i], m[j], ai, aj, Mat3::Zero(), pi, g);
-          const double fn = art.stress_weight(k.w(r), w_dp);
+          const double fn = art.stress_weight(w, w_dp);
           return sph::momentum_pair_force(m[i], m[j], ai, aj, fn * (r_[i] + r_[j]), pi, g);
         };
         // Corrected (docs/physics.md §6.3): V_i V_j (sigma_i B_i + sigma_j B_j) g, with a_ = sigma
@@ -143,7 +145,7 @@ void SPHForce::step(Scene& scene) {
                              : pair_force(a_[i], a_[j]);
         if (hg) {  // damp what the two velocity gradients do not explain
           const Vec3 dv = v[i] - v[j] - 0.5 * ((L_[i] + L_[j]) * dx);
-          fij -= (gamma * m[i] * m[j] / (m[i] + m[j]) * k.w(r) / w_dp) * dv;
+          fij -= (gamma * m[i] * m[j] / (m[i] + m[j]) * w / w_dp) * dv;
         }
         if (pair_log) pair_log[e] = fij;
         Vec3* f = force.for_thread(t);

@@ -9,6 +9,7 @@
 #include "engine/core/scene.hpp"
 #include "engine/core/units.hpp"
 #include "engine/neighbor/pair_loop.hpp"
+#include "engine/sph/sph_pairs.hpp"
 #include "engine/sph/sph_setup.hpp"
 
 namespace mdsph {
@@ -69,23 +70,24 @@ void SPHStress::step(Scene& scene) {
   const int* kind = ps.kind().data();
   const int threads = omp_get_max_threads();
   const sph::KernelTable k(kernel_);
-  const double rc2 = k.support() * k.support();
   const bool atoms = atoms_;
 
   // Pass 1: for each pair, grad_i W_ij = g; both partners get -(v_ij g^T) V_partner in the raw
   // velocity gradient and, with the correction, -(x_ij g^T) V_partner in the moment matrix.
-  grad_.assign(n, Mat3::Zero());
-  if (correction_) moment_.assign(n, Mat3::Zero());
+  grad_.resize(n);
+  if (correction_) moment_.resize(n);
+  const double* pdwr = sph::pair_cache(scene, k).dwr.data();
   auto pass1 = [&](auto with_moment) {
     constexpr bool kMoment = decltype(with_moment)::value;
-    ScatterBuffer<Mat3> grd(grad_, threads, scratch_grad_);
-    ScatterBuffer<Mat3> mom(kMoment ? moment_ : grad_, kMoment ? threads : 1, scratch_moment_);
-    for_each_pair(scene.neighbors, ps.x(), rc2, threads,
-                  [&](int t, std::size_t i, std::size_t j, const Vec3& dx, double r2) {
+    ScatterBuffer<Mat3> grd(grad_, threads, scratch_grad_, kZeroTarget);
+    ScatterBuffer<Mat3> mom(kMoment ? moment_ : grad_, kMoment ? threads : 1, scratch_moment_,
+                            kMoment ? kZeroTarget : kKeepTarget);
+    for_each_listed_pair(scene.neighbors, ps.x(), k.support() * k.support(), threads,
+                  [&](int t, std::size_t e, std::size_t i, std::size_t j, const Vec3& dx, double) {
                     // SPH particles sum over SPH neighbours, and over atoms when coupled.
                     const bool si = kind[i] == 1, sj = kind[j] == 1;
                     if (!(si && sj) && !(atoms && (si || sj))) return;
-                    const Vec3 g = k.grad(dx, std::sqrt(r2));
+                    const Vec3 g = pdwr[e] * dx;
                     const double vi = m[i] / rho[i], vj = m[j] / rho[j];
                     const Mat3 vg = (v[i] - v[j]) * g.transpose();
                     Mat3* gr = grd.for_thread(t);
@@ -114,10 +116,12 @@ void SPHStress::step(Scene& scene) {
   const double rho0 = scene.sph.rho0, dt = scene.dt;
   const bool advance = !scene.initial_pass;
   std::vector<Sym6>* correction = correction_ ? &ps.get<Sym6>("kernel_correction") : nullptr;
-  L_.assign(n, Mat3::Zero());
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (kind[i] != 1) continue;
+  L_.resize(n);
+  parallel_for(n, threads, [&](std::size_t i) {
+    if (kind[i] != 1) {
+      L_[i] = Mat3::Zero();
+      return;
+    }
     Mat3 L = grad_[i];
     if (correction_) {
       // Fall back to the uncorrected gradient where the neighbourhood is too incomplete.
@@ -129,17 +133,16 @@ void SPHStress::step(Scene& scene) {
     }
     L_[i] = L;
     solid.update(fields, i, L, rho[i], rho0, dt, advance);
-  }
+  });
   if (want_rate_ && *want_rate_) {  // L = D + W, W x = w x x
     auto& D = ps.get<Sym6>("strain_rate");
     auto& w = ps.get<Vec3>("spin");
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      if (kind[i] != 1) continue;
+    parallel_for(n, threads, [&](std::size_t i) {
+      if (kind[i] != 1) return;
       const Mat3& L = L_[i];
       D[i] = to_sym6(0.5 * (L + L.transpose()));
       w[i] = 0.5 * Vec3(L(2, 1) - L(1, 2), L(0, 2) - L(2, 0), L(1, 0) - L(0, 1));
-    }
+    });
   }
 }
 

@@ -181,10 +181,11 @@ void TLSPH::step(Scene& scene) {
 
   // Pass 1: raw deformation gradient and its rate (both partners get + V_partner x_ij (x) g).
   std::vector<Mat3>&Fraw = Fraw_, &Fdraw = Fdraw_;
-  Fraw.assign(n, Mat3::Zero());
-  Fdraw.assign(n, Mat3::Zero());
+  Fraw.resize(n);
+  Fdraw.resize(n);
   {
-    ScatterBuffer<Mat3> bf(Fraw, threads, scratch_mat_[0]), bd(Fdraw, threads, scratch_mat_[1]);
+    ScatterBuffer<Mat3> bf(Fraw, threads, scratch_mat_[0], kZeroTarget),
+        bd(Fdraw, threads, scratch_mat_[1], kZeroTarget);
     for_each_pair_in(ref_, threads, [&](int t, std::size_t p, std::size_t i, std::size_t j) {
       Mat3* f = bf.for_thread(t);
       Mat3* fd = bd.for_thread(t);
@@ -207,21 +208,18 @@ void TLSPH::step(Scene& scene) {
   const material::SolidMaterial& solid = solid_;
   const double rho0 = scene.sph.rho0, dt = scene.dt;
   const bool advance = !scene.initial_pass;
-  std::fill(F_s.begin(), F_s.end(), Mat3::Identity());
-  std::fill(Fdot_s.begin(), Fdot_s.end(), Mat3::Zero());
-  std::fill(L_s.begin(), L_s.end(), Mat3::Zero());
-  std::fill(A_s.begin(), A_s.end(), Mat3::Zero());
-  std::vector<char>& bad = bad_;
-  bad.assign(n, 0);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (kind[i] != int(Kind::SPH)) continue;
+  auto inverted = [&](std::size_t i) {
+    const double J = (Fraw[i] * B[i]).determinant();
+    return !(J > 0.0) || !std::isfinite(J);
+  };
+  const int bad = parallel_sum(n, threads, 0, [&](std::size_t i) {
+    if (kind[i] != int(Kind::SPH) || inverted(i)) {  // atoms (and a failed particle): no state
+      F_s[i] = Mat3::Identity(), Fdot_s[i] = Mat3::Zero(), L_s[i] = Mat3::Zero();
+      A_s[i] = Mat3::Zero();
+      return kind[i] == int(Kind::SPH) ? 1 : 0;
+    }
     const Mat3 F = Fraw[i] * B[i];
     const double J = F.determinant();
-    if (!(J > 0.0) || !std::isfinite(J)) {
-      bad[i] = 1;
-      continue;
-    }
     const Mat3 Finv = F.inverse();
     // L = dF/dt F^-1 with F at the middle of the step (the velocities are the mid-step ones):
     // a rigid rotation increment then gives an exactly antisymmetric L (the Cayley transform),
@@ -233,13 +231,15 @@ void TLSPH::step(Scene& scene) {
     rho[i] = rho0 / J;
     const Mat3 s = solid.update(fields, i, L, rho[i], rho0, dt, advance);
     A_s[i] = J * s * Finv.transpose() * B[i].transpose();
-  }
-  for (std::size_t i = 0; i < n; ++i)
-    if (bad[i])
-      throw NumericalError(name(), scene.step, ps.id()[i],
-                           "det F = " + std::to_string(Fraw[i].determinant()) +
-                               " <= 0: the particle's neighbourhood is inverted (time step too "
-                               "large, or deformation too large for total-Lagrangian SPH)");
+    return 0;
+  });
+  if (bad > 0)
+    for (std::size_t i = 0; i < n; ++i)
+      if (kind[i] == int(Kind::SPH) && inverted(i))
+        throw NumericalError(name(), scene.step, ps.id()[i],
+                             "det F = " + std::to_string(Fraw[i].determinant()) +
+                                 " <= 0: the particle's neighbourhood is inverted (time step too "
+                                 "large, or deformation too large for total-Lagrangian SPH)");
 
   // Pass 3: pair forces (stress, hourglass control, viscosity), equal and opposite.
   const double hg = 0.5 * hourglass_ * solid_.j2.E, h = kernel_.h, c0 = scene.sph.c0;

@@ -81,9 +81,8 @@ class TLSPH : public Engine {
   std::vector<double>* V0_ = nullptr;
   std::vector<Mat3>*B_ = nullptr, *F_ = nullptr, *Fdot_ = nullptr, *L_ = nullptr, *A_ = nullptr;
   // Per-step scratch, kept so that a step allocates nothing: the uncorrected sums of F and
-  // dF/dt, the inverted-particle flags, the per-thread copies of the scatters.
+  // dF/dt, the per-thread copies of the scatters.
   std::vector<Mat3> Fraw_, Fdraw_;
-  std::vector<char> bad_;
   ScatterScratch<Mat3> scratch_mat_[2];
   ScatterScratch<Vec3> scratch_vec_;
 };
