@@ -39,7 +39,8 @@ std::map<std::int64_t, Vec3> positions_after(const std::string& scene, long step
   pipeline.run(s, steps);
   omp_set_num_threads(before);
   std::map<std::int64_t, Vec3> out;
-  for (std::size_t i = 0; i < s.particles.size(); ++i) out[s.particles.id()[i]] = s.particles.x()[i];
+  for (std::size_t i = 0; i < s.particles.size(); ++i)
+    out[s.particles.id()[i]] = s.particles.x()[i];
   return out;
 }
 
@@ -77,7 +78,7 @@ TEST_CASE("rotating cylinder (total-Lagrangian and corrected updated SPH): 1 and
     const double d = largest_difference(one, two);
     MESSAGE("rotating cylinder " << sets.begin()->first << "=" << sets.begin()->second
                                  << ", 1000 steps: largest position difference " << d << " Å");
-    CHECK(d <= 1e-11);
+    CHECK(d <= 1e-12);
   }
 }
 

@@ -30,7 +30,8 @@ int run_command(const SceneArgs& args, std::ostream& out, std::ostream& err) {
   err << "mdsph: " << args.scene_path << ": " << scene.particles.size() << " particles, "
       << loaded.steps << " steps of " << scene.dt << " ps, " << omp_get_max_threads()
       << " threads (" << (args.threads > 0 ? "--threads" : "default: all cores")
-      << ", OMP_WAIT_POLICY " << (std::getenv("OMP_WAIT_POLICY") ? std::getenv("OMP_WAIT_POLICY") : "unset")
+      << ", OMP_WAIT_POLICY "
+      << (std::getenv("OMP_WAIT_POLICY") ? std::getenv("OMP_WAIT_POLICY") : "unset")
       << "), output in " << out_dir.string() << "\n";
   Progress progress(err, &err == &std::cerr && isatty(STDERR_FILENO));
   using clock = std::chrono::steady_clock;

@@ -158,16 +158,18 @@ void BridgeForce::step(Scene& scene) {
   });
   const std::vector<Vec3>& dxp = pairs_.dx;
   const std::vector<double>& r2p = pairs_.r2;
-  std::fill(transition.begin(), transition.end(), 0);
+  parallel_for(n, threads, [&](std::size_t i) { transition[i] = 0; });
   for_each_pair_in(pairs_, [&](std::size_t p, std::size_t a, std::size_t) {
     if (r2p[p] < support2) transition[a] = 1;
   });
-  n_transition_ = std::size_t(std::count(transition.begin(), transition.end(), 1));
+  n_transition_ = parallel_sum(n, threads, std::size_t(0),
+                               [&](std::size_t i) { return std::size_t(transition[i] == 1); });
 
   // Pass 2: stress of the transition atoms (tension positive, eV/Å³).
   std::vector<Mat3>& acc = acc_;
   std::vector<double>& wsum = wsum_;
-  acc.assign(n, Mat3::Zero());
+  acc.resize(n);
+  parallel_for(n, threads, [&](std::size_t i) { acc[i] = Mat3::Zero(); });
   if (virtual_sites_) {
     // W_i = sum_j x_ij (x) f_ij over LJ neighbours: atoms (pair loop) and SPH particles as
     // virtual atoms (the cached pairs). sigma_i = -W_i / (2 Omega_i).
@@ -184,7 +186,8 @@ void BridgeForce::step(Scene& scene) {
       if (r2p[p] < rc2) acc[a] += lj_.fpair(r2p[p]) * (dxp[p] * dxp[p].transpose());
     });
   } else {
-    wsum.assign(n, 0.0);
+    wsum.resize(n);
+    parallel_for(n, threads, [&](std::size_t i) { wsum[i] = 0.0; });
     for_each_pair_in(pairs_, [&](std::size_t p, std::size_t a, std::size_t s) {
       if (r2p[p] >= support2) return;
       const double vw = m[s] / rho[s] * k.w(std::sqrt(r2p[p]));
@@ -197,27 +200,31 @@ void BridgeForce::step(Scene& scene) {
   a_over.resize(n);
   const sph::ArtificialTerms art = terms_;
   const bool as = art.stressed() && option_ != Option::A;
-  if (as) R.assign(n, Mat3::Zero());
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!transition[i]) continue;
+  if (as) {
+    R.resize(n);
+    parallel_for(n, threads, [&](std::size_t i) { R[i] = Mat3::Zero(); });
+  }
+  parallel_for(n, threads, [&](std::size_t i) {
+    if (!transition[i]) return;
     const double rho_i = density_volume_ ? rho[i] : rho0;
     const Mat3 s = virtual_sites_ ? Mat3(-acc[i] * (rho_i / (2.0 * m[i]))) : Mat3(acc[i] / wsum[i]);
     sigma[i] = to_sym6(s);
     a_over[i] = s / (rho_i * rho_i);
     if (as) R[i] = art.stress_tensor(s, rho_i);
-  }
+  });
   // SPH partners within 2h: once each (an SPH particle has tens of atom partners).
   std::vector<char>& partner = partner_;
-  partner.assign(n, 0);
+  partner.resize(n);
+  parallel_for(n, threads, [&](std::size_t i) { partner[i] = 0; });
   for_each_pair_in(pairs_, [&](std::size_t p, std::size_t, std::size_t s) {
     if (r2p[p] < support2) partner[s] = 1;
   });
-  for (std::size_t s = 0; s < n; ++s) {
-    if (!partner[s]) continue;
+  parallel_for(n, threads, [&](std::size_t s) {
+    if (!partner[s]) return;
     const Mat3 sj = to_mat3(sigma[s]);
     a_over[s] = sj / (rho[s] * rho[s]);
     if (as) R[s] = art.stress_tensor(sj, rho[s]);
-  }
+  });
 
   // Pass 3: pair forces, +F on the atom, -F on the SPH particle.
   const double h = k.h, c0 = scene.sph.c0, w_dp = w_dp_;
@@ -264,8 +271,9 @@ void BridgeForce::step(Scene& scene) {
     for (const Vec3& s : imbalance) total += s;
     const Vec3 share = total / double(n_transition_);
     auto& f = ps.f();
-    for (std::size_t i = 0; i < n; ++i)
+    parallel_for(n, threads, [&](std::size_t i) {
       if (transition[i]) f[i] -= share;
+    });
   }
 }
 
@@ -296,7 +304,7 @@ void BridgeForce::correct_ghost_forces(std::vector<Vec3>& f, const std::vector<V
     ghost_recorded_ = true;
   }
   // Zero where no correction was recorded: f - 0 leaves f unchanged, to the bit.
-  for (std::size_t i = 0; i < f.size(); ++i) f[i] -= ghost[i];
+  parallel_for(f.size(), [&](std::size_t i) { f[i] -= ghost[i]; });
 }
 
 }  // namespace mdsph

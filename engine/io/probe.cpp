@@ -1,5 +1,7 @@
 #include "engine/io/probe.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <type_traits>
@@ -8,6 +10,7 @@
 #include "engine/core/scene.hpp"
 #include "engine/core/tensor.hpp"
 #include "engine/io/output_fields.hpp"
+#include "engine/neighbor/thread_range.hpp"
 
 namespace mdsph {
 
@@ -68,30 +71,48 @@ void Probe::step(Scene& scene) {
   const auto& g = ps.group();
   const std::size_t n = ps.size();
   const bool max = reduce_ == "max";
-  std::vector<double> acc(slots_.size(), max ? -HUGE_VAL : 0.0);
-  std::size_t count = 0;
-  auto add = [&](std::size_t c, double value) {
-    acc[c] = max ? std::max(acc[c], value) : acc[c] + value;
-  };
+  const std::size_t nc = slots_.size();
+  const double start = max ? -HUGE_VAL : 0.0;
   auto selected = [&](std::size_t i) { return mask_ == 0 || (g[i] & mask_); };
   const io::OutputField& f = field_info_;
   const double scale = f.scale;
-  const int nc = int(slots_.size());
+  // Per thread: the count and nc partial sums (or maxima), combined in thread order below (the
+  // same result run to run).
+  const int threads = omp_get_max_threads();
+  const std::size_t stride = nc + 1;  // a thread that does not run leaves start and count 0
+  partial_.assign(std::size_t(threads) * stride, start);
+  for (int t = 0; t < threads; ++t) partial_[std::size_t(t) * stride + nc] = 0.0;  // counts
   // The field is resolved once per call, not per particle.
   ps.visit(f.source->name, [&](const auto& v) {
     using T = typename std::decay_t<decltype(v)>::value_type;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!selected(i)) continue;
-      ++count;
-      if constexpr (std::is_same_v<T, Sym6>) {
-        if (f.von_mises) {
-          add(0, von_mises(v[i]) * scale);
-          continue;
+    parallel_ranges(n, threads, [&](int t, std::size_t i0, std::size_t i1) {
+      double* acc = partial_.data() + std::size_t(t) * stride;
+      double& count = acc[nc];
+      auto add = [&](std::size_t c, double value) {
+        acc[c] = max ? std::max(acc[c], value) : acc[c] + value;
+      };
+      for (std::size_t i = i0; i < i1; ++i) {
+        if (!selected(i)) continue;
+        ++count;
+        if constexpr (std::is_same_v<T, Sym6>) {
+          if (f.von_mises) {
+            add(0, von_mises(v[i]) * scale);
+            continue;
+          }
         }
+        for (std::size_t c = 0; c < nc; ++c) add(c, io::component(v[i], int(c)) * scale);
       }
-      for (int c = 0; c < nc; ++c) add(std::size_t(c), io::component(v[i], c) * scale);
-    }
+    });
   });
+  std::vector<double>& acc = sum_;
+  acc.assign(nc, start);
+  std::size_t count = 0;
+  for (int t = 0; t < threads; ++t) {
+    const double* part = partial_.data() + std::size_t(t) * stride;
+    count += std::size_t(part[nc]);
+    for (std::size_t c = 0; c < nc; ++c)
+      acc[c] = max ? std::max(acc[c], part[c]) : acc[c] + part[c];
+  }
   if (count == 0) std::fill(acc.begin(), acc.end(), 0.0);  // an empty group reports 0
   const double norm = reduce_ != "mean" || count == 0 ? 1.0 : 1.0 / double(count);
   if (running_.size() != slots_.size()) running_.assign(slots_.size(), 0.0);

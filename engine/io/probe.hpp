@@ -32,6 +32,7 @@ class Probe : public Engine {
   std::vector<std::size_t> slots_;  // observable indices
   std::vector<double> running_;     // sums over the current window
   long samples_ = 0;
+  std::vector<double> partial_, sum_;  // per-step scratch: per-thread partials, their total
 };
 
 }  // namespace mdsph

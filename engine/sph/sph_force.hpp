@@ -37,9 +37,9 @@ class SPHForce : public Engine {
   bool correction_;
   sph::TimeStepGuard guard_;
   sph::Kernel kernel_;
-  double w_dp_ = 1.0;            // W(Δp)
-  std::vector<Mat3> a_, r_, L_;  // per particle sigma/rho^2, R and (hourglass) L = D + W
-  std::vector<char> tensile_;    // per particle: R != 0
+  double w_dp_ = 1.0;             // W(Δp)
+  std::vector<Mat3> a_, r_, L_;   // per particle sigma/rho^2, R and (hourglass) L = D + W
+  std::vector<char> tensile_;     // per particle: R != 0
   ScatterScratch<Vec3> scratch_;  // per-thread copies of the forces, kept between steps
 };
 

@@ -82,24 +82,25 @@ void SPHStress::step(Scene& scene) {
     ScatterBuffer<Mat3> grd(grad_, threads, scratch_grad_, kZeroTarget);
     ScatterBuffer<Mat3> mom(kMoment ? moment_ : grad_, kMoment ? threads : 1, scratch_moment_,
                             kMoment ? kZeroTarget : kKeepTarget);
-    for_each_listed_pair(scene.neighbors, ps.x(), k.support() * k.support(), threads,
-                  [&](int t, std::size_t e, std::size_t i, std::size_t j, const Vec3& dx, double) {
-                    // SPH particles sum over SPH neighbours, and over atoms when coupled.
-                    const bool si = kind[i] == 1, sj = kind[j] == 1;
-                    if (!(si && sj) && !(atoms && (si || sj))) return;
-                    const Vec3 g = pdwr[e] * dx;
-                    const double vi = m[i] / rho[i], vj = m[j] / rho[j];
-                    const Mat3 vg = (v[i] - v[j]) * g.transpose();
-                    Mat3* gr = grd.for_thread(t);
-                    if (si) gr[i] -= vj * vg;
-                    if (sj) gr[j] -= vi * vg;
-                    if constexpr (kMoment) {
-                      const Mat3 xg = dx * g.transpose();
-                      Mat3* mo = mom.for_thread(t);
-                      if (si) mo[i] -= vj * xg;
-                      if (sj) mo[j] -= vi * xg;
-                    }
-                  });
+    for_each_listed_pair(
+        scene.neighbors, ps.x(), k.support() * k.support(), threads,
+        [&](int t, std::size_t e, std::size_t i, std::size_t j, const Vec3& dx, double) {
+          // SPH particles sum over SPH neighbours, and over atoms when coupled.
+          const bool si = kind[i] == 1, sj = kind[j] == 1;
+          if (!(si && sj) && !(atoms && (si || sj))) return;
+          const Vec3 g = pdwr[e] * dx;
+          const double vi = m[i] / rho[i], vj = m[j] / rho[j];
+          const Mat3 vg = (v[i] - v[j]) * g.transpose();
+          Mat3* gr = grd.for_thread(t);
+          if (si) gr[i] -= vj * vg;
+          if (sj) gr[j] -= vi * vg;
+          if constexpr (kMoment) {
+            const Mat3 xg = dx * g.transpose();
+            Mat3* mo = mom.for_thread(t);
+            if (si) mo[i] -= vj * xg;
+            if (sj) mo[j] -= vi * xg;
+          }
+        });
     grd.reduce();
     if constexpr (kMoment) mom.reduce();
   };

@@ -74,7 +74,7 @@ class TLSPH : public Engine {
   // (1/Å⁴), W(X) (1/Å³).
   ReferencePairs ref_;
   std::vector<double> hg_weight_, grad_norm_;  // per reference pair: W/|X|^2 (1/Å⁵), |grad W|
-  std::size_t n_ref_ = 0;  // particle count at setup
+  std::size_t n_ref_ = 0;                      // particle count at setup
   // The evolving per-particle state lives in the store (resolved at setup): reference volume
   // (Å³), B = M^-1, F, dF/dt, L, and A = P B^T (so P G = A grad W).
   std::vector<Vec3>* X_ = nullptr;

@@ -4,6 +4,8 @@
 
 #include <Eigen/Dense>
 
+#include <omp.h>
+
 #include "engine/core/errors.hpp"
 #include "engine/core/scene.hpp"
 #include "engine/neighbor/pair_loop.hpp"
@@ -12,16 +14,25 @@ namespace mdsph {
 
 namespace {
 
-// fn(k, i, j, x_ij) for every listed pair with both partners in the body and a nonzero SPH pair
-// force (x_ij = x_i - x_j - image shift): the pairs whose torque TorqueScaling works on.
+// fn(t, k, i, j, x_ij) on thread t for every listed pair with both partners in the body and a
+// nonzero SPH pair force (x_ij = x_i - x_j - image shift): the pairs whose torque TorqueScaling
+// works on. Rows are split over threads as in every pair loop.
 template <class Fn>
 void for_each_body_pair(const Scene& scene, const std::vector<char>& in_body,
-                        const std::vector<Vec3>& pair_f, Fn&& fn) {
+                        const std::vector<Vec3>& pair_f, int threads, Fn&& fn) {
   const NeighborList& list = scene.neighbors;
-  const auto& x = scene.particles.x();
-  for_each_list_entry(list, [&](std::size_t k, std::size_t i, std::size_t j) {
-    if (!in_body[i] || !in_body[j] || pair_f[k].isZero(0.0)) return;
-    fn(k, i, j, Vec3(x[i] - x[j] - list.shift[list.image[k]]));
+  const Vec3* x = scene.particles.x().data();
+  const char* body = in_body.data();
+  const Vec3* pf = pair_f.data();
+  parallel_ranges(list.rows(), threads, [&](int t, std::size_t i0, std::size_t i1) {
+    for (std::size_t i = i0; i < i1; ++i) {
+      if (!body[i]) continue;
+      for (std::size_t k = list.row[i]; k < list.row[i + 1]; ++k) {
+        const std::size_t j = std::size_t(list.partner[k]);
+        if (!body[j] || pf[k].isZero(0.0)) continue;
+        fn(t, k, i, j, Vec3(x[i] - x[j] - list.shift[list.image[k]]));
+      }
+    }
   });
 }
 
@@ -73,10 +84,15 @@ void TorqueScaling::setup(Scene& scene) {
 
 // Internal torque of the body, sum over body pairs of x_ij x F_ij (origin-independent).
 Vec3 TorqueScaling::body_torque(const Scene& scene, const std::vector<Vec3>& pair_f) const {
+  const int threads = omp_get_max_threads();
+  std::vector<Vec3>& part = partial_torque_;
+  part.assign(std::size_t(threads), Vec3::Zero());
+  for_each_body_pair(scene, in_body_, pair_f, threads,
+                     [&](int t, std::size_t k, std::size_t, std::size_t, const Vec3& d) {
+                       part[std::size_t(t)] += d.cross(pair_f[k]);
+                     });
   Vec3 gamma = Vec3::Zero();
-  for_each_body_pair(
-      scene, in_body_, pair_f,
-      [&](std::size_t k, std::size_t, std::size_t, const Vec3& d) { gamma += d.cross(pair_f[k]); });
+  for (const Vec3& g : part) gamma += g;
   return gamma;
 }
 
@@ -86,11 +102,13 @@ void TorqueScaling::step(Scene& scene) {
   if (scene.sph_pair_forces.f.size() != scene.neighbors.pairs())
     throw ConfigError(
         "TorqueScaling needs SPHForce earlier in the engine list (it works on its pair forces)");
-  in_body_.assign(n, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::uint32_t g = ps.group()[i];
-    in_body_[i] = ps.kind()[i] == 1 && (group_ == 0 || (g & group_)) && !(g & exclude_);
-  }
+  in_body_.resize(n);
+  const std::uint32_t* group = ps.group().data();
+  const int* kind = ps.kind().data();
+  parallel_for(n, [&](std::size_t i) {
+    const std::uint32_t g = group[i];
+    in_body_[i] = kind[i] == 1 && (group_ == 0 || (g & group_)) && !(g & exclude_);
+  });
   if (gauss_)
     gauss(scene);
   else
@@ -108,9 +126,11 @@ double TorqueScaling::torque_after(const Scene& scene) const {
 // torque e and s- where it is against, s+ = sqrt(|G-|/G+), s- = 1/s+: then s+ G+ + s- G- = 0.
 // About one axis this is exact in one pass; for all three components it is repeated (<= 3).
 void TorqueScaling::scale_pairs(Scene& scene) {
-  auto& f = scene.particles.f();
   auto& pf = scene.sph_pair_forces.f;
+  const int threads = omp_get_max_threads();
   const int passes = axis_ < 0 ? 3 : 1;
+  std::vector<TorqueSums>& part = partial_sums_;
+  part.resize(std::size_t(threads));
   for (int pass = 0; pass < passes; ++pass) {
     Vec3 gamma = Vec3::Zero();
     double g_plus = 0, g_minus = 0, total = 0;
@@ -119,15 +139,21 @@ void TorqueScaling::scale_pairs(Scene& scene) {
     // the net torque is negative); for all components a second sweep splits along gamma.
     if (axis_ >= 0) e[axis_] = 1.0;
     for (int sweep = 0; sweep < (axis_ >= 0 ? 1 : 2); ++sweep) {
-      for_each_body_pair(scene, in_body_, pf,
-                         [&](std::size_t k, std::size_t, std::size_t, const Vec3& d) {
+      std::fill(part.begin(), part.end(), TorqueSums{});
+      for_each_body_pair(scene, in_body_, pf, threads,
+                         [&](int t, std::size_t k, std::size_t, std::size_t, const Vec3& d) {
+                           TorqueSums& ps = part[std::size_t(t)];
                            const Vec3 tau = d.cross(pf[k]);
-                           if (sweep == 0) gamma += tau, total += tau.norm();
+                           if (sweep == 0) ps.gamma += tau, ps.total += tau.norm();
                            if (sweep == 1 || axis_ >= 0) {
-                             const double t = tau.dot(e);
-                             (t > 0 ? g_plus : g_minus) += t;
+                             const double tv = tau.dot(e);
+                             (tv > 0 ? ps.plus : ps.minus) += tv;
                            }
                          });
+      for (const TorqueSums& ps : part) {
+        if (sweep == 0) gamma += ps.gamma, total += ps.total;
+        g_plus += ps.plus, g_minus += ps.minus;
+      }
       if (sweep == 0) {
         if (pass == 0) before_ = measure(gamma);
         if (axis_ >= 0 && gamma[axis_] < 0) {
@@ -143,8 +169,10 @@ void TorqueScaling::scale_pairs(Scene& scene) {
     // g_plus > 0 here (the net torque along e is positive).
     const double s_plus = g_minus < 0 ? std::sqrt(-g_minus / g_plus) : 0.0;
     const double s_minus = g_minus < 0 ? 1.0 / s_plus : 1.0;
-    for_each_body_pair(scene, in_body_, pf,
-                       [&](std::size_t k, std::size_t i, std::size_t j, const Vec3& d) {
+    ScatterBuffer<Vec3> force(scene.particles.f(), threads, scratch_);
+    for_each_body_pair(scene, in_body_, pf, threads,
+                       [&](int t, std::size_t k, std::size_t i, std::size_t j, const Vec3& d) {
+                         Vec3* f = force.for_thread(t);
                          const Vec3 u = d.normalized();
                          const Vec3 nc = pf[k] - pf[k].dot(u) * u;
                          const double s = d.cross(pf[k]).dot(e) > 0 ? s_plus : s_minus;
@@ -153,6 +181,7 @@ void TorqueScaling::scale_pairs(Scene& scene) {
                          f[i] += df;
                          f[j] -= df;
                        });
+    force.reduce();
   }
 }
 
@@ -165,32 +194,32 @@ void TorqueScaling::gauss(Scene& scene) {
   auto& f = ps.f();
   const Vec3 gamma = body_torque(scene, scene.sph_pair_forces.f);
   before_ = measure(gamma);
-  double mass = 0;
-  Vec3 cm = Vec3::Zero();
-  for (std::size_t i = 0; i < ps.size(); ++i)
-    if (in_body_[i]) mass += m[i], cm += m[i] * x[i];
+  const std::size_t n = ps.size();
+  const char* body = in_body_.data();
+  const double mass = parallel_sum(n, 0.0, [&](std::size_t i) { return body[i] ? m[i] : 0.0; });
+  Vec3 cm = parallel_sum(n, Vec3(Vec3::Zero()),
+                         [&](std::size_t i) { return body[i] ? Vec3(m[i] * x[i]) : Vec3::Zero(); });
   gauss_torque_ = Vec3::Zero();
   if (!(mass > 0)) return;
   cm /= mass;
-  Mat3 inertia = Mat3::Zero();
-  for (std::size_t i = 0; i < ps.size(); ++i)
-    if (in_body_[i]) {
-      const Vec3 r = x[i] - cm;
-      inertia += m[i] * (r.squaredNorm() * Mat3::Identity() - r * r.transpose());
-    }
+  const Mat3 inertia = parallel_sum(n, Mat3(Mat3::Zero()), [&](std::size_t i) {
+    if (!body[i]) return Mat3(Mat3::Zero());
+    const Vec3 r = x[i] - cm;
+    return Mat3(m[i] * (r.squaredNorm() * Mat3::Identity() - r * r.transpose()));
+  });
   Vec3 alpha = Vec3::Zero();
   if (axis_ >= 0) {
     if (inertia(axis_, axis_) > 0) alpha[axis_] = -gamma[axis_] / inertia(axis_, axis_);
   } else {
     alpha = -inertia.ldlt().solve(gamma);
   }
-  for (std::size_t i = 0; i < ps.size(); ++i)
-    if (in_body_[i]) {
-      const Vec3 r = x[i] - cm;
-      const Vec3 df = m[i] * alpha.cross(r);
-      f[i] += df;
-      gauss_torque_ += r.cross(df);
-    }
+  gauss_torque_ = parallel_sum(n, Vec3(Vec3::Zero()), [&](std::size_t i) {
+    if (!body[i]) return Vec3(Vec3::Zero());
+    const Vec3 r = x[i] - cm;
+    const Vec3 df = m[i] * alpha.cross(r);
+    f[i] += df;
+    return Vec3(r.cross(df));
+  });
 }
 
 }  // namespace mdsph

@@ -16,6 +16,7 @@
 
 #include "engine/core/engine.hpp"
 #include "engine/core/tensor.hpp"
+#include "engine/neighbor/pair_loop.hpp"
 
 namespace mdsph {
 
@@ -54,6 +55,15 @@ class TorqueScaling : public Engine {
   double before_ = 0;
   Vec3 gauss_torque_ = Vec3::Zero();  // torque of the T2 correction forces at the last step
   std::size_t obs_ = 0;
+  // Per-thread partial sums of the torque sweeps, added in thread order (the same result run to
+  // run), and of body_torque.
+  struct TorqueSums {
+    Vec3 gamma = Vec3::Zero();
+    double total = 0, plus = 0, minus = 0;
+  };
+  std::vector<TorqueSums> partial_sums_;
+  mutable std::vector<Vec3> partial_torque_;
+  ScatterScratch<Vec3> scratch_;  // per-thread copies of the T1 force changes
 };
 
 }  // namespace mdsph

@@ -35,6 +35,7 @@ cases=(
   "rotation_driven_scale|scenes/rotating_cylinder.lua --steps 100 --set radius=20 --set core_radius=8 --set torque=scale --set correction=gradient"
   "rotation_free_corrected|scenes/rotating_cylinder.lua --steps 100 --set radius=20 --set mode=free --set correction=full"
   "rotation_driven_plain|scenes/rotating_cylinder.lua --steps 100 --set radius=20 --set core_radius=8 --set correction=none"
+  "rotation_driven_gauss|scenes/rotating_cylinder.lua --steps 100 --set radius=20 --set core_radius=8 --set torque=gauss"
   "rotation_total|scenes/rotating_cylinder.lua --steps 100 --set radius=20 --set core_radius=8 --set formulation=total"
   "wave|scenes/wave.lua --steps 200 --set vtk_every=100"
   "hertz_updated|scenes/hertz.lua --steps 100 --set width=16 --set depth_particles=10 --set formulation=updated"
