@@ -83,20 +83,42 @@ void SPHDensity::step(Scene& scene) {
   const bool sph_too = sph_particles_, atoms = atoms_;
   acc_.resize(n);  // SPH: drho/dt or sum m W; atoms: sum m W
   ScatterBuffer<double> buf(acc_, threads, scratch_, kZeroTarget);
-  // The shared kernel values when the SPH particles' pairs are wanted; for the atoms alone (few
-  // of the list's pairs, sph = false) the kernel is evaluated here.
+  const double rc2 = k.support() * k.support();
+  if (!sph_too) {
+    // The atoms alone: the list entries with an atom, taken at each rebuild, with the kernel
+    // evaluated here (the pairs of the SPH side are not visited).
+    if (atom_pairs_built_ != scene.neighbors.builds() || scene.neighbors.rows() != n) {
+      atom_pairs_built_ = scene.neighbors.builds();
+      atom_pairs_.clear();
+      for_each_list_entry(scene.neighbors, [&](std::size_t e, std::size_t i, std::size_t j) {
+        if (kind[i] == 0 || kind[j] == 0) atom_pairs_.add(i, j, scene.neighbors.image[e]);
+      });
+    }
+    const auto& x = ps.x();
+    const Vec3* shift = scene.neighbors.shift.data();
+    for_each_pair_in(atom_pairs_, threads, [&](int t, std::size_t c, std::size_t i, std::size_t j) {
+      const double r2 = atom_pairs_.separation(c, x, shift).squaredNorm();
+      if (!(r2 < rc2)) return;
+      const double w = k.w(std::sqrt(r2));
+      double* a = buf.for_thread(t);
+      a[i] += m[j] * w;
+      a[j] += m[i] * w;
+    });
+  }
+  // The shared kernel values of the step (sph_pairs.hpp).
   const double* pw = sph_too ? sph::pair_cache(scene, k).w.data() : nullptr;
   const double* pdwr = sph_too ? scene.sph_pairs.dwr.data() : nullptr;
-  for_each_listed_pair(
-      scene.neighbors, ps.x(), k.support() * k.support(), threads,
-      [&](int t, std::size_t e, std::size_t i, std::size_t j, const Vec3& dx, double r2) {
+  if (sph_too)
+    for_each_listed_pair(
+      scene.neighbors, ps.x(), rc2, threads,
+      [&](int t, std::size_t e, std::size_t i, std::size_t j, const Vec3& dx, double) {
         const bool si = kind[i] == 1, sj = kind[j] == 1;
-        if (si && sj ? !sph_too : !atoms) return;
+        if (!(si && sj) && !atoms) return;
         double* a = buf.for_thread(t);
         double w = 0, term = 0;
-        if (!si || !sj || !continuity) w = pw ? pw[e] : k.w(std::sqrt(r2));
+        if (!si || !sj || !continuity) w = pw[e];
         // (v_i - v_j).grad_i W_ij is the same for i and j (both factors flip).
-        if (continuity && sph_too && (si || sj)) term = (v[i] - v[j]).dot(pdwr[e] * dx);
+        if (continuity && (si || sj)) term = (v[i] - v[j]).dot(pdwr[e] * dx);
         a[i] += m[j] * (si && continuity ? term : w);
         a[j] += m[i] * (sj && continuity ? term : w);
       });

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "engine/core/engine.hpp"
+#include "engine/neighbor/pair_list.hpp"
 #include "engine/neighbor/pair_loop.hpp"
 #include "engine/sph/sph_kernel.hpp"
 
@@ -28,6 +29,8 @@ class SPHDensity : public Engine {
   bool atoms_ = false;  // coupling on and the scene has atoms and SPH particles
   sph::Kernel kernel_;
   std::vector<double> acc_;  // per-step scratch: the pair sums
+  ImagePairs atom_pairs_;    // sph = false: the list entries with an atom (at each rebuild)
+  long atom_pairs_built_ = -1;
   ScatterScratch<double> scratch_;
 };
 
