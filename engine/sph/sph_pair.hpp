@@ -14,9 +14,11 @@ namespace mdsph::sph {
 inline double monaghan_viscosity(const Vec3& vij, const Vec3& xij, double r2, double h, double cbar,
                                  double rhobar, double alpha, double beta) {
   const double vx = vij.dot(xij);
-  if (vx >= 0.0) return 0.0;
+  // Evaluated for receding pairs too and then dropped: approaching and receding pairs alternate
+  // at random, and a branch on the sign costs more in mispredictions than the arithmetic.
   const double mu = h * vx / (r2 + 0.01 * h * h);
-  return (-alpha * cbar * mu + beta * mu * mu) / rhobar;
+  const double pi = (-alpha * cbar * mu + beta * mu * mu) / rhobar;
+  return vx < 0.0 ? pi : 0.0;
 }
 
 // Gray–Monaghan artificial stress R_i (eV·Å³/amu²): −ε σ̄_a/ρ² on the tensile principal

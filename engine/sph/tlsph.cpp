@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include <omp.h>
 
@@ -138,6 +139,13 @@ void TLSPH::rebuild_reference_pairs(const Scene& scene) {
     if (!(r < rc) || r == 0.0) return;
     ref_.add(i, j, X, k.grad(-X, r), k.w(r));  // grad_i W(X_i - X_j)
   });
+  // Row offsets: the pairs come in list-row order, so those of particle i are ref_row_[i] ..
+  // ref_row_[i + 1].
+  ref_row_.assign(ps.size() + 1, 0);
+  for (std::size_t p = 0; p < ref_.size(); ++p) ++ref_row_[std::size_t(ref_.i[p]) + 1];
+  for (std::size_t i = 0; i < ps.size(); ++i) ref_row_[i + 1] += ref_row_[i];
+  for (std::size_t p = 1; p < ref_.size(); ++p)
+    if (ref_.i[p] < ref_.i[p - 1]) throw std::logic_error("TLSPH: reference pairs out of row order");
   // Per-pair constants of the force pass: the hourglass weight W(|X|)/|X|^2 and |grad W|.
   hg_weight_.resize(ref_.size());
   grad_norm_.resize(ref_.size());
@@ -170,6 +178,8 @@ void TLSPH::step(Scene& scene) {
   // Raw arrays for the pair loops (no reloads through the vectors between scattered writes).
   const Vec3 *xp = x.data(), *vp = v.data(), *X0p = X0.data(), *gp = gw.data();
   const double* V0p = V0.data();
+  const std::size_t* rowp = ref_row_.data();
+  const std::int32_t* pj = ref_.j.data();
   // Current separation x_j - x_i of reference pair p: the reference X plus the relative
   // displacement, taken as the nearest periodic image (positions may have been wrapped).
   auto current = [=](std::size_t p, std::size_t i, std::size_t j) {
@@ -186,15 +196,24 @@ void TLSPH::step(Scene& scene) {
   {
     ScatterBuffer<Mat3> bf(Fraw, threads, scratch_mat_[0], kZeroTarget),
         bd(Fdraw, threads, scratch_mat_[1], kZeroTarget);
-    for_each_pair_in(ref_, threads, [&](int t, std::size_t p, std::size_t i, std::size_t j) {
+    // Rows of the reference pairs (all pairs of i together): i's sums stay in registers.
+    parallel_ranges(n, threads, [&](int t, std::size_t i0, std::size_t i1) {
       Mat3* f = bf.for_thread(t);
       Mat3* fd = bd.for_thread(t);
-      const Vec3 g = gp[p];
-      const Mat3 xg = current(p, i, j) * g.transpose();
-      const Mat3 vg = (vp[j] - vp[i]) * g.transpose();
-      const double vi = V0p[i], vj = V0p[j];
-      f[i] += vj * xg, f[j] += vi * xg;
-      fd[i] += vj * vg, fd[j] += vi * vg;
+      for (std::size_t i = i0; i < i1; ++i) {
+        Mat3 fi = Mat3::Zero(), fdi = Mat3::Zero();
+        const double vi = V0p[i];
+        for (std::size_t p = rowp[i]; p < rowp[i + 1]; ++p) {
+          const std::size_t j = std::size_t(pj[p]);
+          const Vec3 g = gp[p];
+          const Mat3 xg = current(p, i, j) * g.transpose();
+          const Mat3 vg = (vp[j] - vp[i]) * g.transpose();
+          const double vj = V0p[j];
+          fi += vj * xg, fdi += vj * vg;
+          f[j] += vi * xg, fd[j] += vi * vg;
+        }
+        f[i] += fi, fd[i] += fdi;
+      }
     });
     bf.reduce();
     bd.reduce();
@@ -249,29 +268,37 @@ void TLSPH::step(Scene& scene) {
   const Mat3 *Ap = A_s.data(), *Fp = F_s.data();
   const double *hwp = hg_weight_.data(), *gnp = grad_norm_.data(), *mp = m.data(),
                *rhop = rho.data();
-  for_each_pair_in(ref_, threads, [&](int t, std::size_t p, std::size_t i, std::size_t j) {
+  parallel_ranges(n, threads, [&](int t, std::size_t i0, std::size_t i1) {
     Vec3* f = force.for_thread(t);
-    const double vv = V0p[i] * V0p[j];
-    Vec3 fij = vv * ((Ap[i] + Ap[j]) * gp[p]);
-    if (hg > 0 || viscous) {
-      const Vec3 xij = current(p, i, j);
-      const double r2 = xij.squaredNorm();
-      const double inv_r = 1.0 / std::sqrt(r2);
-      const Vec3 e = inv_r * xij;
-      if (hg > 0) {
-        // Parts of x_ij that the linear fields of i and j do not predict, along the pair:
-        // (x_ij - F_i X) . e + (x_ij - F_j X) . e, with x_ij . e = r.
-        const double d = 2.0 * r2 * inv_r - ((Fp[i] + Fp[j]) * X0p[p]).dot(e);
-        fij += (hg * vv * hwp[p] * d) * e;
+    for (std::size_t i = i0; i < i1; ++i) {
+      Vec3 fi = Vec3::Zero();
+      for (std::size_t p = rowp[i]; p < rowp[i + 1]; ++p) {
+        const std::size_t j = std::size_t(pj[p]);
+        const double vv = V0p[i] * V0p[j];
+        Vec3 fij = vv * ((Ap[i] + Ap[j]) * gp[p]);
+        if (hg > 0 || viscous) {
+          const Vec3 xij = current(p, i, j);
+          const double r2 = xij.squaredNorm();
+          const double inv_r = 1.0 / std::sqrt(r2);
+          const Vec3 e = inv_r * xij;
+          if (hg > 0) {
+            // Parts of x_ij that the linear fields of i and j do not predict, along the pair:
+            // (x_ij - F_i X) . e + (x_ij - F_j X) . e, with x_ij . e = r.
+            const double d = 2.0 * r2 * inv_r - ((Fp[i] + Fp[j]) * X0p[p]).dot(e);
+            fij += (hg * vv * hwp[p] * d) * e;
+          }
+          if (viscous) {
+            const double pv =
+                art.viscosity(vp[i] - vp[j], -xij, r2, h, c0, 0.5 * (rhop[i] + rhop[j]));
+            // grad_i W along the current separation, with the reference magnitude |W'(|X|)|.
+            fij -= (mp[i] * mp[j] * units::kMvv2e * pv * gnp[p]) * e;
+          }
+        }
+        fi += fij;
+        f[j] -= fij;
       }
-      if (viscous) {
-        const double pv = art.viscosity(vp[i] - vp[j], -xij, r2, h, c0, 0.5 * (rhop[i] + rhop[j]));
-        // grad_i W along the current separation, with the reference magnitude |W'(|X|)|.
-        fij -= (mp[i] * mp[j] * units::kMvv2e * pv * gnp[p]) * e;
-      }
+      f[i] += fi;
     }
-    f[i] += fij;
-    f[j] -= fij;
   });
   force.reduce();
   guard_.after_forces(scene, kernel_.h, name());

@@ -73,6 +73,7 @@ class TLSPH : public Engine {
   // reference pairs (i < j or images), each once: X = X_j + image shift - X_i (Å), grad_i W(X)
   // (1/Å⁴), W(X) (1/Å³).
   ReferencePairs ref_;
+  std::vector<std::size_t> ref_row_;  // pairs of particle i: ref_row_[i] .. ref_row_[i + 1]
   std::vector<double> hg_weight_, grad_norm_;  // per reference pair: W/|X|^2 (1/Å⁵), |grad W|
   std::size_t n_ref_ = 0;                      // particle count at setup
   // The evolving per-particle state lives in the store (resolved at setup): reference volume

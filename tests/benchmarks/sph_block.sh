@@ -19,18 +19,23 @@ echo "system:  22^3 = 10,648 SPH particles, spacing 2.5576 Å, saitoh2010 J2 (Sw
 echo "         compressed at 0.25/ps (yields from ~0.12 ps), 1 thread (pinned to core ${BENCH_CPU:-0})"
 echo
 printf '%-22s %12s %12s %14s %12s\n' "case" "ns/part-step" "neighbours" "ns/neighbour" "ns/pair"
-for case in "cubic_spline 1.3" "cubic_spline 1.2" "wendland_c2 1.3"; do
-  read -r kernel hf <<<"$case"
+for case in "updated cubic_spline 1.3" "updated cubic_spline 1.2" "updated wendland_c2 1.3" \
+  "total cubic_spline 1.3"; do
+  read -r formulation kernel hf <<<"$case"
   bench_best "$repeats" "$mdsph" run "$here/bench_sph.lua" --out "$tmp/run" --threads 1 \
-    --set kernel="$kernel" --set h_factor="$hf"
+    --set kernel="$kernel" --set h_factor="$hf" --set formulation="$formulation"
   nb=$(sed -n 's/^neighbours per particle within the cutoff .*: \([0-9.]*\)$/\1/p' "$tmp/best")
-  awk -v c="$kernel h=$hf" -v ns="$best" -v nb="$nb" \
+  awk -v c="${formulation:0:1} $kernel h=$hf" -v ns="$best" -v nb="$nb" \
     'BEGIN { printf "%-22s %12.1f %12.1f %14.1f %12.1f\n", c, ns, nb, ns / nb, 2 * ns / nb }'
-  if [[ $kernel == cubic_spline && $hf == 1.3 ]]; then cp "$tmp/best" "$tmp/main"; fi
+  if [[ $kernel == cubic_spline && $hf == 1.3 ]]; then cp "$tmp/best" "$tmp/main_$formulation"; fi
 done
 echo
-echo "(best of $repeats runs each; ns/neighbour = ns per particle-step / mean neighbours within 2h)"
+echo "(best of $repeats runs each; u = updated Lagrangian (SPHDensity + SPHStress + SPHForce, plain"
+echo " velocity gradient), t = total Lagrangian (TLSPH, hourglass control);"
+echo " ns/neighbour = ns per particle-step / mean neighbours within 2h)"
 echo "MACHDYN yardstick: 2500 ns per particle-step at 29 neighbours = 86 ns/neighbour; target half."
 echo
-echo "--- per-engine timing, cubic spline h = 1.3 dx ---"
-sed -n '/^per-engine timing/,/^neighbours/p' "$tmp/main"
+for formulation in updated total; do
+  echo "--- per-engine timing, $formulation, cubic spline h = 1.3 dx ---"
+  sed -n '/^per-engine timing/,/^neighbours/p' "$tmp/main_$formulation"
+done
