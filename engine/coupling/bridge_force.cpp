@@ -169,25 +169,27 @@ void BridgeForce::step(Scene& scene) {
   std::vector<Mat3>& acc = acc_;
   std::vector<double>& wsum = wsum_;
   acc.resize(n);
-  parallel_for(n, threads, [&](std::size_t i) { acc[i] = Mat3::Zero(); });
   if (virtual_sites_) {
     // W_i = sum_j x_ij (x) f_ij over LJ neighbours: atoms (pair loop) and SPH particles as
     // virtual atoms (the cached pairs). sigma_i = -W_i / (2 Omega_i).
-    for_each_pair_in(md_md_, [&](std::size_t c, std::size_t i, std::size_t j) {
+    ScatterBuffer<Mat3> w_acc(acc, threads, scratch_mat_, kZeroTarget);
+    for_each_pair_in(md_md_, threads, [&](int t, std::size_t c, std::size_t i, std::size_t j) {
       if (!(transition[i] || transition[j])) return;
       const Vec3 d = md_md_.separation(c, x, shift);
       const double r2 = d.squaredNorm();
       if (r2 >= rc2) return;
       const Mat3 w = lj_.fpair(r2) * (d * d.transpose());
-      if (transition[i]) acc[i] += w;
-      if (transition[j]) acc[j] += w;
+      Mat3* a = w_acc.for_thread(t);
+      if (transition[i]) a[i] += w;
+      if (transition[j]) a[j] += w;
     });
-    for_each_pair_in(pairs_, [&](std::size_t p, std::size_t a, std::size_t) {
-      if (r2p[p] < rc2) acc[a] += lj_.fpair(r2p[p]) * (dxp[p] * dxp[p].transpose());
+    for_each_pair_in(pairs_, threads, [&](int t, std::size_t p, std::size_t a, std::size_t) {
+      if (r2p[p] < rc2) w_acc.for_thread(t)[a] += lj_.fpair(r2p[p]) * (dxp[p] * dxp[p].transpose());
     });
+    w_acc.reduce();
   } else {
     wsum.resize(n);
-    parallel_for(n, threads, [&](std::size_t i) { wsum[i] = 0.0; });
+    parallel_for(n, threads, [&](std::size_t i) { acc[i] = Mat3::Zero(), wsum[i] = 0.0; });
     for_each_pair_in(pairs_, [&](std::size_t p, std::size_t a, std::size_t s) {
       if (r2p[p] >= support2) return;
       const double vw = m[s] / rho[s] * k.w(std::sqrt(r2p[p]));

@@ -79,6 +79,7 @@ class BridgeForce : public Engine {
   std::vector<char> partner_;
   std::vector<Vec3> before_, imbalance_;
   ScatterScratch<Vec3> scratch_;
+  ScatterScratch<Mat3> scratch_mat_;
   ImagePairs mixed_, md_md_;
   long built_ = -1;  // NeighborList::builds() the candidates were taken from
   // The field `transition`: 1 for an atom with an SPH particle within 2h (this step), else 0.
