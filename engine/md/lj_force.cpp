@@ -80,12 +80,17 @@ void LJForce::step(Scene& scene) {
   }
 }
 
+bool LJForce::vector_kernel(const Scene&) const {
+  if (!lj_kernel_available()) return false;
+  if (kernel_ != Kernel::Auto) return kernel_ == Kernel::Vector;
+  return true;
+}
+
 template <bool kEnergy, bool kVirial, bool kFilter>
 void LJForce::compute(Scene& scene) {
   auto& ps = scene.particles;
   const int threads = omp_get_max_threads();
   const int* kind = ps.kind().data();
-  ScatterBuffer<Vec3> force(ps.f(), threads);
   std::vector<double> dummy_e;
   std::vector<Sym6> dummy_w;
   auto& pe = kEnergy ? ps.get<double>("potential_energy") : dummy_e;
@@ -96,13 +101,28 @@ void LJForce::compute(Scene& scene) {
     if constexpr (kEnergy) pe[i] = 0.0;
     if constexpr (kVirial) st[i] = Sym6::Zero();
   }
-  ScatterBuffer<double> energy(pe, kEnergy ? threads : 1);
-  ScatterBuffer<Sym6> stress(st, kVirial ? threads : 1);
   const double rc2 = pair_.rc2;
   // Per-atom stress: sigma_i = -(1/(2 Omega)) sum_j x_ij (x) f_ij; each pair adds half to both.
   const double omega = volume_ > 0 ? volume_ : scene.box.volume() / double(atoms_);
   const double wscale = -0.5 / omega;
   const LJPair p = pair_;
+
+  if (vector_kernel(scene)) {
+    if constexpr (kEnergy) energy_copies_.begin(pe, threads);
+    if constexpr (kVirial) stress_copies_.begin(st, threads);
+    lj_pair_forces_simd<kEnergy, kVirial, kFilter>(
+        scene.neighbors, ps.x(), kind, p, threads, workspace_,
+        {ps.f(), energy_copies_, stress_copies_, wscale});
+    if constexpr (kEnergy) energy_copies_.reduce();
+    if constexpr (kVirial) stress_copies_.reduce();
+    check_finite(scene);
+    return;
+  }
+
+  // The scalar loop, one pair at a time.
+  ScatterBuffer<Vec3> force(ps.f(), threads);
+  ScatterBuffer<double> energy(pe, kEnergy ? threads : 1);
+  ScatterBuffer<Sym6> stress(st, kVirial ? threads : 1);
   auto fpair = [&](std::size_t i, std::size_t j, double r2) {
     if constexpr (kFilter)
       if (kind[i] != 0 || kind[j] != 0) return 0.0;

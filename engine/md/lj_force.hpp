@@ -3,6 +3,7 @@
 #pragma once
 
 #include "engine/core/engine.hpp"
+#include "engine/md/lj_kernel.hpp"
 #include "engine/md/lj_pair.hpp"
 
 namespace mdsph {
@@ -23,9 +24,16 @@ class LJForce : public Engine {
 
   const LJPair& pair() const { return pair_; }
 
+  // Which pair loop computes the forces: Auto picks (lj_force.cpp, LJForce::vector_kernel);
+  // Scalar is central_pair_forces (pair_loop.hpp), Vector is lj_pair_forces_simd
+  // (lj_kernel.hpp). For tests and timings that compare the two.
+  enum class Kernel { Auto, Scalar, Vector };
+  void set_kernel(Kernel k) { kernel_ = k; }
+
  private:
   template <bool kEnergy, bool kVirial, bool kFilter>
   void compute(Scene& scene);
+  bool vector_kernel(const Scene& scene) const;
   void check_finite(const Scene& scene) const;
 
   LJPair pair_;
@@ -34,6 +42,12 @@ class LJForce : public Engine {
   bool filter_ = false;    // some particles are not MD atoms
   const bool* want_energy_ = nullptr;
   const bool* want_stress_ = nullptr;
+  Kernel kernel_ = Kernel::Auto;
+  // The vectorised kernel's buffers and per-thread copies of energy and stress, kept between
+  // steps.
+  LJWorkspace workspace_;
+  ThreadCopies<double> energy_copies_;
+  ThreadCopies<Sym6> stress_copies_;
 };
 
 }  // namespace mdsph
