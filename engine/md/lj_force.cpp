@@ -80,6 +80,9 @@ void LJForce::step(Scene& scene) {
   }
 }
 
+// The AVX-512 loop wherever the build has it. It keeps the scalar code for partners through a
+// periodic image, so a box shorter than two cutoffs (all partners are images) runs the scalar
+// arithmetic either way; the mixed MD/SPH case (kFilter) masks non-MD partners in the vectors.
 bool LJForce::vector_kernel(const Scene&) const {
   if (!lj_kernel_available()) return false;
   if (kernel_ != Kernel::Auto) return kernel_ == Kernel::Vector;

@@ -5,22 +5,30 @@
 // It walks the same half Verlet list as central_pair_forces (rows by i, each pair once, Newton's
 // third law) with the same OpenMP split (parallel_ranges); each thread accumulates into its own
 // force array, and the arrays are added to the particles' forces in thread order afterwards, so
-// results are reproducible for a given thread count. A row is done 8 partners at a time:
+// results are reproducible for a given thread count. The unshifted part of a row (nearly all
+// pairs of a large box) is done 8 partners at a time:
 //   - positions come from a padded copy (x, y, z, 0) per particle, made once per step: the 8
 //     partners' quadruples are loaded (one 256-bit load each) and transposed in registers to
 //     x, y, z vectors. (Hardware gathers, 3 per 8 partners, cost more than the whole pair term
-//     on the machine this was tuned on, AMD Zen 4.)
+//     on the machine this was tuned on, an AMD EPYC with AVX-512.)
 //   - r2, the cutoff mask, 1/r2, fpair and fpair * x_ij, 8 wide; the force on i is summed in
 //     vector lanes over the row.
 //   - the 8 pair forces are transposed back to quadruples and subtracted from the partners' padded
-//     force quadruples (one 256-bit load, subtract, store each), in list order, so that repeated
-//     partners (images of one atom in a small box, or i itself) add up correctly. Plain stores of
+//     force quadruples (one 256-bit load, subtract, store each), in list order. Plain stores of
 //     the same width as the later loads let the next rows' loads of the same partner be forwarded
 //     from the store buffer; masked or scattered stores of unpadded (x, y, z) triples are not, and
 //     were slower than the scalar loop.
-// Partners seen through a periodic image use the same code with the image shift added to the
-// partner's quadruple. Per-atom energy and virial (on demand) are computed in the same vectors and
-// scattered one partner at a time.
+// Partners seen through a periodic image (9 % of the pairs of the 32,000-atom benchmark crystal,
+// all pairs of a box shorter than two cutoffs) are done one at a time as in the scalar loop, into
+// the same padded forces: a row's image part is short, and putting it into the 8-wide chunks
+// (with the shift added to the partner's quadruple) measured slower. One at a time also adds up
+// repeated partners (several images of one atom in a small box, or i itself) in list order.
+// Per-atom energy and virial (on demand) are computed in the same vectors and scattered one
+// partner at a time.
+//
+// Where the time goes (perf, 32,000-atom crystal): the multiplications waiting for the vector
+// division, and the register transposes; the scalar loop instead waits for one scalar division
+// per pair.
 #pragma once
 
 #include <algorithm>
