@@ -100,11 +100,14 @@ void LJForce::compute(Scene& scene) {
   auto& pe = kEnergy ? ps.get<double>("potential_energy") : dummy_e;
   auto& st = kVirial ? ps.get<Sym6>("stress") : dummy_w;
   // Reset only the atoms' entries: SPH particles' stress belongs to the SPH engines.
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    if (kFilter && kind[i] != 0) continue;
-    if constexpr (kEnergy) pe[i] = 0.0;
-    if constexpr (kVirial) st[i] = Sym6::Zero();
-  }
+  if constexpr (kEnergy || kVirial)
+    parallel_for(ps.size(), threads, [&](std::size_t i) {
+      if (kFilter && kind[i] != 0) return;
+      if constexpr (kEnergy) pe[i] = 0.0;
+      if constexpr (kVirial) st[i] = Sym6::Zero();
+    });
+  ScatterBuffer<double> energy(pe, kEnergy ? threads : 1, energy_scratch_);
+  ScatterBuffer<Sym6> stress(st, kVirial ? threads : 1, stress_scratch_);
   const double rc2 = pair_.rc2;
   // Per-atom stress: sigma_i = -(1/(2 Omega)) sum_j x_ij (x) f_ij; each pair adds half to both.
   const double omega = volume_ > 0 ? volume_ : scene.box.volume() / double(atoms_);
@@ -112,21 +115,16 @@ void LJForce::compute(Scene& scene) {
   const LJPair p = pair_;
 
   if (vector_kernel(scene)) {
-    if constexpr (kEnergy) energy_copies_.begin(pe, threads);
-    if constexpr (kVirial) stress_copies_.begin(st, threads);
-    lj_pair_forces_simd<kEnergy, kVirial, kFilter>(
-        scene.neighbors, ps.x(), kind, p, threads, workspace_,
-        {ps.f(), energy_copies_, stress_copies_, wscale});
-    if constexpr (kEnergy) energy_copies_.reduce();
-    if constexpr (kVirial) stress_copies_.reduce();
+    lj_pair_forces_simd<kEnergy, kVirial, kFilter>(scene.neighbors, ps.x(), kind, p, threads,
+                                                   workspace_, {ps.f(), energy, stress, wscale});
+    if constexpr (kEnergy) energy.reduce();
+    if constexpr (kVirial) stress.reduce();
     check_finite(scene);
     return;
   }
 
   // The scalar loop, one pair at a time.
-  ScatterBuffer<Vec3> force(ps.f(), threads);
-  ScatterBuffer<double> energy(pe, kEnergy ? threads : 1);
-  ScatterBuffer<Sym6> stress(st, kVirial ? threads : 1);
+  ScatterBuffer<Vec3> force(ps.f(), threads, force_scratch_);
   auto fpair = [&](std::size_t i, std::size_t j, double r2) {
     if constexpr (kFilter)
       if (kind[i] != 0 || kind[j] != 0) return 0.0;

@@ -46,8 +46,10 @@ class LJForce : public Engine {
   // The vectorised kernel's buffers and per-thread copies of energy and stress, kept between
   // steps.
   LJWorkspace workspace_;
-  ThreadCopies<double> energy_copies_;
-  ThreadCopies<Sym6> stress_copies_;
+  // Per-thread copies of the scattered outputs, kept between steps.
+  ScatterScratch<Vec3> force_scratch_;
+  ScatterScratch<double> energy_scratch_;
+  ScatterScratch<Sym6> stress_scratch_;
 };
 
 }  // namespace mdsph

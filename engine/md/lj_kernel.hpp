@@ -45,48 +45,10 @@
 #include "engine/core/particle_store.hpp"
 #include "engine/md/lj_pair.hpp"
 #include "engine/neighbor/neighbor_list.hpp"
+#include "engine/neighbor/pair_loop.hpp"
 #include "engine/neighbor/thread_range.hpp"
 
 namespace mdsph {
-
-// Per-thread accumulation into a particle array, as ScatterBuffer (pair_loop.hpp) does, but the
-// private copies of threads 1.. are kept between steps: allocated only when the particle count
-// or the thread count changes, zeroed each step.
-template <class T>
-class ThreadCopies {
- public:
-  void begin(std::vector<T>& target, int threads) {
-    target_ = &target;
-    const std::size_t n = target.size();
-    extra_.resize(std::size_t(std::max(threads, 1) - 1));
-    for (auto& e : extra_) {
-      if (e.size() != n)
-        e.assign(n, zero());
-      else
-        std::fill(e.begin(), e.end(), zero());
-    }
-  }
-  T* for_thread(int t) { return t == 0 ? target_->data() : extra_[std::size_t(t - 1)].data(); }
-  void reduce() {
-    const std::size_t n = target_->size();
-    T* dst = target_->data();
-    for (auto& e : extra_) {
-      const T* src = e.data();
-#pragma omp parallel for schedule(static)
-      for (std::size_t i = 0; i < n; ++i) dst[i] += src[i];
-    }
-  }
-
- private:
-  static T zero() {
-    if constexpr (std::is_arithmetic_v<T>)
-      return T(0);
-    else
-      return T::Zero();
-  }
-  std::vector<T>* target_ = nullptr;
-  std::vector<std::vector<T>> extra_;
-};
 
 // Buffers of the vectorised kernel, kept between steps (resized only when the particle count or
 // the thread count changes): padded positions and each thread's padded forces.
@@ -96,10 +58,10 @@ struct LJWorkspace {
 };
 
 struct LJOutputs {
-  std::vector<Vec3>& force;      // the pair forces are added to it
-  ThreadCopies<double>& energy;  // used when kEnergy
-  ThreadCopies<Sym6>& stress;    // used when kVirial
-  double wscale;                 // per-atom stress: -1 / (2 Omega)
+  std::vector<Vec3>& force;       // the pair forces are added to it
+  ScatterBuffer<double>& energy;  // used when kEnergy
+  ScatterBuffer<Sym6>& stress;    // used when kVirial
+  double wscale;                  // per-atom stress: -1 / (2 Omega)
 };
 
 #if defined(__AVX512F__)
@@ -177,13 +139,12 @@ void lj_pair_forces_simd(const NeighborList& list, const std::vector<Vec3>& x, c
   {
     double* x4 = ws.x4.data();
     const Vec3* xv = x.data();
-#pragma omp parallel for schedule(static) num_threads(threads)
-    for (std::size_t j = 0; j < np; ++j) {
+    parallel_for(np, threads, [&](std::size_t j) {
       x4[4 * j] = xv[j][0];
       x4[4 * j + 1] = xv[j][1];
       x4[4 * j + 2] = xv[j][2];
       x4[4 * j + 3] = 0.0;
-    }
+    });
   }
   const std::int32_t* partner = list.partner.data();
   const std::int32_t* image = list.image.data();
@@ -329,15 +290,14 @@ void lj_pair_forces_simd(const NeighborList& list, const std::vector<Vec3>& x, c
   });
   // Add the threads' forces, in thread order.
   Vec3* f = out.force.data();
-#pragma omp parallel for schedule(static) num_threads(threads)
-  for (std::size_t j = 0; j < np; ++j) {
+  parallel_for(np, threads, [&](std::size_t j) {
     for (int t = 0; t < threads; ++t) {
       const double* q = ws.force4[std::size_t(t)].data() + 4 * j;
       f[j][0] += q[0];
       f[j][1] += q[1];
       f[j][2] += q[2];
     }
-  }
+  });
 }
 
 #if defined(__GNUC__) && !defined(__clang__)
