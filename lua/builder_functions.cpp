@@ -1,5 +1,6 @@
 // The scene-building functions of the Lua binding: box, simulation, fcc, sph, block,
-// set_velocity, select, velocities, read_xyz. Each checks its table and calls engine/build.
+// set_velocity, select, velocities, read_xyz, shuffle. Each checks its table and calls
+// engine/build.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -214,6 +215,13 @@ SceneFunction fn_velocities() {
           "to T exactly; reproducible with the seed.",
           {p_real("temperature", {}, 0.0, {}, "K", "temperature"),
            p_int("seed", {}, 0.0, {}, "", "random seed"), p_string("group", "all", "the group")}};
+}
+SceneFunction fn_shuffle() {
+  return {"shuffle",
+          "Put the particles in a random order, reproducible with the seed (ids and every field "
+          "move with them; nothing physical changes). For benchmarks of memory locality: "
+          "CellBinner's sort puts them back in spatial order unless sort_every = 0.",
+          {p_int("seed", {}, 0.0, {}, "", "random seed")}};
 }
 SceneFunction fn_read_xyz() {
   return {"read_xyz",
@@ -515,6 +523,15 @@ int l_velocities(lua_State* L) {
   });
 }
 
+int l_shuffle(lua_State* L) {
+  return guarded(L, [&] {
+    Loader& ld = loader(L);
+    Args a = args_of(L, fn_shuffle);
+    shuffle_particles(*ld.out->scene, std::uint64_t(a.integer("seed")));
+    return 0;
+  });
+}
+
 int l_read_xyz(lua_State* L) {
   return guarded(L, [&] {
     Loader& ld = loader(L);
@@ -545,17 +562,18 @@ int l_read_xyz(lua_State* L) {
 
 const std::vector<SceneFunction>& all_scene_functions() {
   static const std::vector<SceneFunction> all = {
-      spec_of(fn_box),        spec_of(fn_simulation), spec_of(fn_fcc),
-      spec_of(fn_block),      spec_of(fn_select),     spec_of(fn_set_velocity),
-      spec_of(fn_velocities), spec_of(fn_read_xyz),   spec_of(fn_sph)};
+      spec_of(fn_box),    spec_of(fn_simulation),   spec_of(fn_fcc),        spec_of(fn_block),
+      spec_of(fn_select), spec_of(fn_set_velocity), spec_of(fn_velocities), spec_of(fn_read_xyz),
+      spec_of(fn_sph),    spec_of(fn_shuffle)};
   return all;
 }
 
 void register_builders(lua_State* L) {
   const std::pair<const char*, lua_CFunction> functions[] = {
-      {"box", l_box},       {"simulation", l_simulation}, {"fcc", l_fcc},
-      {"select", l_select}, {"velocities", l_velocities}, {"read_xyz", l_read_xyz},
-      {"sph", l_sph},       {"block", l_block},           {"set_velocity", l_set_velocity},
+      {"box", l_box},         {"simulation", l_simulation}, {"fcc", l_fcc},
+      {"select", l_select},   {"velocities", l_velocities}, {"read_xyz", l_read_xyz},
+      {"sph", l_sph},         {"block", l_block},           {"set_velocity", l_set_velocity},
+      {"shuffle", l_shuffle},
   };
   for (const auto& [name, fn] : functions) {
     lua_pushcfunction(L, fn);

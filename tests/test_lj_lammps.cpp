@@ -58,8 +58,9 @@ void compare_with_lammps(const std::string& name) {
   const auto& pe = s.particles.get<double>("potential_energy");
   const auto& st = s.particles.get<Sym6>("stress");
   double total = 0, worst_f = 0, worst_e = 0, worst_w = 0;
+  // Row k of the reference is the k-th atom of the file, our id k (CellBinner sorts the atoms).
   for (std::size_t i = 0; i < ref.rows.size(); ++i) {
-    const auto& r = ref.rows[i];
+    const auto& r = ref.rows[std::size_t(s.particles.id()[i])];
     for (int a = 0; a < 3; ++a) worst_f = std::max(worst_f, std::abs(f[i][a] - r[a]));
     worst_e = std::max(worst_e, std::abs(pe[i] - r[3]));
     // LAMMPS stress/atom (virial only) is -W_i = sigma_i * Omega in our tension-positive form.

@@ -128,8 +128,12 @@ TEST_CASE("LJ fcc lattice: finite-difference C44 from a sheared open cluster") {
       x = c + Vec3(d[0] + 0.5 * gamma * d[1], d[1] + 0.5 * gamma * d[0], d[2]);
     }
     const double volume = (a0 * a0 * a0 / 4.0) * (1.0 - 0.25 * gamma * gamma);
+    const std::int64_t centre_id = s.particles.id()[centre];
     Pipeline p(test::lj_engines(true, volume));
-    test::compute_forces(p, s);
+    test::compute_forces(p, s);  // CellBinner sorts the atoms: find the centre by its id
+    for (std::size_t i = 0; i < s.particles.size(); ++i)
+      if (s.particles.id()[i] == centre_id) centre = i;
+    REQUIRE(s.particles.id()[centre] == centre_id);
     return s.particles.get<Sym6>("stress")[centre];
   };
   const Sym6 plus = central_stress(g), minus = central_stress(-g);

@@ -106,17 +106,22 @@ TEST_CASE("md_from_xyz with --steps 0 writes the step-0 forces of the file") {
   CHECK_FALSE(std::filesystem::exists(dir / "particles_000001.vtu"));
   auto grid = read_vtu(dir / "particles_000000.vtu");
   REQUIRE(grid->GetNumberOfPoints() == 32);
-  // First atom of the LAMMPS reference (tests/data/lammps/fcc_small_box.ref, row 0).
+  // First atom of the LAMMPS reference (tests/data/lammps/fcc_small_box.ref, row 0): id 0, at
+  // whatever point CellBinner's sort put it.
+  vtkIdType first = -1;
+  for (vtkIdType k = 0; k < grid->GetNumberOfPoints(); ++k)
+    if (grid->GetPointData()->GetArray("id")->GetTuple1(k) == 0) first = k;
+  REQUIRE(first >= 0);
   double f[3];
-  grid->GetPointData()->GetArray("force")->GetTuple(0, f);
+  grid->GetPointData()->GetArray("force")->GetTuple(first, f);
   CHECK(f[0] == test::rel(-0.70013183025053305, 1e-9));
   CHECK(f[1] == test::rel(1.1760124368644371, 1e-9));
   CHECK(f[2] == test::rel(0.56708157692578964, 1e-9));
-  CHECK(grid->GetPointData()->GetArray("potential_energy")->GetTuple1(0) ==
+  CHECK(grid->GetPointData()->GetArray("potential_energy")->GetTuple1(first) ==
         test::rel(-2.8790765523213149, 1e-9));
   // stress in GPa = virial [eV] / Omega [Å³] * 160.2177; reference vxx = -0.10393565179788807 eV.
   double s[6];
-  grid->GetPointData()->GetArray("stress")->GetTuple(0, s);
+  grid->GetPointData()->GetArray("stress")->GetTuple(first, s);
   CHECK(s[0] ==
         test::rel(-0.10393565179788807 / (4.05996 * 4.05996 * 4.05996 / 4.0) * units::kEvPerA3ToGPa,
                   1e-5)

@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <map>
 
 #include <Eigen/Geometry>
 
@@ -145,11 +146,10 @@ TEST_CASE("RigidDriver: the group turns rigidly, and an unfixed group is an erro
                        {"vtk_every", "100000"}});
   Scene& sc = *s.scene.scene;
   const std::uint32_t core = sc.find_group("core");
-  std::vector<Vec3> x0;
-  std::vector<std::size_t> idx;
+  std::map<std::int64_t, Vec3> x0;  // by id: CellBinner sorts the particles during the run
   for (std::size_t i = 0; i < sc.particles.size(); ++i)
-    if (sc.particles.group()[i] & core) idx.push_back(i), x0.push_back(sc.particles.x()[i]);
-  REQUIRE(idx.size() > 10);
+    if (sc.particles.group()[i] & core) x0[sc.particles.id()[i]] = sc.particles.x()[i];
+  REQUIRE(x0.size() > 10);
   s.pipeline->run(sc, 300);
   // After 3 ps each core particle is at R(omega t) x0 (z periodic: compare in the x-y plane).
   const auto& driver = test::engine<RigidDriver>(*s.pipeline, "RigidDriver");
@@ -157,12 +157,18 @@ TEST_CASE("RigidDriver: the group turns rigidly, and an unfixed group is an erro
   CHECK(omega == test::rel(0.05 * 65.3 / 24, 0.01));  // 0.05 c_s / R
   const double angle = omega * sc.time;
   double worst = 0;
-  for (std::size_t k = 0; k < idx.size(); ++k) {
-    const Vec3& x = sc.particles.x()[idx[k]];
-    const double ex = std::cos(angle) * x0[k][0] - std::sin(angle) * x0[k][1];
-    const double ey = std::sin(angle) * x0[k][0] + std::cos(angle) * x0[k][1];
+  std::size_t found = 0;
+  for (std::size_t i = 0; i < sc.particles.size(); ++i) {
+    const auto it = x0.find(sc.particles.id()[i]);
+    if (it == x0.end()) continue;
+    ++found;
+    const Vec3& x = sc.particles.x()[i];
+    const Vec3& a = it->second;
+    const double ex = std::cos(angle) * a[0] - std::sin(angle) * a[1];
+    const double ey = std::sin(angle) * a[0] + std::cos(angle) * a[1];
     worst = std::max(worst, std::hypot(x[0] - ex, x[1] - ey));
   }
+  CHECK(found == x0.size());
   CHECK(worst < 1e-9);
   CHECK(std::isfinite(driver.torque()[2]));
 

@@ -1,7 +1,9 @@
 #include "engine/build/builders.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <numeric>
 #include <random>
 #include <sstream>
 
@@ -52,6 +54,14 @@ std::vector<std::size_t> select_particles(const Scene& scene, const Selection& s
     out.push_back(i);
   }
   return out;
+}
+
+void shuffle_particles(Scene& scene, std::uint64_t seed) {
+  std::vector<std::size_t> order(scene.particles.size());
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::mt19937_64 rng(seed);
+  std::shuffle(order.begin(), order.end(), rng);
+  scene.particles.permute(order);
 }
 
 void assign_velocities(Scene& scene, double temperature, std::uint64_t seed,

@@ -36,6 +36,9 @@ std::vector<std::size_t> select_particles(const Scene& scene, const Selection& s
 // zero net momentum, rescaled to the exact temperature with 3N-3 degrees of freedom.
 void assign_velocities(Scene& scene, double temperature, std::uint64_t seed,
                        std::uint32_t group_mask);
+// Put the particles in a random order (reproducible with the seed): every field, id included,
+// moves with its particle. For benchmarks of memory locality (CellBinner sorts them back).
+void shuffle_particles(Scene& scene, std::uint64_t seed);
 
 // Extended XYZ: line 1 N; line 2 with Lattice="..." (orthorhombic), optional Origin="...",
 // Properties=species:S:1:pos:R:3 (other columns allowed after pos), pbc="T T F". Sets the box and

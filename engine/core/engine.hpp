@@ -9,10 +9,14 @@
 //               half kick and drift); most engines leave it empty.
 //   step()      when the engine's trigger fires (default: every step), in list order.
 //   finish()    once after the last step (flush files).
+//   reordered() after an engine (CellBinner's spatial sort) permuted the particles: remap any
+//               particle index or per-particle array the engine keeps outside the field store.
+//               Particles are identified by `id`, never by index, outside one step.
 //
 // Parameters are validated against the engine's schema before construction (registry.hpp).
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -104,6 +108,11 @@ class Engine {
   virtual void pre_step(Scene&) {}
   virtual void step(Scene& scene) = 0;
   virtual void finish(Scene&) {}
+  // After the particles were reordered (CellBinner's spatial sort: ParticleStore::permute), for
+  // every engine of the pipeline, in list order, before the next engine runs: particle `old` is
+  // now at new_index_of_old[old]. Fields move with their particles; an engine that keeps particle
+  // indices or per-particle data outside the store across steps remaps them here.
+  virtual void reordered(Scene&, const std::vector<std::int32_t>& /*new_index_of_old*/) {}
 
   const Trigger& trigger() const { return trigger_; }
   const ParamTable& params() const { return params_; }

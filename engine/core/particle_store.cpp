@@ -1,6 +1,8 @@
 #include "engine/core/particle_store.hpp"
 
+#include <algorithm>
 #include <stdexcept>
+#include <string>
 
 namespace mdsph {
 
@@ -150,6 +152,32 @@ std::size_t ParticleStore::add(Kind kind, const Vec3& x, double mass, std::uint3
 void ParticleStore::clear() {
   for (auto& [name, data] : columns_) std::visit([](auto& vec) { vec.clear(); }, data);
   next_id_ = 0;
+}
+
+void ParticleStore::permute(const std::vector<std::size_t>& order) {
+  const std::size_t n = size();
+  if (order.size() != n)
+    throw std::logic_error("ParticleStore::permute: the order has " + std::to_string(order.size()) +
+                           " entries for " + std::to_string(n) + " particles");
+  new_index_of_old_.assign(n, -1);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (order[k] >= n || new_index_of_old_[order[k]] >= 0)
+      throw std::logic_error("ParticleStore::permute: the order is not a permutation");
+    new_index_of_old_[order[k]] = std::int32_t(k);
+  }
+  for (auto& [name, data] : columns_)
+    std::visit(
+        [&](auto& vec) {
+          using T = typename std::decay_t<decltype(vec)>::value_type;
+          std::vector<T> gathered(n);
+          const T* src = vec.data();
+          T* dst = gathered.data();
+#pragma omp parallel for schedule(static)
+          for (std::size_t k = 0; k < n; ++k) dst[k] = src[order[k]];
+          std::copy(gathered.begin(), gathered.end(), vec.begin());  // the storage stays put
+        },
+        data);
+  ++permutations_;
 }
 
 void ParticleStore::allocate(std::string_view name) {

@@ -66,6 +66,16 @@ class ParticleStore {
   std::size_t add(Kind kind, const Vec3& x, double mass, std::uint32_t groups = 0);
   void clear();
 
+  // Reorder the particles: afterwards particle k is the one that was at order[k], in every
+  // allocated field (order must be a permutation of 0..size()-1). Each field is permuted in
+  // place, so the vectors and their storage stay where they are (engines' cached references
+  // stay valid). Counts the permutation and keeps its inverse for Engine::reordered.
+  void permute(const std::vector<std::size_t>& order);
+  // How many times permute() has run, and the inverse map of the last one:
+  // new_index_of_old()[old] = new index of the particle that was at `old`.
+  long permutations() const { return permutations_; }
+  const std::vector<std::int32_t>& new_index_of_old() const { return new_index_of_old_; }
+
   bool has(std::string_view name) const {
     return columns_.find(std::string(name)) != columns_.end();
   }
@@ -120,6 +130,8 @@ class ParticleStore {
   std::vector<Vec3>* f_;
   std::vector<double>* m_;
   std::int64_t next_id_ = 0;
+  long permutations_ = 0;
+  std::vector<std::int32_t> new_index_of_old_;
 };
 
 template <class T>

@@ -132,7 +132,11 @@ void Pipeline::setup(Scene& scene) {
     consumers_.emplace_back(f, ks);
     scene.demand_flag(f);
   }
-  for (auto& e : engines_) located(*e, [&] { e->setup(scene); });
+  for (auto& e : engines_) {
+    const long perms = scene.particles.permutations();
+    located(*e, [&] { e->setup(scene); });  // CellBinner sorts the particles here
+    if (scene.particles.permutations() != perms) reordered(scene);
+  }
 }
 
 void Pipeline::update_demand(Scene& scene) {
@@ -143,12 +147,20 @@ void Pipeline::update_demand(Scene& scene) {
   }
 }
 
+// The particles were permuted (CellBinner's sort): every engine remaps what it keeps by index.
+void Pipeline::reordered(Scene& scene) {
+  const auto& map = scene.particles.new_index_of_old();
+  for (auto& e : engines_) located(*e, [&] { e->reordered(scene, map); });
+}
+
 void Pipeline::pass(Scene& scene, bool pre) {
   using clock = std::chrono::steady_clock;
   if (pre) {
     for (std::size_t k = 0; k < engines_.size(); ++k) {
       const auto t0 = clock::now();
+      const long perms = scene.particles.permutations();
       located(*engines_[k], [&] { engines_[k]->pre_step(scene); });
+      if (scene.particles.permutations() != perms) reordered(scene);
       timing_[k].ns += std::chrono::duration<double, std::nano>(clock::now() - t0).count();
     }
   }
@@ -156,7 +168,9 @@ void Pipeline::pass(Scene& scene, bool pre) {
   for (std::size_t k = 0; k < engines_.size(); ++k) {
     if (!engines_[k]->trigger().fires(scene.step)) continue;
     const auto t0 = clock::now();
+    const long perms = scene.particles.permutations();
     located(*engines_[k], [&] { engines_[k]->step(scene); });
+    if (scene.particles.permutations() != perms) reordered(scene);
     timing_[k].ns += std::chrono::duration<double, std::nano>(clock::now() - t0).count();
     ++timing_[k].calls;
   }

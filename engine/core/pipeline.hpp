@@ -5,7 +5,8 @@
 // scene when it built the particles), allocates exactly the fields that are used, collects the
 // neighbour cutoff, and sets up each engine. A ConfigError from an engine's declare, setup or
 // step carries the engine's name and scene file:line. run() is the step loop; per-engine timing is
-// always on.
+// always on. When an engine's step permuted the particles (ParticleStore::permutations() changed:
+// CellBinner's spatial sort), every engine's reordered() runs before the next engine does.
 #pragma once
 
 #include <chrono>
@@ -43,6 +44,7 @@ class Pipeline {
   void declare(const Scene& scene);
   void pass(Scene& scene, bool pre);
   void update_demand(Scene& scene);
+  void reordered(Scene& scene);  // calls Engine::reordered of every engine
 
   std::vector<std::unique_ptr<Engine>> engines_;
   std::vector<FieldAccess> access_;

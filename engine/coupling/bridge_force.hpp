@@ -45,6 +45,9 @@ class BridgeForce : public Engine {
   void declare(FieldAccess& access) const override;
   void setup(Scene& scene) override;
   void step(Scene& scene) override;
+  // The candidate pairs hold particle indices: taken again at the next step (the list is rebuilt
+  // after a sort anyway).
+  void reordered(Scene&, const std::vector<std::int32_t>&) override { built_ = -1; }
 
   // Number of MD-SPH pairs within 2h and of transition atoms at the last step (for tests/logs).
   std::size_t pairs() const { return pairs_.size(); }

@@ -90,6 +90,11 @@ void RigidDriver::pre_step(Scene& scene) {
   place(scene);
 }
 
+// The members keep their order (r0_, placed_ and the torque sum stay as they were).
+void RigidDriver::reordered(Scene&, const std::vector<std::int32_t>& new_index_of_old) {
+  for (auto& i : members_) i = std::size_t(new_index_of_old[i]);
+}
+
 void RigidDriver::step(Scene& scene) {
   const double t = scene.time - t0_;
   const Mat3 R = Eigen::AngleAxisd(omega_ * t, axis_).toRotationMatrix();

@@ -125,6 +125,14 @@ void VTKWriter::setup(Scene& scene) {
   written_.clear();
 }
 
+// The stress window sum is per particle: it follows the particles.
+void VTKWriter::reordered(Scene&, const std::vector<std::int32_t>& new_index_of_old) {
+  if (sum_.size() != new_index_of_old.size()) return;  // no window open
+  std::vector<Sym6> moved(sum_.size());
+  for (std::size_t i = 0; i < sum_.size(); ++i) moved[std::size_t(new_index_of_old[i])] = sum_[i];
+  std::copy(moved.begin(), moved.end(), sum_.begin());
+}
+
 void VTKWriter::step(Scene& scene) {
   const auto& ps = scene.particles;
   const std::size_t n = ps.size();

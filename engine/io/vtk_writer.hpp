@@ -29,6 +29,7 @@ class VTKWriter : public Engine {
   void declare(FieldAccess& access) const override;
   void setup(Scene& scene) override;
   void step(Scene& scene) override;
+  void reordered(Scene& scene, const std::vector<std::int32_t>& new_index_of_old) override;
 
   // Array names a writer can be asked for.
   static std::vector<std::string> valid_arrays();

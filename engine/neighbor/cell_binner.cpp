@@ -6,14 +6,21 @@
 
 #include "engine/core/errors.hpp"
 #include "engine/core/scene.hpp"
+#include "engine/neighbor/spatial_sort.hpp"
 
 namespace mdsph {
 
 ParamSchema CellBinner::schema() {
-  return {p_real("skin", 1.0, 0.0, 10.0, "Å", "Verlet skin added to the largest cutoff")};
+  return {p_real("skin", 1.0, 0.0, 10.0, "Å", "Verlet skin added to the largest cutoff"),
+          p_int("sort_every", 1, 0, {}, "rebuilds",
+                "put the particles in Morton (spatial) order at setup and before every N-th "
+                "neighbour-list rebuild, the first one included (0 = never: particles keep the "
+                "order the scene created them in). Results change at the rounding level only "
+                "(summation order); outputs identify particles by id")};
 }
 
-CellBinner::CellBinner(const ParamTable& p) : Engine(p), skin_(p.get_real("skin")) {}
+CellBinner::CellBinner(const ParamTable& p)
+    : Engine(p), skin_(p.get_real("skin")), sort_every_(p.get_int("sort_every")) {}
 
 void CellBinner::declare(FieldAccess& access) const {
   access.reads("position");
@@ -26,6 +33,20 @@ void CellBinner::setup(Scene& scene) {
   const Vec3 L = scene.box.length();
   for (int a = 0; a < 3; ++a)
     if (!(L[a] > 0)) throw ConfigError("the box has zero or negative length along an axis");
+  // Sorted before the engines after this one set up, so that what they derive at setup (TLSPH's
+  // reference pairs) is in spatial order too.
+  if (sort_every_ > 0) sort(scene);
+}
+
+// Morton order; nothing happens when the particles are in it already. The pipeline calls every
+// engine's reordered() after a permutation.
+void CellBinner::sort(Scene& scene) {
+  const std::vector<std::size_t> order = morton_order(scene.box, scene.particles.x());
+  for (std::size_t k = 0; k < order.size(); ++k)
+    if (order[k] != k) {
+      scene.particles.permute(order);
+      return;
+    }
 }
 
 void CellBinner::step(Scene& scene) {
@@ -34,6 +55,8 @@ void CellBinner::step(Scene& scene) {
   for (std::size_t i = 0; i < x.size(); ++i)
     if (!x[i].allFinite())
       throw NumericalError(name(), scene.step, scene.particles.id()[i], "position is not finite");
+  if (sort_every_ > 0 && rebuilds_ % sort_every_ == 0) sort(scene);
+  ++rebuilds_;
   scene.neighbors.build(scene.box, x, omp_get_max_threads());
 }
 

@@ -1,6 +1,9 @@
 // CellBinner: linked cells + half Verlet list with a skin (neighbor_list.hpp). Rebuilds when any
 // particle has moved more than skin/2 since the last build; wraps positions into the periodic
 // box at each rebuild. The list radius is the largest cutoff of the pair engines plus the skin.
+// At setup and before every `sort_every`-th rebuild (the first one included) it puts the
+// particles in Morton order (spatial_sort.hpp) with ParticleStore::permute; the pipeline then
+// calls every engine's reordered() hook.
 #pragma once
 
 #include "engine/core/engine.hpp"
@@ -12,7 +15,9 @@ class CellBinner : public Engine {
   static constexpr const char* kDoc =
       "Bins particles into linked cells and keeps a half Verlet neighbour list (cutoff + skin), "
       "rebuilt when a particle has moved more than skin/2. Periodic per axis with explicit "
-      "images, so boxes shorter than two cutoffs are exact.";
+      "images, so boxes shorter than two cutoffs are exact. Sorts the particles into Morton "
+      "(Z-curve) order at list rebuilds (sort_every), so that neighbours sit close in memory; "
+      "every field follows its particle, and outputs identify particles by id.";
   static ParamSchema schema();
   explicit CellBinner(const ParamTable& p);
 
@@ -21,7 +26,11 @@ class CellBinner : public Engine {
   void step(Scene& scene) override;
 
  private:
+  void sort(Scene& scene);
+
   double skin_;
+  long sort_every_;    // sort before every N-th rebuild (0 = never)
+  long rebuilds_ = 0;  // rebuilds done by this engine
 };
 
 }  // namespace mdsph

@@ -147,6 +147,11 @@ void TLSPH::rebuild_reference_pairs(const Scene& scene) {
   }
 }
 
+void TLSPH::reordered(Scene&, const std::vector<std::int32_t>& new_index_of_old) {
+  for (auto& i : ref_.i) i = new_index_of_old[std::size_t(i)];
+  for (auto& j : ref_.j) j = new_index_of_old[std::size_t(j)];
+}
+
 void TLSPH::step(Scene& scene) {
   auto& ps = scene.particles;
   const std::size_t n = ps.size();

@@ -47,6 +47,9 @@ class TLSPH : public Engine {
   void declare(FieldAccess& access) const override;
   void setup(Scene& scene) override;
   void step(Scene& scene) override;
+  // Renumbers the partners of the reference pairs; the pairs keep their order and per-pair data,
+  // so every sum runs in the same order as without the reorder.
+  void reordered(Scene& scene, const std::vector<std::int32_t>& new_index_of_old) override;
 
   const material::J2Material& material() const { return solid_.j2; }
   // Deformation gradient and velocity gradient (1/ps) of each particle at the last step: the
@@ -74,7 +77,7 @@ class TLSPH : public Engine {
   // (1/Å⁴), W(X) (1/Å³).
   ReferencePairs ref_;
   std::vector<double> hg_weight_, grad_norm_;  // per reference pair: W/|X|^2 (1/Å⁵), |grad W|
-  std::size_t n_ref_ = 0;  // particle count at setup
+  std::size_t n_ref_ = 0;                      // particle count at setup
   // The evolving per-particle state lives in the store (resolved at setup): reference volume
   // (Å³), B = M^-1, F, dF/dt, L, and A = P B^T (so P G = A grad W).
   std::vector<Vec3>* X_ = nullptr;

@@ -8,6 +8,7 @@ local p = params {
   h_factor = { 1.3, doc = "h / spacing" },
   kernel = { "cubic_spline", doc = "cubic_spline or wendland_c2" },
   rate = { 0.25, unit = "1/ps", doc = "compressive strain rate along y (yields after ~0.12 ps)" },
+  sort_every = { 1, doc = "CellBinner sort_every: Morton-sort the particles at every N-th list rebuild (0 = never)" },
   formulation = { "updated", choices = { "updated", "total" }, doc = "updated (SPHDensity + SPHStress + SPHForce, plain velocity gradient) or total (TLSPH with hourglass control)" },
 }
 local dx = al.spacing
@@ -19,7 +20,7 @@ sph { kernel = p.kernel, spacing = dx, h_factor = p.h_factor, rho0 = al.rho0 }
 simulation { dt = 1.0e-3, steps = p.steps }
 engines {
   ForceReset {},
-  CellBinner { skin = 0.5 },
+  CellBinner { skin = 0.5, sort_every = p.sort_every },
   p.formulation == "total" and TLSPH(materials.saitoh2010)
     or { SPHDensity {}, SPHStress(with(materials.saitoh2010, { correction = false })), SPHForce {} },
   Integrator {},
