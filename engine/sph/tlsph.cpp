@@ -139,13 +139,7 @@ void TLSPH::rebuild_reference_pairs(const Scene& scene) {
     if (!(r < rc) || r == 0.0) return;
     ref_.add(i, j, X, k.grad(-X, r), k.w(r));  // grad_i W(X_i - X_j)
   });
-  // Row offsets: the pairs come in list-row order, so those of particle i are ref_row_[i] ..
-  // ref_row_[i + 1].
-  ref_row_.assign(ps.size() + 1, 0);
-  for (std::size_t p = 0; p < ref_.size(); ++p) ++ref_row_[std::size_t(ref_.i[p]) + 1];
-  for (std::size_t i = 0; i < ps.size(); ++i) ref_row_[i + 1] += ref_row_[i];
-  for (std::size_t p = 1; p < ref_.size(); ++p)
-    if (ref_.i[p] < ref_.i[p - 1]) throw std::logic_error("TLSPH: reference pairs out of row order");
+  index_rows(ps.size());  // the pairs come in list-row order
   // Per-pair constants of the force pass: the hourglass weight W(|X|)/|X|^2 and |grad W|.
   hg_weight_.resize(ref_.size());
   grad_norm_.resize(ref_.size());
@@ -153,6 +147,34 @@ void TLSPH::rebuild_reference_pairs(const Scene& scene) {
     hg_weight_[p] = ref_.w[p] / ref_.X[p].squaredNorm();
     grad_norm_[p] = ref_.grad[p].norm();
   }
+}
+
+// After a spatial sort: the reference pairs get the new indices, keep their orientation and data,
+// and are regrouped by row (stable: a row keeps its pairs' order).
+void TLSPH::reordered(Scene& scene, const std::vector<std::int32_t>& new_index_of_old) {
+  for (auto& i : ref_.i) i = new_index_of_old[std::size_t(i)];
+  for (auto& j : ref_.j) j = new_index_of_old[std::size_t(j)];
+  std::vector<std::size_t> order(ref_.size());
+  for (std::size_t p = 0; p < order.size(); ++p) order[p] = p;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return ref_.i[a] < ref_.i[b]; });
+  auto apply = [&](auto& v) {
+    auto copy = v;
+    for (std::size_t p = 0; p < order.size(); ++p) v[p] = copy[order[p]];
+  };
+  apply(ref_.i), apply(ref_.j), apply(ref_.X), apply(ref_.grad), apply(ref_.w);
+  apply(hg_weight_), apply(grad_norm_);
+  index_rows(scene.particles.size());
+}
+
+void TLSPH::index_rows(std::size_t n) {
+  // Row offsets: the pairs of particle i are ref_row_[i] .. ref_row_[i + 1].
+  ref_row_.assign(n + 1, 0);
+  for (std::size_t p = 0; p < ref_.size(); ++p) ++ref_row_[std::size_t(ref_.i[p]) + 1];
+  for (std::size_t i = 0; i < n; ++i) ref_row_[i + 1] += ref_row_[i];
+  for (std::size_t p = 1; p < ref_.size(); ++p)
+    if (ref_.i[p] < ref_.i[p - 1])
+      throw std::logic_error("TLSPH: reference pairs out of row order");
 }
 
 void TLSPH::step(Scene& scene) {

@@ -47,6 +47,9 @@ class TLSPH : public Engine {
   void declare(FieldAccess& access) const override;
   void setup(Scene& scene) override;
   void step(Scene& scene) override;
+  // Renumbers the partners of the reference pairs; the pairs keep their order and per-pair data,
+  // so every sum runs in the same order as without the reorder.
+  void reordered(Scene& scene, const std::vector<std::int32_t>& new_index_of_old) override;
 
   const material::J2Material& material() const { return solid_.j2; }
   // Deformation gradient and velocity gradient (1/ps) of each particle at the last step: the
@@ -62,6 +65,7 @@ class TLSPH : public Engine {
 
  private:
   void build_reference(Scene& scene);
+  void index_rows(std::size_t n);
 
   material::SolidMaterial solid_;
   bool midpoint_ = true;
