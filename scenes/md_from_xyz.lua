@@ -20,7 +20,8 @@ simulation { dt = p.dt, steps = p.steps }
 
 engines {
   ForceReset {},
-  CellBinner { skin = p.skin },
+  -- Atoms read from a file come in any order: Morton-sort them at every list rebuild.
+  CellBinner { skin = p.skin, sort_every = 1 },
   LJForce { epsilon = p.epsilon, sigma = p.sigma, cutoff = p.cutoff, shift = p.shift,
             atomic_volume = p.atomic_volume },
   Integrator {},

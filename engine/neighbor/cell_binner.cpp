@@ -12,11 +12,14 @@ namespace mdsph {
 
 ParamSchema CellBinner::schema() {
   return {p_real("skin", 1.0, 0.0, 10.0, "Å", "Verlet skin added to the largest cutoff"),
-          p_int("sort_every", 1, 0, {}, "rebuilds",
+          p_int("sort_every", 0, 0, {}, "rebuilds",
                 "put the particles in Morton (spatial) order at setup and before every N-th "
                 "neighbour-list rebuild, the first one included (0 = never: particles keep the "
-                "order the scene created them in). Results change at the rounding level only "
-                "(summation order); outputs identify particles by id")};
+                "order the scene created them in; the default, because the lattice builders create "
+                "them in a raster order that is as fast: Morton order cost 8-11 % there). Use 1 "
+                "for particles read from a file in unknown order or that diffuse or flow "
+                "(a shuffled crystal ran 2-8x faster sorted). Results change at the rounding "
+                "level only (summation order); outputs identify particles by id")};
 }
 
 CellBinner::CellBinner(const ParamTable& p)

@@ -7,7 +7,7 @@ local p = params {
   steps = { 200, doc = "number of NVE steps" },
   temperature = { 300.0, unit = "K", doc = "initial temperature" },
   seed = { 4928, doc = "random seed of the initial velocities" },
-  sort_every = { 1, doc = "CellBinner sort_every: Morton-sort the atoms at every N-th list rebuild (0 = never)" },
+  sort_every = { 0, doc = "CellBinner sort_every: Morton-sort the atoms at every N-th list rebuild (0 = never)" },
   shuffle = { false, doc = "put the atoms in random order after creating them (same system, same velocity per id)" },
 }
 if p.cells < 1 then error("cells must be at least 1") end

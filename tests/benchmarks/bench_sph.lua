@@ -8,7 +8,7 @@ local p = params {
   h_factor = { 1.3, doc = "h / spacing" },
   kernel = { "cubic_spline", doc = "cubic_spline or wendland_c2" },
   rate = { 0.25, unit = "1/ps", doc = "compressive strain rate along y (yields after ~0.12 ps)" },
-  sort_every = { 1, doc = "CellBinner sort_every: Morton-sort the particles at every N-th list rebuild (0 = never)" },
+  sort_every = { 0, doc = "CellBinner sort_every: Morton-sort the particles at every N-th list rebuild (0 = never)" },
   formulation = { "updated", choices = { "updated", "total" }, doc = "updated (SPHDensity + SPHStress + SPHForce, plain velocity gradient) or total (TLSPH with hourglass control)" },
 }
 local dx = al.spacing

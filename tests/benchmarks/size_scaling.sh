@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Size scaling: cost per particle-step and memory per particle from 1e4 to 1e6 particles, one
-# thread, with CellBinner's spatial sort (sort_every = 1, the default) and without it
-# (sort_every = 0), for
+# thread, with CellBinner's spatial sort (sort_every = 1) and without it
+# (sort_every = 0, the default), for
 #   - the LJ aluminium crystal (bench_lj.lua, 300 K, skin 1 Å): 14, 30, 63 fcc cells per edge
 #     = 10,976, 108,000, 1,000,188 atoms, created in lattice order;
 #   - the same crystal with the atoms put in random order after creation (bench_lj.lua

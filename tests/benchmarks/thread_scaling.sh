@@ -8,7 +8,8 @@
 #
 # BASELINE=/path/to/other/mdsph: time that binary too, alternating with BUILD_DIR's run by run
 # (same cases, same threads), and print the ratio new/baseline: the before/after of a change
-# measured side by side on the same (noisy) machine.
+# measured side by side on the same (noisy) machine. BASELINE_ROOT=/path/to/its/checkout: the
+# baseline then runs that checkout's scene files (needed when the scenes gained parameters).
 # CASES="lj sph tlsph hybrid" (default all) selects cases.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -39,10 +40,11 @@ declare -A label=(
 # time_one BIN THREADS: ns per particle-step of one run of the current case into $ns (output kept
 # in $tmp/last).
 time_one() {
-  local bin=$1 threads=$2 cpus=0
+  local bin=$1 threads=$2 cpus=0 a=${args[$case]}
   [[ $threads -gt 1 ]] && cpus=0-$((threads - 1))
+  [[ $bin != "$mdsph" && -n ${BASELINE_ROOT:-} ]] && a=${a//$root/$BASELINE_ROOT}
   # shellcheck disable=SC2086
-  taskset -c "$cpus" "$bin" run ${args[$case]} --out "$tmp/run" --threads "$threads" \
+  taskset -c "$cpus" "$bin" run $a --out "$tmp/run" --threads "$threads" \
     >"$tmp/last" 2>"$tmp/err" || { cat "$tmp/err" >&2; exit 1; }
   ns=$(sed -n 's/^loop time [0-9.]* s, \([0-9.]*\) ns per particle-step.*/\1/p' "$tmp/last")
 }
