@@ -154,7 +154,10 @@ SceneFunction fn_fcc() {
            p_choice("kind", "md", {"md", "sph"}, "MD atoms or SPH particles"),
            p_choice("orient", "x[100] y[010] z[001]", {"x[100] y[010] z[001]"},
                     "crystal orientation (only the cube orientation for now)"),
-           p_list("group", {}, "groups the particles join")}};
+           p_list("group", {}, "groups the particles join"),
+           p_real("h", 0.0, 0.0, {}, "Å",
+                  "smoothing length of these SPH particles (graded resolution, TLSPH); 0 = the "
+                  "sph{} h")}};
 }
 SceneFunction fn_sph() {
   return {
@@ -177,7 +180,10 @@ SceneFunction fn_block() {
            p_real("density", {}, 0.0, {}, "amu/Å³", "density, gives the particle mass (> 0)"),
            p_choice("kind", "sph", {"md", "sph"}, "MD atoms or SPH particles"),
            p_list("group", {}, "groups the particles join"),
-           p_lua("where", "", "function(x, y, z) returning true for the sites to fill", true)}};
+           p_lua("where", "", "function(x, y, z) returning true for the sites to fill", true),
+           p_real("h", 0.0, 0.0, {}, "Å",
+                  "smoothing length of these SPH particles (graded resolution, TLSPH); 0 = the "
+                  "sph{} h")}};
 }
 SceneFunction fn_set_velocity() {
   return {"set_velocity",
@@ -285,6 +291,17 @@ int l_simulation(lua_State* L) {
   });
 }
 
+// Graded SPH resolution: the particles from `first` on get smoothing length h (Å), when given.
+void set_smoothing_length(Scene& scene, std::size_t first, double h, const char* fn, Kind kind) {
+  if (h == 0.0) return;
+  if (kind != Kind::SPH)
+    throw ConfigError(std::string(fn) + ": h applies to SPH particles (kind = \"sph\")");
+  auto& ps = scene.particles;
+  ps.allocate("smoothing_length");
+  auto& hs = ps.get<double>("smoothing_length");
+  for (std::size_t i = first; i < ps.size(); ++i) hs[i] = h;
+}
+
 int l_fcc(lua_State* L) {
   return guarded(L, [&] {
     Loader& ld = loader(L);
@@ -305,7 +322,9 @@ int l_fcc(lua_State* L) {
     s.mass = a.real("mass");
     s.kind = kind_of(a.string("kind"));
     s.groups = group_bits(*ld.out->scene, a.strings("group"));
+    const std::size_t first = ld.out->scene->particles.size();
     const std::size_t n = build_fcc(*ld.out->scene, s);
+    set_smoothing_length(*ld.out->scene, first, a.real("h"), "fcc", s.kind);
     ld.layer_spacing = Vec3::Constant(0.5 * s.a);
     lua_pushinteger(L, lua_Integer(n));
     return 1;
@@ -392,6 +411,7 @@ int l_block(lua_State* L) {
     if (double(n[0]) * double(n[1]) * double(n[2]) > 5e7)
       throw ConfigError("block: more than 5e7 particles");
     const double mass = density * dx * dx * dx;
+    const std::size_t first = scene.particles.size();
     lua_Integer added = 0;
     for (long i = 0; i < n[0]; ++i)
       for (long j = 0; j < n[1]; ++j)
@@ -402,6 +422,7 @@ int l_block(lua_State* L) {
           ++added;
         }
     if (added == 0) throw ConfigError("block: where excluded every lattice site");
+    set_smoothing_length(scene, first, a.real("h"), "block", kind);
     ld.layer_spacing = Vec3::Constant(dx);
     lua_pushinteger(L, added);
     return 1;

@@ -64,10 +64,13 @@ end
 --   skin        builds a CellBinner{ skin = skin } first (updated only; TLSPH needs no list)
 --   bridge      BridgeForce parameters: couple the solid to MD atoms (SPHDensity then also
 --               gives the atoms their densities)
+--   mts         total only: multiple time stepping, each particle on a power-of-two multiple
+--               of dt from its own CFL limit (TLSPH{mts = true})
 -- Keys left out take the engines' own defaults (mdsph engines).
 function sph_solid(o)
   local keys = { "formulation", "material", "hardening", "correction", "alpha", "beta",
-                 "artificial_stress", "hourglass_stiffness", "hourglass_damping", "skin", "bridge" }
+                 "artificial_stress", "hourglass_stiffness", "hourglass_damping", "skin", "bridge",
+                 "mts" }
   local known = {}
   for _, k in ipairs(keys) do known[k] = true end
   for k in pairs(o) do
@@ -91,13 +94,15 @@ function sph_solid(o)
     for _, k in ipairs({ "correction", "artificial_stress", "hourglass_damping", "skin" }) do only("updated", k) end
     -- The bridge needs the atoms' density; TLSPH sets the SPH particles' own (rho0 / det F).
     if o.bridge ~= nil then add(SPHDensity { sph = false }) end
-    add(TLSPH(with(mat, { hourglass = o.hourglass_stiffness, alpha = o.alpha, beta = o.beta })))
+    add(TLSPH(with(mat, { hourglass = o.hourglass_stiffness, alpha = o.alpha, beta = o.beta,
+                          mts = o.mts })))
     if o.bridge ~= nil then add(BridgeForce(o.bridge)) end
     return list
   elseif o.formulation ~= "updated" then
     error("sph_solid: formulation = " .. tostring(o.formulation) .. " is not valid; valid: updated, total", 2)
   end
   only("total", "hourglass_stiffness")
+  only("total", "mts")
   local corr = o.correction or "gradient"  -- the engines' defaults: SPHStress corrected
   if corr ~= "none" and corr ~= "gradient" and corr ~= "full" then
     error("sph_solid: correction = " .. tostring(corr) .. " is not valid; valid: none, gradient, full", 2)
@@ -109,4 +114,100 @@ function sph_solid(o)
   add(SPHForce { alpha = o.alpha, beta = o.beta, artificial_stress = o.artificial_stress,
                  correction = corr == "full", hourglass = o.hourglass_damping })
   return list
+end
+
+-- A block of SPH particles in levels of resolution (graded SPH; TLSPH handles the level steps,
+-- docs/physics.md "Graded resolution"). The levels are stacked along `axis` from the `from` side
+-- ("hi": the first level at hi, "lo": at lo); level k fills a band `depth` (Å) deep, the last
+-- level the rest:
+--   sph_block { lo = {x, y, z}, hi = {x, y, z}, axis = "y", from = "hi", lattice = "sc",
+--               density = rho0, h_factor = 1.3, group = { ... },
+--               levels = { { spacing = dx, depth = 20 }, { spacing = 2 * dx, depth = 40 },
+--                          { spacing = 4 * dx } } }
+-- spacing (Å) is the particle spacing V^(1/3): mass = density spacing³ and smoothing length
+-- h = h_factor spacing. lattice = "sc" puts the particles on a simple cubic lattice of edge
+-- spacing (the first at lo + spacing/2, as block{}); "fcc" on an fcc lattice of constant
+-- a = spacing 4^(1/3) (4 particles per cell, the first at lo + a/4, as fcc{} with that origin).
+-- Every band, and the block across, must hold whole lattice cells. Returns the number of
+-- particles added.
+function sph_block(o)
+  local keys = { lo = true, hi = true, axis = true, from = true, lattice = true, density = true,
+                 h_factor = true, group = true, levels = true }
+  for k in pairs(o) do
+    if not keys[k] then
+      local valid = {}
+      for name in pairs(keys) do valid[#valid + 1] = name end
+      table.sort(valid)
+      error("sph_block: unknown key '" .. tostring(k) .. "'; valid keys: " .. table.concat(valid, ", "), 2)
+    end
+  end
+  local axes = { x = 1, y = 2, z = 3 }
+  local ax = axes[o.axis or "y"]
+  if ax == nil then error("sph_block: axis must be \"x\", \"y\" or \"z\", got " .. tostring(o.axis), 2) end
+  local from = o.from or "hi"
+  if from ~= "hi" and from ~= "lo" then error("sph_block: from must be \"hi\" or \"lo\", got " .. tostring(from), 2) end
+  local lattice = o.lattice or "sc"
+  if lattice ~= "sc" and lattice ~= "fcc" then
+    error("sph_block: lattice must be \"sc\" or \"fcc\", got " .. tostring(lattice), 2)
+  end
+  if type(o.lo) ~= "table" or type(o.hi) ~= "table" or #o.lo ~= 3 or #o.hi ~= 3 then
+    error("sph_block: lo and hi must be {x, y, z} (Å)", 2)
+  end
+  if type(o.density) ~= "number" or not (o.density > 0) then
+    error("sph_block: density must be a positive number (amu/Å³)", 2)
+  end
+  local hf = o.h_factor or 1.3
+  if type(o.levels) ~= "table" or #o.levels < 1 then
+    error("sph_block: levels must be a list of { spacing = Å, depth = Å } (the last depth may be left out)", 2)
+  end
+  local extent = o.hi[ax] - o.lo[ax]
+  local used, added = 0.0, 0
+  for k, lv in ipairs(o.levels) do
+    local s = lv.spacing
+    if type(s) ~= "number" or not (s > 0) then
+      error("sph_block: levels[" .. k .. "].spacing must be a positive number (Å)", 2)
+    end
+    local depth = lv.depth
+    if k == #o.levels then
+      depth = depth or (extent - used)
+    elseif type(depth) ~= "number" or not (depth > 0) then
+      error("sph_block: levels[" .. k .. "].depth must be a positive number (Å)", 2)
+    end
+    if used + depth > extent + 1e-6 * s then
+      error(string.format("sph_block: the levels' depths (%g Å so far) exceed the block (%g Å along %s)",
+                          used + depth, extent, o.axis or "y"), 2)
+    end
+    local cell = lattice == "fcc" and s * 4 ^ (1 / 3) or s
+    local blo, bhi = { o.lo[1], o.lo[2], o.lo[3] }, { o.hi[1], o.hi[2], o.hi[3] }
+    if from == "hi" then
+      bhi[ax] = o.hi[ax] - used
+      blo[ax] = bhi[ax] - depth
+    else
+      blo[ax] = o.lo[ax] + used
+      bhi[ax] = blo[ax] + depth
+    end
+    local cells = {}
+    for d = 1, 3 do
+      local len = bhi[d] - blo[d]
+      cells[d] = math.floor(len / cell + 0.5)
+      if cells[d] < 1 or math.abs(cells[d] * cell - len) > 1e-6 * cell then
+        error(string.format("sph_block: level %d (spacing %g Å, lattice cell %g Å) does not fit a whole number of cells into %g Å along %s",
+                            k, s, cell, len, ({ "x", "y", "z" })[d]), 2)
+      end
+    end
+    local h = hf * s
+    if lattice == "fcc" then
+      added = added + fcc { a = cell, cells = cells, mass = o.density * s ^ 3, kind = "sph", h = h,
+                            origin = { blo[1] + cell / 4, blo[2] + cell / 4, blo[3] + cell / 4 },
+                            group = o.group }
+    else
+      added = added + block { lo = blo, hi = bhi, spacing = s, density = o.density, kind = "sph",
+                              h = h, group = o.group }
+    end
+    used = used + depth
+  end
+  if used < extent - 1e-6 * o.levels[#o.levels].spacing then
+    error(string.format("sph_block: the levels fill %g of the block's %g Å", used, extent), 2)
+  end
+  return added
 end

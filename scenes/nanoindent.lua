@@ -28,7 +28,13 @@ local p = params {
   cells_x = { unset, type = "integer", doc = "fcc cells along x (run: demo 10, paper 20)" },
   cells_z = { unset, type = "integer", doc = "fcc cells along z (run: demo 10, paper 20)" },
   md_layers = { 8, doc = "(010) atomic layers of MD atoms on top" },
-  sph_layers = { 18, doc = "(010) layers of SPH particles below (0 = full MD)" },
+  sph_layers = { 18, doc = "(010) layers of SPH particles below (0 = full MD); thickness, when set, replaces it" },
+  thickness = { unset, type = "number", unit = "Å", doc = "the whole slab's thickness, rounded to whole fcc cells (unset: md_layers + sph_layers layers)" },
+  full_md = { false, doc = "true: the same slab with every particle an MD atom" },
+  levels = { 1, type = "integer", doc = "SPH resolution levels: 1 = one SPH particle per atom (the paper's), 2 adds a level at 2x the spacing below fine_layers, 3 also a 4x level below mid_depth (formulation = total)" },
+  fine_layers = { 10, type = "integer", doc = "levels >= 2: (010) layers of SPH at the atomic spacing under the MD region (even)" },
+  mid_depth = { 40.0, unit = "Å", doc = "levels = 3: depth of the 2x level (rounded to whole 2x cells)" },
+  mts = { false, doc = "multiple time stepping: each SPH level on its own power-of-two multiple of dt (TLSPH{mts}, formulation = total)" },
   fixed_layers = { 4, doc = "bottom layers held fixed" },
   radius = { 20.0, unit = "Å", doc = "indenter radius R" },
   speed = { unset, type = "number", unit = "Å/ps", doc = "indenter speed (run: demo 0.5, paper 0.05 = 5 m/s)" },
@@ -75,26 +81,73 @@ local m = load_material(p.material)
 if p.formulation == "total" and p.hourglass_damping > 0 then
   error("hourglass_damping (SPHForce) applies to formulation = updated; TLSPH takes hourglass_stiffness")
 end
+local a = al.a0
+local dl = a / 2                    -- (010) layer spacing
+-- The slab: `layers` (010) atomic layers (whole cells), the top md_layers of them MD atoms.
 local layers = p.md_layers + p.sph_layers
+if p.thickness ~= nil then layers = 2 * math.floor(p.thickness / a + 0.5) end
+if p.full_md then p.md_layers = layers end
+p.sph_layers = layers - p.md_layers
 if layers % 2 ~= 0 or p.md_layers < 0 or p.sph_layers < 0 or layers < 4 then
   error("md_layers + sph_layers must be even and >= 4 (whole fcc cells), got " .. layers)
+end
+if p.levels < 1 or p.levels > 3 then error("levels must be 1, 2 or 3, got " .. p.levels) end
+local graded = p.levels > 1 and p.sph_layers > 0
+if (graded or p.mts) and p.formulation ~= "total" then
+  error("levels > 1 and mts need formulation = total (TLSPH); the updated-Lagrangian engines use one smoothing length")
 end
 if p.fixed_layers < 0 or p.fixed_layers >= layers then
   error("fixed_layers must be in 0 .. " .. layers - 1 .. ", got " .. p.fixed_layers)
 end
 
-local a = al.a0
-local dl = a / 2                    -- (010) layer spacing
 local W, D = p.cells_x * a, p.cells_z * a
 local top = (layers - 1) * dl       -- y of the surface layer (the lowest layer is at y = 0)
 local yc = top + p.radius + p.gap   -- initial indenter centre
 box { lo = { 0, -a, 0 }, hi = { W, yc + p.radius + a, D }, periodic = { true, false, true } }
-fcc { a = a, cells = { p.cells_x, layers / 2, p.cells_z }, mass = al.mass }
-if p.sph_layers > 0 then
-  select { layers = { 0, p.sph_layers - 1 }, kind = "sph" }
-end
-if p.fixed_layers > 0 then
-  select { layers = { 0, p.fixed_layers - 1 }, group = "fixed" }
+if not graded then
+  fcc { a = a, cells = { p.cells_x, layers / 2, p.cells_z }, mass = al.mass }
+  if p.sph_layers > 0 then
+    select { layers = { 0, p.sph_layers - 1 }, kind = "sph" }
+  end
+  if p.fixed_layers > 0 then
+    select { layers = { 0, p.fixed_layers - 1 }, group = "fixed" }
+  end
+else
+  -- Graded: MD atoms on top, then SPH in levels (docs/user-guide.md, "A graded hybrid slab"):
+  -- fine_layers layers at the atomic spacing, 2x cells to mid_depth (levels = 3), then 4x cells
+  -- (or 2x, levels = 2) to the bottom, the same physical slab as the uniform one (bottom face at
+  -- -dl/2). The cell counts are whole cells of each level that add up to the slab's.
+  if p.md_layers % 2 ~= 0 or p.fine_layers % 2 ~= 0 or p.fine_layers < 4 then
+    error("levels > 1: md_layers and fine_layers must be even (whole cells), fine_layers >= 4")
+  end
+  local coarse = 2 ^ (p.levels - 1)
+  if p.cells_x % coarse ~= 0 or p.cells_z % coarse ~= 0 then
+    error(string.format("levels = %d: cells_x and cells_z must be multiples of %d (whole cells of the coarsest level), got %d x %d",
+                        p.levels, coarse, p.cells_x, p.cells_z))
+  end
+  local fine = p.fine_layers / 2                -- cells at the atomic spacing
+  local rest = layers / 2 - p.md_layers / 2 - fine
+  local c2, c3 = rest // 2, 0                    -- cells of the 2x and 4x levels (in their own size)
+  if p.levels == 3 then
+    c2 = math.max(1, math.floor(p.mid_depth / (2 * a) + 0.5))
+    c3 = (rest - 2 * c2) // 4
+    local left = rest - 2 * c2 - 4 * c3
+    if left >= 2 then c2, left = c2 + 1, left - 2 end
+    fine = fine + left
+    if c3 < 1 then error("levels = 3: the slab is too thin for a 4x level below mid_depth; make thickness larger") end
+  else
+    fine = fine + rest - 2 * c2
+  end
+  if c2 < 1 then error("levels >= 2: the slab is too thin for a 2x level below fine_layers; make thickness larger") end
+  local y_md = (layers - p.md_layers) * dl      -- the lowest MD layer
+  fcc { a = a, cells = { p.cells_x, p.md_layers / 2, p.cells_z }, mass = al.mass, origin = { 0, y_md, 0 } }
+  local lv = { { spacing = al.spacing, depth = fine * a }, { spacing = 2 * al.spacing, depth = c2 * 2 * a } }
+  if p.levels == 3 then lv[3] = { spacing = 4 * al.spacing, depth = c3 * 4 * a } end
+  sph_block { lo = { -a / 4, -dl / 2, -a / 4 }, hi = { W - a / 4, y_md - dl / 2, D - a / 4 },
+              lattice = "fcc", density = al.rho0, h_factor = 1.3, levels = lv }
+  if p.fixed_layers > 0 then
+    select { region = { lo = { -a, -a, -a }, hi = { W + a, (p.fixed_layers - 0.5) * dl, D + a } }, group = "fixed" }
+  end
 end
 -- Control volumes on the indenter axis, 3 layers thick: the SPH layers just below the MD/SPH
 -- interface, and the first 3 MD layers above the transition region (the 3 MD layers nearest the
@@ -121,13 +174,15 @@ if p.sph_layers > 0 then
     -- TLSPH gives the SPH particles their stress, density and SPH-SPH forces; sph_solid adds
     -- SPHDensity for the atoms' densities (their volumes in the bridge).
     coupled = sph_solid { formulation = "total", material = m, alpha = 1.0, beta = 1.0,
-                          hourglass_stiffness = p.hourglass_stiffness, bridge = bridge }
+                          hourglass_stiffness = p.hourglass_stiffness, bridge = bridge,
+                          mts = p.mts }
   end
 end
 local every, window = p.history_every, math.min(p.cv_window, p.history_every)
 engines {
   ForceReset {},
-  CellBinner { skin = 1.0 },
+  -- TLSPH keeps its own SPH pairs: the list holds the MD-MD and MD-SPH pairs only.
+  CellBinner { skin = 1.0, sph_pairs = p.formulation ~= "total" },
   LJForce { epsilon = al.epsilon, sigma = al.sigma, cutoff = al.cutoff, shift = true },
   coupled,
   Indenter { radius = p.radius, K = p.K, x = cx, y = yc, z = cz, vy = -p.speed },

@@ -40,6 +40,14 @@ const std::vector<FieldInfo>& field_catalogue() {
       {"atom_norm", FieldType::Real, "",
        "SPHDensity: an atom's summation-density normalisation c_i = sum_j m_j W_ij / rho0 on its "
        "first step (so that rho_i = rho0 then); 1 for SPH particles, 0 until set"},
+      {"smoothing_length", FieldType::Real, "Å",
+       "SPH smoothing length h of the particle (graded resolution: set by fcc{h}, block{h} and "
+       "sph_block{}; 0 where not given, which TLSPH replaces by the sph{} h at setup)",
+       kInitial},
+      {"time_stride", FieldType::Int, "",
+       "TLSPH multiple time stepping: the particle's stress and its pair forces are evaluated "
+       "every time_stride steps, as impulses of time_stride dt (1 without multiple time "
+       "stepping)"},
       {"reference_position", FieldType::Vec3, "Å",
        "position X in the reference configuration (TLSPH: every particle's position at setup; the "
        "reference pairs are rebuilt from it)"},

@@ -154,7 +154,7 @@ void lj_pair_forces_simd(const NeighborList& list, const std::vector<Vec3>& x, c
   const Vec3* shift = list.shift.data();
   const LJPair pair = p;
   const double wscale = out.wscale;
-  parallel_ranges(n, threads, [&](int t, std::size_t i0, std::size_t i1) {
+  parallel_row_ranges(row, n, threads, [&](int t, std::size_t i0, std::size_t i1) {
     auto& f4v = ws.force4[std::size_t(t)];
     f4v.assign(4 * np, 0.0);  // no allocation once sized
     double* f4 = f4v.data();

@@ -19,11 +19,19 @@ ParamSchema CellBinner::schema() {
                 "them in a raster order that is as fast: Morton order cost 8-11 % there). Use 1 "
                 "for particles read from a file in unknown order or that diffuse or flow "
                 "(a shuffled crystal ran 2-8x faster sorted). Results change at the rounding "
-                "level only (summation order); outputs identify particles by id")};
+                "level only (summation order); outputs identify particles by id"),
+          p_bool("sph_pairs", true,
+                 "list pairs of two SPH particles; false leaves them out, for scenes whose SPH "
+                 "solid is TLSPH (it keeps its own reference pairs): the list then holds the "
+                 "MD-MD and MD-SPH pairs only. SPHDensity (for SPH particles), SPHStress and "
+                 "SPHForce refuse such a list")};
 }
 
 CellBinner::CellBinner(const ParamTable& p)
-    : Engine(p), skin_(p.get_real("skin")), sort_every_(p.get_int("sort_every")) {}
+    : Engine(p),
+      skin_(p.get_real("skin")),
+      sort_every_(p.get_int("sort_every")),
+      sph_pairs_(p.get_bool("sph_pairs")) {}
 
 void CellBinner::declare(FieldAccess& access) const {
   access.reads("position");
@@ -33,6 +41,7 @@ void CellBinner::declare(FieldAccess& access) const {
 
 void CellBinner::setup(Scene& scene) {
   scene.neighbors.skin = skin_;
+  scene.neighbors.skip_sph_pairs_of = sph_pairs_ ? nullptr : &scene.particles.kind();
   const Vec3 L = scene.box.length();
   for (int a = 0; a < 3; ++a)
     if (!(L[a] > 0)) throw ConfigError("the box has zero or negative length along an axis");

@@ -30,6 +30,7 @@ class CellBinner : public Engine {
 
   double skin_;
   long sort_every_;    // sort before every N-th rebuild (0 = never)
+  bool sph_pairs_;     // list SPH-SPH pairs
   long rebuilds_ = 0;  // rebuilds done by this engine
 };
 

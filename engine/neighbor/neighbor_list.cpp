@@ -106,6 +106,7 @@ void NeighborList::build(const Box& box, std::vector<Vec3>& x, int threads) {
 
   // Rows, built in parallel over contiguous ranges of i, then concatenated.
   threads = std::max(1, threads);
+  const std::vector<int>* kinds = skip_sph_pairs_of;
   struct Entry {
     std::int32_t j, image;
   };
@@ -117,6 +118,7 @@ void NeighborList::build(const Box& box, std::vector<Vec3>& x, int threads) {
     for (std::size_t i = i0; i < i1; ++i) {
       const Vec3 xi = x[i];
       const auto ci = cell_of[i];
+      const bool sph_i = kinds && (*kinds)[i] == 1;
       const std::size_t before = out.size();
       for (int d0 = -reach[0]; d0 <= reach[0]; ++d0)
         for (int d1 = -reach[1]; d1 <= reach[1]; ++d1)
@@ -143,6 +145,7 @@ void NeighborList::build(const Box& box, std::vector<Vec3>& x, int threads) {
             for (std::size_t k = start[cell]; k < start[cell + 1]; ++k) {
               const std::size_t j = std::size_t(members[k]);
               if (j < i || (j == i && !self_ok)) continue;
+              if (sph_i && (*kinds)[j] == 1) continue;
               const Vec3 dx = xi - x[j] - s;
               if (dx.squaredNorm() < rl2) out.push_back({std::int32_t(j), std::int32_t(img)});
             }

@@ -21,6 +21,10 @@ class NeighborList {
  public:
   double cutoff = 0.0;  // largest interaction cutoff any engine asked for (Å)
   double skin = 1.0;    // Å
+  // When set (CellBinner{sph_pairs = false}): pairs of two SPH particles are left out (kind[i] ==
+  // kind[j] == 1), for scenes whose SPH pairs are TLSPH's own reference pairs.
+  const std::vector<int>* skip_sph_pairs_of = nullptr;
+  bool has_sph_pairs() const { return skip_sph_pairs_of == nullptr; }
 
   double list_radius() const { return cutoff + skin; }
 

@@ -46,7 +46,7 @@ void for_each_listed_pair(const NeighborList& list, const std::vector<Vec3>& x, 
   const std::int32_t* image = list.image.data();
   const std::size_t* row = list.row.data();
   const Vec3* shift = list.shift.data();
-  parallel_ranges(n, threads, [&](int t, std::size_t i0, std::size_t i1) {
+  parallel_row_ranges(row, n, threads, [&](int t, std::size_t i0, std::size_t i1) {
     for (std::size_t i = i0; i < i1; ++i) {
       const Vec3 xi = x[i];
       for (std::size_t k = row[i]; k < row[i + 1]; ++k) {
@@ -136,7 +136,7 @@ void central_pair_forces(const NeighborList& list, const std::vector<Vec3>& x, d
   const std::size_t* shifted = list.shifted.data();
   const Vec3* shift = list.shift.data();
   const Vec3* xp = x.data();
-  parallel_ranges(n, threads, [&](int t, std::size_t i0, std::size_t i1) {
+  parallel_row_ranges(row, n, threads, [&](int t, std::size_t i0, std::size_t i1) {
     Vec3* f = force.for_thread(t);
     for (std::size_t i = i0; i < i1; ++i) {
       double fx = 0, fy = 0, fz = 0;

@@ -31,6 +31,26 @@ void parallel_ranges(std::size_t n, int threads, Body&& body) {
   }
 }
 
+// The same over the rows of a pair list (row i holds entries row[i] .. row[i + 1]): each thread
+// gets a contiguous range of rows holding about 1/threads of the entries, so a list whose rows
+// differ in length (atoms among SPH particles whose SPH pairs are left out) is shared evenly.
+// The split depends only on the row offsets and the thread count.
+template <class Body>
+void parallel_row_ranges(const std::size_t* row, std::size_t n, int threads, Body&& body) {
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    const std::size_t total = row[n] - row[0];
+    auto boundary = [&](int k) -> std::size_t {
+      if (k == 0) return 0;
+      if (k == nt) return n;
+      const std::size_t target = row[0] + total * std::size_t(k) / std::size_t(nt);
+      return std::size_t(std::lower_bound(row, row + n, target) - row);
+    };
+    body(t, boundary(t), boundary(t + 1));
+  }
+}
+
 // body(i) for every i < n: a loop over particles, each thread its contiguous share.
 template <class Body>
 void parallel_for(std::size_t n, int threads, Body&& body) {

@@ -47,6 +47,10 @@ void SPHDensity::declare(FieldAccess& access) const {
 
 void SPHDensity::setup(Scene& scene) {
   kernel_ = sph::scene_kernel(scene, name());
+  if (sph_particles_) {
+    sph::require_uniform_resolution(scene, name());
+    sph::require_sph_pairs(scene, name());
+  }
   auto& rho = scene.particles.get<double>("density");
   const auto& kind = scene.particles.kind();
   bool md = false, sph = false;

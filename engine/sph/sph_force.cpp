@@ -69,6 +69,8 @@ void SPHForce::declare(FieldAccess& access) const {
 
 void SPHForce::setup(Scene& scene) {
   kernel_ = sph::scene_kernel(scene, name());
+  sph::require_uniform_resolution(scene, name());
+  sph::require_sph_pairs(scene, name());
   w_dp_ = kernel_.w(scene.sph.spacing);
   guard_.at_setup(scene, kernel_.h, name());
   if (hourglass_ * scene.dt > 0.1)

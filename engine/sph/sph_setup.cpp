@@ -1,5 +1,7 @@
 #include "engine/sph/sph_setup.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "engine/core/units.hpp"
@@ -40,6 +42,63 @@ void check_time_step(const Scene& scene, double h, double cfl, bool with_forces,
   os << "time step " << scene.dt << " ps exceeds the SPH limit " << limit << " ps = " << why
      << "; use dt <= " << limit << " ps";
   throw NumericalError(engine, scene.step, ps.id()[who], os.str());
+}
+
+void check_time_step(const Scene& scene, const std::vector<double>& h_of,
+                     const std::vector<int>* stride, double cfl, bool with_forces,
+                     const std::string& engine) {
+  const auto& ps = scene.particles;
+  const double cL = scene.sph.cL;
+  double limit = 1e300;  // the largest dt (ps) every particle allows
+  std::size_t who = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.kind()[i] != 1) continue;
+    const double s = stride ? double((*stride)[i]) : 1.0;
+    const double h = h_of[i];
+    double dt_i = cfl * h / (cL + ps.v()[i].norm());
+    if (with_forces) {
+      const double a = units::kFtm2v * ps.f()[i].norm() / (ps.m()[i] * s);
+      if (a > 0) dt_i = std::min(dt_i, 0.25 * std::sqrt(h / a));
+    }
+    if (dt_i / s < limit) limit = dt_i / s, who = i;
+  }
+  if (scene.dt <= limit) return;
+  const std::size_t i = who;
+  const double s = stride ? double((*stride)[i]) : 1.0;
+  const double a = units::kFtm2v * ps.f()[i].norm() / (ps.m()[i] * s);
+  std::ostringstream os;
+  os << "time step " << scene.dt << " ps";
+  if (stride) os << " x stride " << (*stride)[i] << " = " << scene.dt * s << " ps";
+  os << " exceeds the SPH limit of this particle, min(cfl h/(c_L + |v|), 0.25 sqrt(h/|a|)) = "
+     << limit * s << " ps with h = " << h_of[i] << " Å, c_L = " << cL
+     << " Å/ps, |v| = " << ps.v()[i].norm() << " Å/ps";
+  if (with_forces) os << ", |a| = " << a << " Å/ps²";
+  if (stride)
+    os << "; lower dt or TLSPH{mts_cfl}";
+  else
+    os << "; use dt <= " << limit << " ps";
+  throw NumericalError(engine, scene.step, ps.id()[i], os.str());
+}
+
+void require_uniform_resolution(const Scene& scene, const std::string& engine) {
+  const auto& ps = scene.particles;
+  if (!ps.has("smoothing_length")) return;
+  const auto& h = ps.get<double>("smoothing_length");
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (ps.kind()[i] == 1 && h[i] != 0.0 && h[i] != scene.sph.h) {
+      std::ostringstream os;
+      os << engine << ": particle id " << ps.id()[i] << " has its own smoothing length " << h[i]
+         << " Å (graded resolution) but the sph{} h is " << scene.sph.h
+         << " Å; graded SPH levels work with TLSPH only (sph_solid{ formulation = \"total\" })";
+      throw ConfigError(os.str());
+    }
+}
+
+void require_sph_pairs(const Scene& scene, const std::string& engine) {
+  if (!scene.neighbors.has_sph_pairs())
+    throw ConfigError(engine +
+                      " needs the SPH-SPH pairs of the neighbour list, which "
+                      "CellBinner{sph_pairs = false} leaves out; remove that setting");
 }
 
 void TimeStepGuard::add_params(ParamSchema& schema) {

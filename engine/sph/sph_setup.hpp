@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "engine/core/errors.hpp"
 #include "engine/core/params.hpp"
@@ -21,10 +22,23 @@ inline Kernel scene_kernel(const Scene& scene, const std::string& engine) {
   return Kernel{type, scene.sph.h};
 }
 
+// The updated-Lagrangian engines (SPHDensity, SPHStress, SPHForce) use the one sph{} smoothing
+// length: a ConfigError naming `engine` when some SPH particle carries another (graded
+// resolution, field smoothing_length), which only TLSPH handles.
+void require_uniform_resolution(const Scene& scene, const std::string& engine);
+// The neighbour list must hold the SPH-SPH pairs (not CellBinner{sph_pairs = false}).
+void require_sph_pairs(const Scene& scene, const std::string& engine);
+
 // The SPH time-step guard (docs/physics.md §9.2): throws NumericalError (exit 3) naming `engine`,
 // the step and the particle when dt > cfl h/(c_L + |v_i|) for some SPH particle or, with
 // `with_forces`, dt > 0.25 sqrt(h/|a_i|). The message gives the limit and what set it.
 void check_time_step(const Scene& scene, double h, double cfl, bool with_forces,
+                     const std::string& engine);
+// The same with a smoothing length per particle (graded resolution, `h_of[i]`) and, when `stride`
+// is given, a step of stride[i] dt per particle (multiple time stepping; the forces then hold
+// stride-weighted impulses, so |a| is taken as |f| / (m stride)).
+void check_time_step(const Scene& scene, const std::vector<double>& h_of,
+                     const std::vector<int>* stride, double cfl, bool with_forces,
                      const std::string& engine);
 
 // The guard's parameters (cfl, check_every) and schedule, shared by SPHForce and TLSPH: check at

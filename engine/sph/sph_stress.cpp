@@ -55,6 +55,8 @@ void SPHStress::declare(FieldAccess& access) const {
 
 void SPHStress::setup(Scene& scene) {
   kernel_ = sph::scene_kernel(scene, name());
+  sph::require_uniform_resolution(scene, name());
+  sph::require_sph_pairs(scene, name());
   solid_.publish_wave_speeds(scene.sph);
   atoms_ = false;
   for (int k : scene.particles.kind()) atoms_ = atoms_ || (couple_atoms_ && k == int(Kind::MD));

@@ -26,6 +26,16 @@ ParamSchema TLSPH::schema() {
                      "velocity gradient L = dF/dt F^-1 with F at mid-step (exact for rigid "
                      "rotation increments; false: F at the end of the step, a spurious strain "
                      "rate -omega^2 dt/2 under rotation)"));
+  s.push_back(p_bool("mts", false,
+                     "multiple time stepping: each particle's stress and pair forces every s_i "
+                     "steps (s_i a power of two from its CFL limit mts_cfl h_i / c_L, no larger "
+                     "than its neighbours'), applied as impulses of s_i dt (impulse r-RESPA; "
+                     "momentum exact). false: every step"));
+  s.push_back(p_int("max_stride", 16, 1, 1024, "steps",
+                    "mts: the largest stride s_i (a power of two)"));
+  s.push_back(p_real("mts_cfl", 0.25, 0.01, 1.0, "",
+                     "mts: Courant factor that sets the strides, s_i dt <= mts_cfl h_i / c_L "
+                     "(the guard's cfl still checks s_i dt)"));
   sph::ArtificialTerms::add_viscosity_params(s, 0.0, 0.0);
   sph::TimeStepGuard::add_params(s);
   return s;
@@ -37,7 +47,14 @@ TLSPH::TLSPH(const ParamTable& p)
       midpoint_(p.get_bool("midpoint")),
       hourglass_(p.get_real("hourglass")),
       terms_(sph::ArtificialTerms::from_params(p, false)),
-      guard_(p) {}
+      guard_(p) {
+  mts_ = p.get_bool("mts");
+  max_stride_ = p.get_int("max_stride");
+  mts_cfl_ = p.get_real("mts_cfl");
+  if ((max_stride_ & (max_stride_ - 1)) != 0)
+    throw ConfigError("TLSPH: max_stride must be a power of two (1, 2, 4, ...), got " +
+                      std::to_string(max_stride_));
+}
 
 void TLSPH::declare(FieldAccess& access) const {
   access.reads("position");
@@ -61,6 +78,8 @@ void TLSPH::declare(FieldAccess& access) const {
   access.writes("deformation_rate");
   access.writes("velocity_gradient");
   access.writes("piola_stress_corrected");
+  access.writes("smoothing_length");  // 0 entries (not given by the scene) become the sph{} h
+  if (mts_) access.writes("time_stride");
   // TLSPH keeps its own reference pairs; a CellBinner listed with it (coupled engines) builds
   // at least the kernel support.
   access.needs_neighbors(access.sph().support());
@@ -77,12 +96,28 @@ void TLSPH::setup(Scene& scene) {
   Fdot_ = &ps.get<Mat3>("deformation_rate");
   L_ = &ps.get<Mat3>("velocity_gradient");
   A_ = &ps.get<Mat3>("piola_stress_corrected");
+  h_ = &ps.get<double>("smoothing_length");
+  graded_ = false;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.kind()[i] != int(Kind::SPH)) continue;
+    double& hi = (*h_)[i];
+    if (hi == 0.0) hi = kernel_.h;
+    graded_ = graded_ || hi != kernel_.h;
+  }
   build_reference(scene);
+  if (mts_) {
+    stride_ = &ps.get<int>("time_stride");
+    choose_strides(scene);
+    index_schedule(scene);
+  }
   auto& rho = scene.particles.get<double>("density");
   const auto& kind = scene.particles.kind();
   for (std::size_t i = 0; i < rho.size(); ++i)
     if (kind[i] == int(Kind::SPH)) rho[i] = scene.sph.rho0;
-  guard_.at_setup(scene, kernel_.h, name());
+  if (graded_ || mts_)
+    sph::check_time_step(scene, *h_, mts_ ? stride_ : nullptr, guard_.cfl, false, name());
+  else
+    guard_.at_setup(scene, kernel_.h, name());
 }
 
 // The reference configuration: X = the positions at setup, V0 = m / rho0, the reference pairs,
@@ -122,6 +157,22 @@ void TLSPH::build_reference(Scene& scene) {
 // Reference pairs from a one-off neighbour list of the reference positions (periodic images
 // explicit, so boxes shorter than the kernel support are exact).
 void TLSPH::rebuild_reference_pairs(const Scene& scene) {
+  if (graded_) {
+    build_graded_pairs(scene);
+  } else {
+    pair_h_.clear();
+    build_uniform_pairs(scene);
+  }
+  // Per-pair constants of the force pass: the hourglass weight W(|X|)/|X|^2 and |grad W|.
+  hg_weight_.resize(ref_.size());
+  grad_norm_.resize(ref_.size());
+  for (std::size_t p = 0; p < ref_.size(); ++p) {
+    hg_weight_[p] = ref_.w[p] / ref_.X[p].squaredNorm();
+    grad_norm_[p] = ref_.grad[p].norm();
+  }
+}
+
+void TLSPH::build_uniform_pairs(const Scene& scene) {
   const auto& ps = scene.particles;
   const int* kind = ps.kind().data();
   const sph::KernelTable k(kernel_);
@@ -140,12 +191,138 @@ void TLSPH::rebuild_reference_pairs(const Scene& scene) {
     ref_.add(i, j, X, k.grad(-X, r), k.w(r));  // grad_i W(X_i - X_j)
   });
   index_rows(ps.size());  // the pairs come in list-row order
-  // Per-pair constants of the force pass: the hourglass weight W(|X|)/|X|^2 and |grad W|.
-  hg_weight_.resize(ref_.size());
-  grad_norm_.resize(ref_.size());
+}
+
+// Graded resolution: the particles are grouped by their smoothing length (the levels); for each
+// pair of levels (a, b) one neighbour list with the cutoff 2 h_ab = h_a + h_b over the particles
+// of the two levels that can reach each other, so no list has the coarsest level's cutoff for
+// the fine particles. The pairs are then put in row order (stable).
+void TLSPH::build_graded_pairs(const Scene& scene) {
+  const auto& ps = scene.particles;
+  const std::size_t n = ps.size();
+  const int* kind = ps.kind().data();
+  const std::vector<double>& hs = *h_;
+  const std::vector<Vec3>& X = ps.get<Vec3>("reference_position");
+  std::vector<double> levels;
+  for (std::size_t i = 0; i < n; ++i)
+    if (kind[i] == int(Kind::SPH) && std::find(levels.begin(), levels.end(), hs[i]) == levels.end())
+      levels.push_back(hs[i]);
+  std::sort(levels.begin(), levels.end());
+  std::vector<int> level(n, -1);
+  std::vector<Vec3> lo(levels.size(), Vec3::Constant(1e300)), hi(levels.size(), Vec3::Constant(-1e300));
+  for (std::size_t i = 0; i < n; ++i) {
+    if (kind[i] != int(Kind::SPH)) continue;
+    const int l = int(std::lower_bound(levels.begin(), levels.end(), hs[i]) - levels.begin());
+    level[i] = l;
+    lo[l] = lo[l].cwiseMin(X[i]), hi[l] = hi[l].cwiseMax(X[i]);
+  }
+  struct Found {
+    std::int32_t i, j;
+    Vec3 X, grad;
+    double w, h;
+  };
+  std::vector<Found> found;
+  const int threads = omp_get_max_threads();
+  for (int a = 0; a < int(levels.size()); ++a)
+    for (int b = a; b < int(levels.size()); ++b) {
+      const double hab = 0.5 * (levels[a] + levels[b]);
+      const sph::KernelTable k(sph::Kernel{kernel_.type, hab});
+      const double rc = k.support();
+      // The particles of level a near level b's bounding box and vice versa (all of them when
+      // a == b); periodic axes are not pruned.
+      auto near = [&](std::size_t i, int other) {
+        for (int d = 0; d < 3; ++d)
+          if (!scene.box.periodic[d] && (X[i][d] < lo[other][d] - rc || X[i][d] > hi[other][d] + rc))
+            return false;
+        return true;
+      };
+      std::vector<std::size_t> idx;
+      for (std::size_t i = 0; i < n; ++i)
+        if ((level[i] == a && (a == b || near(i, b))) || (level[i] == b && near(i, a)))
+          idx.push_back(i);
+      if (idx.size() < 2 && a != b) continue;
+      std::vector<Vec3> x(idx.size());
+      for (std::size_t q = 0; q < idx.size(); ++q) x[q] = X[idx[q]];
+      NeighborList list;
+      list.cutoff = rc;
+      list.skin = 1e-6 * rc;
+      list.build(scene.box, x, threads);  // wraps x
+      for_each_list_entry(list, [&](std::size_t e, std::size_t qi, std::size_t qj) {
+        const std::size_t i = idx[qi], j = idx[qj];
+        const bool wanted = a == b ? level[i] == a && level[j] == a
+                                   : (level[i] == a && level[j] == b) || (level[i] == b && level[j] == a);
+        if (!wanted) return;
+        const Vec3 Xij = x[qj] + list.shift[list.image[e]] - x[qi];
+        const double r = Xij.norm();
+        if (!(r < rc) || r == 0.0) return;
+        found.push_back({std::int32_t(i), std::int32_t(j), Xij, k.grad(-Xij, r), k.w(r), hab});
+      });
+    }
+  std::stable_sort(found.begin(), found.end(),
+                   [](const Found& u, const Found& v) { return u.i < v.i; });
+  ref_.clear();
+  pair_h_.clear();
+  for (const Found& f : found) {
+    ref_.add(std::size_t(f.i), std::size_t(f.j), f.X, f.grad, f.w);
+    pair_h_.push_back(f.h);
+  }
+  index_rows(n);
+}
+
+// Multiple time stepping: the level stride of particle i is the largest power of two s <=
+// max_stride with s dt <= mts_cfl h_i / c_L; its element's stride s_i is the smallest level
+// stride among i and its reference neighbours, so every force on a particle is evaluated at
+// least as often as its own level asks.
+void TLSPH::choose_strides(Scene& scene) {
+  const auto& ps = scene.particles;
+  const std::size_t n = ps.size();
+  std::vector<int> level(n, 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (ps.kind()[i] != int(Kind::SPH)) continue;
+    const double limit = mts_cfl_ * (*h_)[i] / scene.sph.cL;
+    int s = 1;
+    while (2 * s <= max_stride_ && 2 * s * scene.dt <= limit) s *= 2;
+    level[i] = s;
+  }
+  std::vector<int>& stride = *stride_;
+  stride = level;
   for (std::size_t p = 0; p < ref_.size(); ++p) {
-    hg_weight_[p] = ref_.w[p] / ref_.X[p].squaredNorm();
-    grad_norm_[p] = ref_.grad[p].norm();
+    const std::size_t i = std::size_t(ref_.i[p]), j = std::size_t(ref_.j[p]);
+    stride[i] = std::min(stride[i], level[j]);
+    stride[j] = std::min(stride[j], level[i]);
+  }
+}
+
+void TLSPH::index_schedule(const Scene& scene) {
+  const std::size_t n = scene.particles.size();
+  const int* kind = scene.particles.kind().data();
+  const std::vector<int>& stride = *stride_;
+  pair_stride_.resize(ref_.size());
+  std::vector<int> row_min(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    row_min[i] = stride[i];
+    for (std::size_t p = ref_row_[i]; p < ref_row_[i + 1]; ++p) {
+      pair_stride_[p] = std::min(stride[i], stride[std::size_t(ref_.j[p])]);
+      row_min[i] = std::min(row_min[i], pair_stride_[p]);
+    }
+  }
+  row_order_.clear();
+  elem_order_.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (kind[i] != int(Kind::SPH)) continue;
+    elem_order_.push_back(std::int32_t(i));
+    if (ref_row_[i + 1] > ref_row_[i]) row_order_.push_back(std::int32_t(i));
+  }
+  std::stable_sort(row_order_.begin(), row_order_.end(),
+                   [&](std::int32_t a, std::int32_t b) { return row_min[a] < row_min[b]; });
+  std::stable_sort(elem_order_.begin(), elem_order_.end(),
+                   [&](std::int32_t a, std::int32_t b) { return stride[a] < stride[b]; });
+  due_rows_.clear(), due_elems_.clear();
+  for (long s = 1; s <= max_stride_; s *= 2) {
+    std::size_t r = 0, e = 0;
+    while (r < row_order_.size() && row_min[row_order_[r]] <= s) ++r;
+    while (e < elem_order_.size() && stride[elem_order_[e]] <= s) ++e;
+    due_rows_.push_back(r), due_elems_.push_back(e);
   }
 }
 
@@ -164,7 +341,9 @@ void TLSPH::reordered(Scene& scene, const std::vector<std::int32_t>& new_index_o
   };
   apply(ref_.i), apply(ref_.j), apply(ref_.X), apply(ref_.grad), apply(ref_.w);
   apply(hg_weight_), apply(grad_norm_);
+  if (graded_) apply(pair_h_);
   index_rows(scene.particles.size());
+  if (mts_) index_schedule(scene);
 }
 
 void TLSPH::index_rows(std::size_t n) {
@@ -184,6 +363,7 @@ void TLSPH::step(Scene& scene) {
     throw ConfigError(name() + ": the particle count changed after setup (" +
                       std::to_string(n_ref_) + " -> " + std::to_string(n) +
                       "); total-Lagrangian SPH keeps its reference configuration");
+  if (mts_) return step_mts(scene);
   const auto& x = ps.x();
   const auto& v = ps.v();
   const auto& m = ps.m();
@@ -286,6 +466,8 @@ void TLSPH::step(Scene& scene) {
   const double hg = 0.5 * hourglass_ * solid_.j2.E, h = kernel_.h, c0 = scene.sph.c0;
   const sph::ArtificialTerms art = terms_;
   const bool viscous = art.viscous();
+  const bool graded = graded_;
+  const double* php = pair_h_.data();
   ScatterBuffer<Vec3> force(ps.f(), threads, scratch_vec_);
   const Mat3 *Ap = A_s.data(), *Fp = F_s.data();
   const double *hwp = hg_weight_.data(), *gnp = grad_norm_.data(), *mp = m.data(),
@@ -310,8 +492,8 @@ void TLSPH::step(Scene& scene) {
             fij += (hg * vv * hwp[p] * d) * e;
           }
           if (viscous) {
-            const double pv =
-                art.viscosity(vp[i] - vp[j], -xij, r2, h, c0, 0.5 * (rhop[i] + rhop[j]));
+            const double pv = art.viscosity(vp[i] - vp[j], -xij, r2, graded ? php[p] : h, c0,
+                                            0.5 * (rhop[i] + rhop[j]));
             // grad_i W along the current separation, with the reference magnitude |W'(|X|)|.
             fij -= (mp[i] * mp[j] * units::kMvv2e * pv * gnp[p]) * e;
           }
@@ -323,7 +505,158 @@ void TLSPH::step(Scene& scene) {
     }
   });
   force.reduce();
-  guard_.after_forces(scene, kernel_.h, name());
+  if (!graded_)
+    guard_.after_forces(scene, kernel_.h, name());
+  else if (guard_.every > 0 && !scene.initial_pass && scene.step % guard_.every == 0)
+    sph::check_time_step(scene, *h_, nullptr, guard_.cfl, true, name());
+}
+
+// Multiple time stepping: the step of TLSPH::step restricted to what is due at this step. An
+// element i is due when the step is a multiple of s_i; a pair is needed when either partner's
+// element is due. Forces are stride-weighted (impulses of s dt), each equal and opposite.
+void TLSPH::step_mts(Scene& scene) {
+  auto& ps = scene.particles;
+  const std::size_t n = ps.size();
+  const long step = scene.step;
+  std::size_t level = 0;  // step is a multiple of 2^level (capped at max_stride)
+  while ((1L << (level + 1)) <= max_stride_ && step % (1L << (level + 1)) == 0) ++level;
+  const std::size_t rows = due_rows_[level], elems = due_elems_[level];
+  if (rows == 0 && elems == 0) return;  // no element is due at this step
+  const auto& x = ps.x();
+  const auto& v = ps.v();
+  const auto& m = ps.m();
+  const int threads = omp_get_max_threads();
+  const std::vector<double>& V0 = *V0_;
+  const std::vector<Mat3>& B = *B_;
+  std::vector<Mat3>&F_s = *F_, &Fdot_s = *Fdot_, &L_s = *L_, &A_s = *A_;
+  const Vec3 box_len = scene.box.length();
+  const Vec3 inv_len = box_len.cwiseInverse();
+  const std::array<bool, 3> periodic = scene.box.periodic;
+  const Vec3 *xp = x.data(), *vp = v.data(), *X0p = ref_.X.data(), *gp = ref_.grad.data();
+  const double* V0p = V0.data();
+  const std::size_t* rowp = ref_row_.data();
+  const std::int32_t *pj = ref_.j.data(), *rowo = row_order_.data(), *elo = elem_order_.data();
+  const int *sp = stride_->data(), *psp = pair_stride_.data();
+  auto current = [=](std::size_t p, std::size_t i, std::size_t j) {
+    Vec3 d = xp[j] - xp[i] - X0p[p];
+    for (int a = 0; a < 3; ++a)
+      if (periodic[a]) d[a] -= box_len[a] * std::nearbyint(d[a] * inv_len[a]);
+    return Vec3(X0p[p] + d);
+  };
+  const auto due = [step](int s) { return step % s == 0; };
+
+  // Pass 1: raw deformation gradient of the due elements (pairs with a due partner).
+  Fraw_.resize(n);
+  {
+    ScatterBuffer<Mat3> bf(Fraw_, threads, scratch_mat_[0], kZeroTarget);
+    parallel_ranges(rows, threads, [&](int t, std::size_t r0, std::size_t r1) {
+      Mat3* f = bf.for_thread(t);
+      for (std::size_t r = r0; r < r1; ++r) {
+        const std::size_t i = std::size_t(rowo[r]);
+        Mat3 fi = Mat3::Zero();
+        const double vi = V0p[i];
+        for (std::size_t p = rowp[i]; p < rowp[i + 1]; ++p) {
+          if (!due(psp[p])) continue;
+          const std::size_t j = std::size_t(pj[p]);
+          const Mat3 xg = current(p, i, j) * gp[p].transpose();
+          fi += V0p[j] * xg;
+          f[j] += vi * xg;
+        }
+        f[i] += fi;
+      }
+    });
+    bf.reduce();
+  }
+
+  // Pass 2: the due elements' F, the velocity gradient of their interval s_i dt from the change
+  // of F (L = dF/dt F_mid^-1 with F_mid the mean of both ends: exact for rigid increments), the
+  // constitutive update over s_i dt, and A = J sigma F^-T B^T.
+  auto& rho = ps.get<double>("density");
+  const material::SolidFields fields{ps.get<Sym6>("deviatoric_stress"),
+                                     ps.get<double>("plastic_strain"), ps.get<int>("yielded"),
+                                     ps.get<double>("pressure"), ps.get<Sym6>("stress")};
+  const material::SolidMaterial& solid = solid_;
+  const double rho0 = scene.sph.rho0, dt = scene.dt;
+  const bool advance = !scene.initial_pass;
+  const std::vector<Mat3>& Fraw = Fraw_;
+  const int bad = parallel_sum(elems, threads, 0, [&](std::size_t e) {
+    const std::size_t i = std::size_t(elo[e]);
+    const Mat3 F = Fraw[i] * B[i];
+    const double J = F.determinant();
+    if (!(J > 0.0) || !std::isfinite(J)) return 1;
+    const double dts = sp[i] * dt;
+    const Mat3 Fdot = advance ? Mat3((F - F_s[i]) / dts) : Mat3(Mat3::Zero());
+    const Mat3 L = advance ? Mat3(Fdot * (0.5 * (F + F_s[i])).inverse()) : Mat3(Mat3::Zero());
+    F_s[i] = F, Fdot_s[i] = Fdot, L_s[i] = L;
+    rho[i] = rho0 / J;
+    const Mat3 s = solid.update(fields, i, L, rho[i], rho0, dts, advance);
+    A_s[i] = J * s * F.inverse().transpose() * B[i].transpose();
+    return 0;
+  });
+  if (bad > 0)
+    for (std::size_t e = 0; e < elems; ++e) {
+      const std::size_t i = std::size_t(elo[e]);
+      const double J = (Fraw[i] * B[i]).determinant();
+      if (!(J > 0.0) || !std::isfinite(J))
+        throw NumericalError(name(), scene.step, ps.id()[i],
+                             "det F = " + std::to_string(J) +
+                                 " <= 0: the particle's neighbourhood is inverted (time step or "
+                                 "stride too large, or deformation too large for "
+                                 "total-Lagrangian SPH)");
+    }
+
+  // Pass 3: the due parts of each pair force, weighted by their strides. Element i's part is
+  // s_i (V_i V_j A_i grad W + its hourglass part); the viscosity is needed at min(s_i, s_j).
+  const double hg = 0.5 * hourglass_ * solid_.j2.E, h = kernel_.h, c0 = scene.sph.c0;
+  const sph::ArtificialTerms art = terms_;
+  const bool viscous = art.viscous();
+  const bool graded = graded_;
+  const double* php = pair_h_.data();
+  ScatterBuffer<Vec3> force(ps.f(), threads, scratch_vec_);
+  const Mat3 *Ap = A_s.data(), *Fp = F_s.data();
+  const double *hwp = hg_weight_.data(), *gnp = grad_norm_.data(), *mp = m.data(),
+               *rhop = rho.data();
+  parallel_ranges(rows, threads, [&](int t, std::size_t r0, std::size_t r1) {
+    Vec3* f = force.for_thread(t);
+    for (std::size_t r = r0; r < r1; ++r) {
+      const std::size_t i = std::size_t(rowo[r]);
+      const double si = due(sp[i]) ? double(sp[i]) : 0.0;
+      Vec3 fi = Vec3::Zero();
+      for (std::size_t p = rowp[i]; p < rowp[i + 1]; ++p) {
+        if (!due(psp[p])) continue;
+        const std::size_t j = std::size_t(pj[p]);
+        const double sj = due(sp[j]) ? double(sp[j]) : 0.0;
+        const double vv = V0p[i] * V0p[j];
+        Vec3 fij = Vec3::Zero();
+        if (si > 0) fij += (si * vv) * (Ap[i] * gp[p]);
+        if (sj > 0) fij += (sj * vv) * (Ap[j] * gp[p]);
+        if (hg > 0 || viscous) {
+          const Vec3 xij = current(p, i, j);
+          const double r2 = xij.squaredNorm();
+          const double inv_r = 1.0 / std::sqrt(r2);
+          const double rr = r2 * inv_r;
+          const Vec3 e = inv_r * xij;
+          if (hg > 0) {
+            double d = 0.0;
+            if (si > 0) d += si * (rr - (Fp[i] * X0p[p]).dot(e));
+            if (sj > 0) d += sj * (rr - (Fp[j] * X0p[p]).dot(e));
+            fij += (hg * vv * hwp[p] * d) * e;
+          }
+          if (viscous) {
+            const double pv = art.viscosity(vp[i] - vp[j], -xij, r2, graded ? php[p] : h, c0,
+                                            0.5 * (rhop[i] + rhop[j]));
+            fij -= (psp[p] * mp[i] * mp[j] * units::kMvv2e * pv * gnp[p]) * e;
+          }
+        }
+        fi += fij;
+        f[j] -= fij;
+      }
+      f[i] += fi;
+    }
+  });
+  force.reduce();
+  if (guard_.every > 0 && !scene.initial_pass && scene.step % guard_.every == 0)
+    sph::check_time_step(scene, *h_, stride_, guard_.cfl, true, name());
 }
 
 }  // namespace mdsph

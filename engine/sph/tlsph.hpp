@@ -15,6 +15,15 @@
 // viscosity on the current pair separation. Reference kernels have no tensile instability
 // (Belytschko et al. 2000): no artificial stress is needed. Pairs are fixed at setup, so the body
 // must not fracture or flow far from its reference state.
+//
+// Graded resolution: particles may carry their own smoothing length (field smoothing_length, set
+// by the builders); a pair uses the symmetric h_ij = (h_i + h_j) / 2, so grad_i W_ij = -grad_j
+// W_ji and momentum stays exact, and the correction B makes F exact for linear fields across a
+// level step. Multiple time stepping (mts = true): each particle's "element" (its stress and the
+// forces it exerts on its reference neighbours) is evaluated every s_i steps, s_i a power of two
+// from its CFL limit and no larger than any neighbour's; its forces are applied as impulses of
+// s_i dt to both partners of each pair (impulse r-RESPA: the Integrator kicks with the force
+// array, which then holds sum_g s_g f_g), so every impulse is equal and opposite.
 #pragma once
 
 #include <cstdint>
@@ -66,6 +75,11 @@ class TLSPH : public Engine {
  private:
   void build_reference(Scene& scene);
   void index_rows(std::size_t n);
+  void build_uniform_pairs(const Scene& scene);  // one neighbour list, the sph{} h
+  void build_graded_pairs(const Scene& scene);   // one neighbour list per pair of levels
+  void choose_strides(Scene& scene);            // mts: the element strides s_i
+  void index_schedule(const Scene& scene);      // mts: pair strides, rows sorted by stride
+  void step_mts(Scene& scene);
 
   material::SolidMaterial solid_;
   bool midpoint_ = true;
@@ -80,6 +94,21 @@ class TLSPH : public Engine {
   std::vector<std::size_t> ref_row_;  // pairs of particle i: ref_row_[i] .. ref_row_[i + 1]
   std::vector<double> hg_weight_, grad_norm_;  // per reference pair: W/|X|^2 (1/Å⁵), |grad W|
   std::size_t n_ref_ = 0;                      // particle count at setup
+  // Graded resolution: whether any particle's h differs from the sph{} h, and then h_ij per pair.
+  bool graded_ = false;
+  std::vector<double> pair_h_;
+  std::vector<double>* h_ = nullptr;  // field smoothing_length (Å)
+  // Multiple time stepping.
+  bool mts_ = false;
+  long max_stride_ = 16;
+  double mts_cfl_ = 0.25;
+  std::vector<int>* stride_ = nullptr;  // field time_stride: s_i of each particle's element
+  std::vector<int> pair_stride_;        // per pair: min(s_i, s_j), the steps it is needed at
+  // Rows (and elements) in ascending order of their smallest stride; the ones due at a step are
+  // a prefix (strides are powers of two): due_rows_[k] of them at a step that is a multiple of
+  // 2^k and of no higher power.
+  std::vector<std::int32_t> row_order_, elem_order_;
+  std::vector<std::size_t> due_rows_, due_elems_;
   // The evolving per-particle state lives in the store (resolved at setup): reference volume
   // (Å³), B = M^-1, F, dF/dt, L, and A = P B^T (so P G = A grad W).
   std::vector<Vec3>* X_ = nullptr;

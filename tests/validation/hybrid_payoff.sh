@@ -1,0 +1,117 @@
+#!/usr/bin/env bash
+# Hybrid pay-off study (docs/hybrid-payoff.md): what the graded hybrid buys against full MD. The
+# nanoindentation of scenes/nanoindent.lua, run once per case; the cases differ only in the model:
+#   md          full MD (full_md=true)
+#   l1          hybrid, one SPH particle per atom (levels=1)
+#   graded      hybrid, SPH particles graded over 3 levels (levels=3)
+#   graded_mts  the same with multiple time stepping (levels=3, mts=true)
+# Sizes (the same for every case):
+#   SIZE=paper20 (default)  20 x 20 cells, thickness 150 Å, R = 30 Å, K = 10 eV/Å³, 0.5 Å/ps,
+#                           DURATION ps (default 20; the demo preset's gap 2 Å and relax 3 ps apply,
+#                           so contact is at 4 ps and the depth at the end is 0.5 (DURATION - 4) Å)
+#   SIZE=scale              80 x 80 cells, thickness 300 Å, R = 100 Å; the md case runs only MD_STEPS
+#                           steps (default 200; 0 = the whole DURATION) to time it, and the costs are
+#                           compared per step
+#   SIZE=demo               the scene's demo slab (10 x 10 cells, no thickness set): quick checks
+# VTU output is off (VTK_EVERY=0) so that the loop times are the model's cost. Each case writes
+# OUT_DIR/<case>/ (history.csv), OUT_DIR/<case>.log (the run log), OUT_DIR/<case>.cmd (the exact
+# mdsph command) and OUT_DIR/<case>.loadavg (/proc/loadavg before and after), and
+# OUT_DIR/hybrid_payoff.cmd keeps this script's command line for the report. Then
+# viz/hybrid_payoff.py writes the pay-off report REPORT (default OUT_DIR/hybrid-payoff.md) and the
+# force-depth plot PLOT (default OUT_DIR/hybrid_payoff.png), and says whether the goal
+# "graded_mts wall time <= 0.2 of md with |dC| <= 5 %" is met.
+# Trailing --set k=v arguments go to every case after the script's own (the last one wins).
+# While the scene lacks full_md / levels, md runs as sph_layers=0 md_layers=26 and l1 as the
+# default hybrid (today's equivalents); a case needing another missing parameter is skipped.
+# usage: [THREADS=2] [CASES="md l1 graded graded_mts"] [SIZE=paper20|scale|demo] [DURATION=20]
+#        [MD_STEPS=200] [VTK_EVERY=0] [REPORT=...] [PLOT=...] (CASES="" only redoes the report)
+#        bash tests/validation/hybrid_payoff.sh [BUILD_DIR] [OUT_DIR] [--set k=v ...]
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+# The command that regenerates the report: the variables set here, the script and its arguments.
+invocation=""
+for v in THREADS CASES SIZE DURATION MD_STEPS VTK_EVERY REPORT PLOT; do
+  [[ -v $v ]] && invocation+="$v=$(printf %q "${!v}") "
+done
+invocation+=$(printf '%q ' bash "$0" "$@")
+invocation=${invocation% }
+build=${1:-$root/build}
+out=${2:-$root/out/hybrid_payoff}
+shift $(($# > 2 ? 2 : $#))
+mdsph="$build/mdsph"
+scene="$root/scenes/nanoindent.lua"
+[[ -x $mdsph ]] || { echo "no mdsph in $build: build it first (bash .ci/build.sh)" >&2; exit 1; }
+threads=${THREADS:-2}
+cases=${CASES-md l1 graded graded_mts}
+size=${SIZE:-paper20}
+duration=${DURATION:-20}
+md_steps=${MD_STEPS:-200}
+report=${REPORT:-$out/hybrid-payoff.md}
+plot=${PLOT:-$out/hybrid_payoff.png}
+mkdir -p "$out"
+# A report-only call (CASES="") keeps the command of the call that made the runs.
+if [[ -n $cases ]]; then
+  echo "$invocation" >"$out/hybrid_payoff.cmd"
+elif [[ -f $out/hybrid_payoff.cmd ]]; then
+  invocation=$(<"$out/hybrid_payoff.cmd")
+fi
+
+# The model of each case and the size common to all, as k=v lists.
+declare -A model=(
+  [md]="full_md=true"
+  [l1]="levels=1"
+  [graded]="levels=3"
+  [graded_mts]="levels=3 mts=true"
+)
+common="K=10 speed=0.5 duration=$duration vtk_every=${VTK_EVERY:-0}"
+case $size in
+  paper20) common="cells_x=20 cells_z=20 thickness=150 radius=30 $common" ;;
+  scale) common="cells_x=80 cells_z=80 thickness=300 radius=100 $common" ;;
+  demo) ;;
+  *) echo "unknown SIZE '$size'; valid: paper20 scale demo" >&2; exit 2 ;;
+esac
+
+# Parameters the scene declares: `mdsph plan` lists them two spaces in, as "name = value".
+plan=$("$mdsph" plan "$scene") || { echo "mdsph plan $scene failed (scene being edited?)" >&2; exit 1; }
+declared=" $(sed -n 's/^  \([A-Za-z_][A-Za-z0-9_]*\) = .*/\1/p' <<<"$plan" | tr '\n' ' ') "
+# Today's equivalent of a k=v the scene does not declare yet (nothing printed: no --set needed).
+legacy() {
+  case $1 in
+    full_md=true) echo "sph_layers=0 md_layers=26" ;;
+    levels=1) ;;
+    *) return 1 ;;
+  esac
+}
+
+for c in $cases; do
+  [[ -v "model[$c]" ]] || { echo "unknown case '$c'; valid: ${!model[*]}" >&2; exit 2; }
+  args=(run "$scene" --out "$out/$c" --threads "$threads")
+  ok=1
+  for kv in $common ${model[$c]}; do
+    if [[ $declared == *" ${kv%%=*} "* ]]; then
+      args+=(--set "$kv")
+    elif rep=$(legacy "$kv"); then
+      echo "$c: the scene has no '${kv%%=*}' yet: using '${rep:-the default}' for $kv" >&2
+      for r in $rep; do args+=(--set "$r"); done
+    else
+      echo "$c: skipped: the scene does not declare '${kv%%=*}' (needed for $kv)" >&2
+      ok=0
+    fi
+  done
+  ((ok)) || continue
+  [[ $size == scale && $c == md && $md_steps != 0 ]] && args+=(--steps "$md_steps")
+  args+=("$@")
+  printf '%q ' "$mdsph" "${args[@]}" >"$out/$c.cmd"; echo >>"$out/$c.cmd"
+  cat /proc/loadavg >"$out/$c.loadavg"
+  "$mdsph" "${args[@]}" >"$out/$c.log" 2>&1 || { echo "case $c failed (exit $?): see $out/$c.log"; tail -3 "$out/$c.log"; continue; }
+  cat /proc/loadavg >>"$out/$c.loadavg"
+  echo "$c: $(grep -E '^loop time' "$out/$c.log")"
+done
+
+runs=()
+for c in md l1 graded graded_mts; do [[ -f $out/$c/history.csv ]] && runs+=("$out/$c"); done
+((${#runs[@]})) || { echo "no runs in $out to report on" >&2; exit 1; }
+mkdir -p "$(dirname "$report")" "$(dirname "$plot")"
+/usr/bin/python3 "$root/viz/hybrid_payoff.py" "${runs[@]}" --reference md --out "$report" --plot "$plot" \
+  --command "$invocation"
