@@ -65,12 +65,12 @@ end
 --   bridge      BridgeForce parameters: couple the solid to MD atoms (SPHDensity then also
 --               gives the atoms their densities)
 --   mts         total only: multiple time stepping, each particle on a power-of-two multiple
---               of dt from its own CFL limit (TLSPH{mts = true})
+--               of dt from its own CFL limit (TLSPH{mts = true}); mts_cfl its Courant factor
 -- Keys left out take the engines' own defaults (mdsph engines).
 function sph_solid(o)
   local keys = { "formulation", "material", "hardening", "correction", "alpha", "beta",
                  "artificial_stress", "hourglass_stiffness", "hourglass_damping", "skin", "bridge",
-                 "mts" }
+                 "mts", "mts_cfl" }
   local known = {}
   for _, k in ipairs(keys) do known[k] = true end
   for k in pairs(o) do
@@ -95,7 +95,7 @@ function sph_solid(o)
     -- The bridge needs the atoms' density; TLSPH sets the SPH particles' own (rho0 / det F).
     if o.bridge ~= nil then add(SPHDensity { sph = false }) end
     add(TLSPH(with(mat, { hourglass = o.hourglass_stiffness, alpha = o.alpha, beta = o.beta,
-                          mts = o.mts })))
+                          mts = o.mts, mts_cfl = o.mts_cfl })))
     if o.bridge ~= nil then add(BridgeForce(o.bridge)) end
     return list
   elseif o.formulation ~= "updated" then
@@ -103,6 +103,7 @@ function sph_solid(o)
   end
   only("total", "hourglass_stiffness")
   only("total", "mts")
+  only("total", "mts_cfl")
   local corr = o.correction or "gradient"  -- the engines' defaults: SPHStress corrected
   if corr ~= "none" and corr ~= "gradient" and corr ~= "full" then
     error("sph_solid: correction = " .. tostring(corr) .. " is not valid; valid: none, gradient, full", 2)

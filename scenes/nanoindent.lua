@@ -6,6 +6,13 @@
 -- through BridgeForce (option `bridge`). sph_layers = 0 with md_layers = 26 is the same slab in
 -- full MD.
 --
+-- The model knobs (docs/user-guide.md, "A graded hybrid slab"), so that two command lines differ
+-- only in the model: thickness (Å, the whole slab, rounded to whole cells), full_md = true (the
+-- same slab, every particle an atom), levels = 1 (one SPH particle per atom, the paper's), 2 (a
+-- band of fine_layers atomic-spacing SPH layers under the MD region, then SPH at 2x the spacing
+-- to the bottom) or 3 (2x to mid_depth, then 4x), and mts = true (each SPH level on its own
+-- power-of-two multiple of dt, TLSPH{mts}). levels > 1 and mts need formulation = total.
+--
 -- Two presets, each filling only the parameters not given with --set (`mdsph plan` shows the
 -- values a run uses and where each came from):
 --   run = demo (default): 10 x 10 cells, 0.5 Å/ps (50 m/s), 2 Å gap, 22 ps, the first 3 ps damped
@@ -32,9 +39,10 @@ local p = params {
   thickness = { unset, type = "number", unit = "Å", doc = "the whole slab's thickness, rounded to whole fcc cells (unset: md_layers + sph_layers layers)" },
   full_md = { false, doc = "true: the same slab with every particle an MD atom" },
   levels = { 1, type = "integer", doc = "SPH resolution levels: 1 = one SPH particle per atom (the paper's), 2 adds a level at 2x the spacing below fine_layers, 3 also a 4x level below mid_depth (formulation = total)" },
-  fine_layers = { 10, type = "integer", doc = "levels >= 2: (010) layers of SPH at the atomic spacing under the MD region (even)" },
+  fine_layers = { 6, type = "integer", doc = "levels >= 2: (010) layers of SPH at the atomic spacing under the MD region (even; 6 and 10 gave the same elastic branch within 0.1 %, docs/results.md)" },
   mid_depth = { 40.0, unit = "Å", doc = "levels = 3: depth of the 2x level (rounded to whole 2x cells)" },
   mts = { false, doc = "multiple time stepping: each SPH level on its own power-of-two multiple of dt (TLSPH{mts}, formulation = total)" },
+  mts_cfl = { 0.3, doc = "mts: Courant factor that sets each level's step (TLSPH{mts_cfl}; 0.3: 8 dt at the atomic spacing, 16 dt at 2x and 4x (max_stride); 0.25 gives 4, 8, 16 dt at the same elastic branch, docs/results.md)" },
   fixed_layers = { 4, doc = "bottom layers held fixed" },
   radius = { 20.0, unit = "Å", doc = "indenter radius R" },
   speed = { unset, type = "number", unit = "Å/ps", doc = "indenter speed (run: demo 0.5, paper 0.05 = 5 m/s)" },
@@ -86,6 +94,7 @@ local dl = a / 2                    -- (010) layer spacing
 -- The slab: `layers` (010) atomic layers (whole cells), the top md_layers of them MD atoms.
 local layers = p.md_layers + p.sph_layers
 if p.thickness ~= nil then layers = 2 * math.floor(p.thickness / a + 0.5) end
+local md_hybrid = p.md_layers       -- the MD layers of the hybrid (the control volumes' place)
 if p.full_md then p.md_layers = layers end
 p.sph_layers = layers - p.md_layers
 if layers % 2 ~= 0 or p.md_layers < 0 or p.sph_layers < 0 or layers < 4 then
@@ -153,7 +162,7 @@ end
 -- interface, and the first 3 MD layers above the transition region (the 3 MD layers nearest the
 -- interface are bridged: their virial stress carries the interface relaxation, see
 -- docs/results.md). In full MD the same layers, so the two runs compare like for like.
-local s = p.sph_layers > 0 and p.sph_layers or 18
+local s = p.sph_layers > 0 and p.sph_layers or (p.full_md and layers - md_hybrid or 18)
 local cx, cz, hw = W / 2, D / 2, p.cv_halfwidth
 select { region = { lo = { cx - hw, (s + 2.5) * dl, cz - hw }, hi = { cx + hw, (s + 5.5) * dl, cz + hw } },
          group = "cv_md" }
@@ -175,7 +184,7 @@ if p.sph_layers > 0 then
     -- SPHDensity for the atoms' densities (their volumes in the bridge).
     coupled = sph_solid { formulation = "total", material = m, alpha = 1.0, beta = 1.0,
                           hourglass_stiffness = p.hourglass_stiffness, bridge = bridge,
-                          mts = p.mts }
+                          mts = p.mts, mts_cfl = p.mts and p.mts_cfl or nil }
   end
 end
 local every, window = p.history_every, math.min(p.cv_window, p.history_every)

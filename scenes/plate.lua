@@ -24,6 +24,9 @@ local p = params {
                  doc = "formulation = updated: kernel gradient correction, none, gradient (velocity gradient) or full (also the force)" },
   artificial_stress = { false, doc = "formulation = updated: Gray-Monaghan artificial stress (it softens the tensile side; see docs/results.md)" },
   layers_z = { 2, doc = "particles across the periodic z direction" },
+  levels = { 1, type = "integer", doc = "1 = uniform spacing; 2 = graded: the clamp and the first fine_length of the plate at spacing, the rest at 2 x spacing (formulation = total; thickness / (2 spacing), (length - fine_length) / (2 spacing) and layers_z / 2 whole)" },
+  fine_length = { 100.0, unit = "Å", doc = "levels = 2: length of the plate at the fine spacing, from the clamp" },
+  mts = { false, doc = "multiple time stepping (TLSPH{mts}, formulation = total): the coarse level on its own step" },
   vtk_every = { 0, doc = "steps between VTU files (0 = none)" },
   history_every = { 20, doc = "steps between history rows" },
   renamed = { hourglass = "hourglass_stiffness (TLSPH's coefficient)" },
@@ -33,9 +36,21 @@ local dx, L, t = p.spacing, p.length, p.thickness
 local clamp = 4 * dx
 local wz = p.layers_z * dx
 box { lo = { -clamp - 5 * dx, -L, 0 }, hi = { L + 5 * dx, L, wz }, periodic = { false, false, true } }
-block { lo = { -clamp, -t / 2, 0 }, hi = { L, t / 2, wz }, spacing = dx, density = al.rho0 }
+if p.levels == 1 then
+  block { lo = { -clamp, -t / 2, 0 }, hi = { L, t / 2, wz }, spacing = dx, density = al.rho0 }
+elseif p.levels == 2 then
+  if p.formulation ~= "total" then error("levels = 2 needs formulation = total (TLSPH)") end
+  sph_block { lo = { -clamp, -t / 2, 0 }, hi = { L, t / 2, wz }, axis = "x", from = "lo",
+              density = al.rho0, h_factor = p.h_factor,
+              levels = { { spacing = dx, depth = clamp + p.fine_length }, { spacing = 2 * dx } } }
+else
+  error("levels must be 1 or 2, got " .. p.levels)
+end
+if p.mts and p.formulation ~= "total" then error("mts needs formulation = total (TLSPH)") end
 select { region = { lo = { -clamp - 1, -t, -1 }, hi = { 0, t, wz + 1 } }, group = "clamp" }
-select { region = { lo = { L - dx, -t, -1 }, hi = { L + 1, t, wz + 1 } }, group = "tip" }
+-- The last column of particles (at L - dx/2, or L - dx on the coarse level).
+local tip_lo = p.levels == 1 and L - dx or L - 1.5 * dx
+select { region = { lo = { tip_lo, -t, -1 }, hi = { L + 1, t, wz + 1 } }, group = "tip" }
 
 -- First cantilever mode, normalised to 1 at the tip.
 local k = 1.8751 / L
@@ -59,7 +74,8 @@ simulation { dt = p.dt, steps = math.floor(p.periods * period / p.dt + 0.5) }
 local solid
 if p.formulation == "total" then
   solid = sph_solid { formulation = "total", material = m, hardening = "none",
-                      hourglass_stiffness = p.hourglass_stiffness, alpha = p.alpha, beta = 0.0 }
+                      hourglass_stiffness = p.hourglass_stiffness, alpha = p.alpha, beta = 0.0,
+                      mts = p.mts }
 else
   solid = sph_solid { formulation = "updated", material = m, hardening = "none", skin = 0.1 * dx,
                       correction = p.correction, alpha = p.alpha, beta = 0.0,

@@ -14,7 +14,7 @@ target_compile_definitions(mdsph_tests PRIVATE MDSPH_SOURCE_DIR="${CMAKE_SOURCE_
 # unique across files, so it keeps the system temp directory.
 # TIMEOUT (wall clock, s): a few times the run time on a 2-core machine shared with builds
 # (bridge took 13 min of wall clock for 5 min of CPU there), at least 300 s.
-set(MDSPH_TEST_TIMEOUTS threads=900 bridge=1800 rotation=1200 scenes=900 sph=900 tlsph=900 calibration=900
+set(MDSPH_TEST_TIMEOUTS threads=900 graded=900 bridge=1800 rotation=1200 scenes=900 sph=900 tlsph=900 calibration=900
                         nve=900 constitutive=600 output=600)
 foreach(src IN LISTS MDSPH_TEST_SOURCES)
   get_filename_component(stem ${src} NAME_WE)

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <random>
 
 #include "approx.hpp"
@@ -216,4 +218,31 @@ TEST_CASE("graded SPH: a longitudinal pulse passes a level step with its energy"
                                            << between / half);
     CHECK(coarse / half == doctest::Approx(1.0).epsilon(0.02));
   }
+}
+
+TEST_CASE("graded SPH: the graded plate keeps the Euler-Bernoulli period with fewer particles") {
+  // scenes/plate.lua (L = 200 Å, t = 20 Å, TLSPH) at 14 particles across the clamp half and 7
+  // across the tip half, the coarse half on its own step: the first zero crossing of the tip
+  // displacement is half a period. The uniform plate at 14 across (4032 particles) is +2.4 %
+  // (docs/results.md, "Plate convergence"); the graded one measured +2.5 % with 2317.
+  std::ostringstream dx;
+  dx << std::setprecision(17) << 20.0 / 14.0;
+  const auto h = test::run_scene("scenes/plate.lua", {"spacing=" + dx.str(), "dt=0.0035", "levels=2",
+                                                      "mts=true", "periods=0.6", "history_every=10"});
+  // Particle counts of the graded plate and of the uniform one at the fine spacing.
+  auto particles = [&](const std::string& levels) {
+    SceneOptions o;
+    o.sets = {{"spacing", dx.str()}, {"levels", levels}};
+    return load_scene(test::source_path("scenes/plate.lua"), o).scene->particles.size();
+  };
+  const std::size_t graded = particles("2"), uniform = particles("1");
+  MESSAGE("graded plate: " << graded << " particles, uniform: " << uniform);
+  CHECK(graded < uniform);
+  const auto crossings = test::zero_crossings(h.at("time[ps]"), h.at("tip_y[A]"));
+  REQUIRE(!crossings.empty());
+  const double period = 2.0 * crossings[0];
+  const double euler_bernoulli = 107.1;  // ps, plate.lua's header (saitoh2010, plane strain)
+  MESSAGE("graded plate: T = " << period << " ps, " << 100 * (period / euler_bernoulli - 1)
+                               << " % from Euler-Bernoulli");
+  CHECK(period == doctest::Approx(euler_bernoulli).epsilon(0.03));
 }

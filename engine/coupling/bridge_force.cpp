@@ -121,6 +121,19 @@ void BridgeForce::refresh_candidates(const Scene& scene) {
     mixed_.add(i, j, list.image[e]);
     candidate[kind[i] == 0 ? i : j] = 1;
   });
+  // Graded SPH: the atoms must border the finest level (the bridge uses the sph{} kernel).
+  if (scene.particles.has("smoothing_length")) {
+    const auto& h = scene.particles.get<double>("smoothing_length");
+    for (std::size_t c = 0; c < mixed_.size(); ++c) {
+      const std::size_t s = std::size_t(kind[mixed_.i[c]] == 1 ? mixed_.i[c] : mixed_.j[c]);
+      if (h[s] != 0.0 && h[s] != scene.sph.h)
+        throw ConfigError(name() + ": SPH particle id " + std::to_string(scene.particles.id()[s]) +
+                          " (smoothing length " + std::to_string(h[s]) +
+                          " Å) is within reach of an atom; the MD region must border the finest "
+                          "SPH level, whose h is the sph{} h (" + std::to_string(scene.sph.h) +
+                          " Å): put more fine layers between them");
+    }
+  }
   for_each_list_entry(list, [&](std::size_t e, std::size_t i, std::size_t j) {
     if (kind[i] == 0 && kind[j] == 0 && (candidate[i] || candidate[j]))
       md_md_.add(i, j, list.image[e]);
@@ -146,16 +159,30 @@ void BridgeForce::step(Scene& scene) {
   const auto& x = ps.x();
   const Vec3* shift = scene.neighbors.shift.data();
   // Pass 1: the MD-SPH pairs of this step (atom first) and the transition atoms.
-  pairs_.clear();
-  for_each_pair_in(mixed_, [&](std::size_t c, std::size_t i, std::size_t j) {
-    const Vec3 d = mixed_.separation(c, x, shift);
-    const double r2 = d.squaredNorm();
-    if (r2 >= reach2) return;
-    if (kind[i] == 0)
-      pairs_.add(i, j, d, r2);
-    else
-      pairs_.add(j, i, Vec3(-d), r2);
+  // Each thread collects the pairs of its share of the candidates; concatenated in thread order,
+  // they are in candidate order, as a serial pass would give them.
+  pairs_part_.resize(std::size_t(threads));
+  parallel_ranges(mixed_.size(), threads, [&](int t, std::size_t c0, std::size_t c1) {
+    SeparatedPairs& out = pairs_part_[std::size_t(t)];
+    out.clear();
+    for (std::size_t c = c0; c < c1; ++c) {
+      const std::size_t i = std::size_t(mixed_.i[c]), j = std::size_t(mixed_.j[c]);
+      const Vec3 d = mixed_.separation(c, x, shift);
+      const double r2 = d.squaredNorm();
+      if (r2 >= reach2) continue;
+      if (kind[i] == 0)
+        out.add(i, j, d, r2);
+      else
+        out.add(j, i, Vec3(-d), r2);
+    }
   });
+  pairs_.clear();
+  for (const SeparatedPairs& part : pairs_part_) {
+    pairs_.i.insert(pairs_.i.end(), part.i.begin(), part.i.end());
+    pairs_.j.insert(pairs_.j.end(), part.j.begin(), part.j.end());
+    pairs_.dx.insert(pairs_.dx.end(), part.dx.begin(), part.dx.end());
+    pairs_.r2.insert(pairs_.r2.end(), part.r2.begin(), part.r2.end());
+  }
   const std::vector<Vec3>& dxp = pairs_.dx;
   const std::vector<double>& r2p = pairs_.r2;
   parallel_for(n, threads, [&](std::size_t i) { transition[i] = 0; });

@@ -76,6 +76,7 @@ class BridgeForce : public Engine {
   // within max(2h, rc) of this step (i the atom, j the SPH particle, dx = x_atom - x_sph) and the
   // candidate pairs (neighbour-list entries) since the last list build.
   SeparatedPairs pairs_;
+  std::vector<SeparatedPairs> pairs_part_;  // per thread, concatenated in thread order
   // Per-step scratch, kept so that a step allocates nothing once sized.
   std::vector<Mat3> acc_, a_over_, R_;
   std::vector<double> wsum_;
