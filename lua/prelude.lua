@@ -66,11 +66,13 @@ end
 --               gives the atoms their densities)
 --   mts         total only: multiple time stepping, each particle on a power-of-two multiple
 --               of dt from its own CFL limit (TLSPH{mts = true}); mts_cfl its Courant factor
+--   atom_density total only, with bridge: "all" (default) or "near_sph": only the atoms with
+--               an SPH particle in the neighbour list get a density (the ones the bridge reads)
 -- Keys left out take the engines' own defaults (mdsph engines).
 function sph_solid(o)
   local keys = { "formulation", "material", "hardening", "correction", "alpha", "beta",
                  "artificial_stress", "hourglass_stiffness", "hourglass_damping", "skin", "bridge",
-                 "mts", "mts_cfl" }
+                 "mts", "mts_cfl", "atom_density" }
   local known = {}
   for _, k in ipairs(keys) do known[k] = true end
   for k in pairs(o) do
@@ -93,7 +95,12 @@ function sph_solid(o)
   if o.formulation == "total" then
     for _, k in ipairs({ "correction", "artificial_stress", "hourglass_damping", "skin" }) do only("updated", k) end
     -- The bridge needs the atoms' density; TLSPH sets the SPH particles' own (rho0 / det F).
-    if o.bridge ~= nil then add(SPHDensity { sph = false }) end
+    if o.atom_density ~= nil and o.atom_density ~= "all" and o.atom_density ~= "near_sph" then
+      error("sph_solid: atom_density = " .. tostring(o.atom_density) .. " is not valid; valid: all, near_sph", 2)
+    end
+    if o.bridge ~= nil then
+      add(SPHDensity { sph = false, near_sph_only = o.atom_density == "near_sph" })
+    end
     add(TLSPH(with(mat, { hourglass = o.hourglass_stiffness, alpha = o.alpha, beta = o.beta,
                           mts = o.mts, mts_cfl = o.mts_cfl })))
     if o.bridge ~= nil then add(BridgeForce(o.bridge)) end
@@ -104,6 +111,7 @@ function sph_solid(o)
   only("total", "hourglass_stiffness")
   only("total", "mts")
   only("total", "mts_cfl")
+  only("total", "atom_density")
   local corr = o.correction or "gradient"  -- the engines' defaults: SPHStress corrected
   if corr ~= "none" and corr ~= "gradient" and corr ~= "full" then
     error("sph_solid: correction = " .. tostring(corr) .. " is not valid; valid: none, gradient, full", 2)

@@ -184,7 +184,8 @@ if p.sph_layers > 0 then
     -- SPHDensity for the atoms' densities (their volumes in the bridge).
     coupled = sph_solid { formulation = "total", material = m, alpha = 1.0, beta = 1.0,
                           hourglass_stiffness = p.hourglass_stiffness, bridge = bridge,
-                          mts = p.mts, mts_cfl = p.mts and p.mts_cfl or nil }
+                          mts = p.mts, mts_cfl = p.mts and p.mts_cfl or nil,
+                          atom_density = graded and "near_sph" or nil }
   end
 end
 local every, window = p.history_every, math.min(p.cv_window, p.history_every)

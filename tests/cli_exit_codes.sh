@@ -31,6 +31,11 @@ box { lo = {0, 0, 0}, hi = {10, 10, 10} }
 simulation { dt = 0.001, steps = 1 }
 engines { ForceReset {}, CellBinner { skim = 1 } }
 LUA
+cat >"$tmp/bad_levels.lua" <<'LUA'
+box { lo = {0, 0, 0}, hi = {10, 12, 10} }
+sph_block { lo = {0, 0, 0}, hi = {10, 12, 10}, density = 1.6,
+            levels = { { spacing = 1.25, depth = 5 }, { spacing = 2.5 } } }
+LUA
 cat >"$tmp/coincident.lua" <<'LUA'
 box { lo = {0, 0, 0}, hi = {20, 20, 20} }
 fcc { a = 10.0, cells = 1, mass = 26.98 }
@@ -52,6 +57,9 @@ expect 2 "bad_key.lua:3: CellBinner: unknown parameter 'skim'" -- run "$tmp/bad_
 expect 2 "does not declare a parameter 'colour'" -- plan "$src/scenes/lj_crystal.lua" --set colour=red
 expect 3 "numerical failure: step 0, particle id 0, engine LJForce" -- run "$tmp/coincident.lua" --out "$tmp/o"
 expect 2 "md_from_xyz.lua:[0-9]+: give the input file" -- plan "$src/scenes/md_from_xyz.lua"
+expect 2 "nanoindent.lua:[0-9]+: levels = 3: cells_x and cells_z must be multiples of 4" -- plan "$src/scenes/nanoindent.lua" --set levels=3
+expect 2 "nanoindent.lua:[0-9]+: levels > 1 and mts need formulation = total" -- plan "$src/scenes/nanoindent.lua" --set levels=2 --set scheme=paper
+expect 2 "sph_block: level 2 \(spacing 2.5 Å, lattice cell 2.5 Å\) does not fit" -- plan "$tmp/bad_levels.lua"
 expect 0 "particle fields allocated" -- plan "$src/scenes/lj_crystal.lua" --set cells=2
 expect 0 "loop time" -- run "$src/scenes/lj_crystal.lua" --set cells=2 --steps 5 --out "$tmp/ok"
 

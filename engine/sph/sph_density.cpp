@@ -22,14 +22,21 @@ ParamSchema SPHDensity::schema() {
           p_bool("sph", true,
                  "compute the SPH particles' density (false: only the atoms' summation density, "
                  "for a coupled scene whose SPH side is TLSPH, which sets its own density "
-                 "rho0/det F; needs atoms = true)")};
+                 "rho0/det F; needs atoms = true)"),
+          p_bool("near_sph_only", false,
+                 "sph = false: only the atoms with an SPH particle in the neighbour list (the ones "
+                 "BridgeForce can read) get a density, normalised on their first step as such; "
+                 "the other atoms keep rho0")};
 }
 
 SPHDensity::SPHDensity(const ParamTable& p)
     : Engine(p),
       summation_(p.get_string("mode") == "summation"),
       couple_atoms_(p.get_bool("atoms")),
-      sph_particles_(p.get_bool("sph")) {
+      sph_particles_(p.get_bool("sph")),
+      near_only_(p.get_bool("near_sph_only")) {
+  if (near_only_ && sph_particles_)
+    throw ConfigError("SPHDensity: near_sph_only applies to sph = false (the atoms' density only)");
   if (!sph_particles_ && !couple_atoms_)
     throw ConfigError("SPHDensity: sph = false with atoms = false leaves nothing to compute");
 }
@@ -94,8 +101,14 @@ void SPHDensity::step(Scene& scene) {
     if (atom_pairs_built_ != scene.neighbors.builds() || scene.neighbors.rows() != n) {
       atom_pairs_built_ = scene.neighbors.builds();
       atom_pairs_.clear();
+      near_.assign(near_only_ ? n : 0, 0);
+      if (near_only_)
+        for_each_list_entry(scene.neighbors, [&](std::size_t, std::size_t i, std::size_t j) {
+          if (kind[i] != kind[j]) near_[kind[i] == 0 ? i : j] = 1;
+        });
+      auto wanted = [&](std::size_t i) { return kind[i] == 0 && (!near_only_ || near_[i]); };
       for_each_list_entry(scene.neighbors, [&](std::size_t e, std::size_t i, std::size_t j) {
-        if (kind[i] == 0 || kind[j] == 0) atom_pairs_.add(i, j, scene.neighbors.image[e]);
+        if (wanted(i) || wanted(j)) atom_pairs_.add(i, j, scene.neighbors.image[e]);
       });
     }
     const auto& x = ps.x();
@@ -131,7 +144,9 @@ void SPHDensity::step(Scene& scene) {
   double* norm = atoms ? ps.get<double>("atom_norm").data() : nullptr;
   const double* acc = acc_.data();
   const bool advance = !scene.initial_pass;
+  const char* near = near_only_ ? near_.data() : nullptr;
   const int bad = parallel_sum(n, threads, 0, [&](std::size_t i) {
+    if (near && kind[i] == 0 && !near[i]) return 0;  // not read by the bridge: keeps its density
     if (atoms && norm[i] == 0.0) norm[i] = kind[i] == 0 ? (acc[i] + m[i] * w0) / rho0 : 1.0;
     if (kind[i] == 0) {
       if (!atoms) return 0;  // uncoupled atoms keep rho0

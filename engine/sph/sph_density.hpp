@@ -25,7 +25,8 @@ class SPHDensity : public Engine {
   void step(Scene& scene) override;
 
  private:
-  bool summation_, couple_atoms_, sph_particles_;
+  bool summation_, couple_atoms_, sph_particles_, near_only_;
+  std::vector<char> near_;  // near_sph_only: atoms with an SPH particle in the list (at rebuilds)
   bool atoms_ = false;  // coupling on and the scene has atoms and SPH particles
   sph::Kernel kernel_;
   std::vector<double> acc_;  // per-step scratch: the pair sums
