@@ -7,7 +7,7 @@
 #   graded_mts  the same with multiple time stepping (levels=3, mts=true)
 # Sizes (the same for every case):
 #   SIZE=paper20 (default)  20 x 20 cells, thickness 150 Å, R = 30 Å, K = 10 eV/Å³, 0.5 Å/ps,
-#                           DURATION ps (default 20; the demo preset's gap 2 Å and relax 3 ps apply,
+#                           DURATION ps (default 20, 22 reaches the first load drop; the demo preset's gap 2 Å and relax 3 ps apply,
 #                           so contact is at 4 ps and the depth at the end is 0.5 (DURATION - 4) Å)
 #   SIZE=scale              80 x 80 cells, thickness 300 Å, R = 100 Å; the md case runs only MD_STEPS
 #                           steps (default 200; 0 = the whole DURATION) to time it, and the costs are
@@ -20,9 +20,14 @@
 # viz/hybrid_payoff.py writes the pay-off report REPORT (default OUT_DIR/hybrid-payoff.md) and the
 # force-depth plot PLOT (default OUT_DIR/hybrid_payoff.png), and says whether the goal
 # "graded_mts wall time <= 0.2 of md with |dC| <= 5 %" is met.
-# Trailing --set k=v arguments go to every case after the script's own (the last one wins).
-# While the scene lacks full_md / levels, md runs as sph_layers=0 md_layers=26 and l1 as the
-# default hybrid (today's equivalents); a case needing another missing parameter is skipped.
+# Trailing arguments (--set k=v, --steps N) go to every case after the script's own (the last
+# --set wins). The runs of docs/hybrid-payoff.md (2026-12-16, about 35 minutes on 2 cores):
+#   REPORT=docs/hybrid-payoff.md PLOT=docs/figures/hybrid_payoff.png DURATION=11 CASES=l1 \
+#     bash tests/validation/hybrid_payoff.sh build out/hybrid_payoff
+#   REPORT=docs/hybrid-payoff.md PLOT=docs/figures/hybrid_payoff.png DURATION=22 \
+#     CASES="md graded_mts graded" bash tests/validation/hybrid_payoff.sh build out/hybrid_payoff
+#   SIZE=scale CASES="md graded_mts" bash tests/validation/hybrid_payoff.sh build \
+#     out/hybrid_payoff_scale --steps 300
 # usage: [THREADS=2] [CASES="md l1 graded graded_mts"] [SIZE=paper20|scale|demo] [DURATION=20]
 #        [MD_STEPS=200] [VTK_EVERY=0] [REPORT=...] [PLOT=...] (CASES="" only redoes the report)
 #        bash tests/validation/hybrid_payoff.sh [BUILD_DIR] [OUT_DIR] [--set k=v ...]
@@ -72,35 +77,12 @@ case $size in
   *) echo "unknown SIZE '$size'; valid: paper20 scale demo" >&2; exit 2 ;;
 esac
 
-# Parameters the scene declares: `mdsph plan` lists them two spaces in, as "name = value".
-plan=$("$mdsph" plan "$scene") || { echo "mdsph plan $scene failed (scene being edited?)" >&2; exit 1; }
-declared=" $(sed -n 's/^  \([A-Za-z_][A-Za-z0-9_]*\) = .*/\1/p' <<<"$plan" | tr '\n' ' ') "
-# Today's equivalent of a k=v the scene does not declare yet (nothing printed: no --set needed).
-legacy() {
-  case $1 in
-    full_md=true) echo "sph_layers=0 md_layers=26" ;;
-    levels=1) ;;
-    *) return 1 ;;
-  esac
-}
-
 for c in $cases; do
   [[ -v "model[$c]" ]] || { echo "unknown case '$c'; valid: ${!model[*]}" >&2; exit 2; }
   args=(run "$scene" --out "$out/$c" --threads "$threads")
-  ok=1
-  for kv in $common ${model[$c]}; do
-    if [[ $declared == *" ${kv%%=*} "* ]]; then
-      args+=(--set "$kv")
-    elif rep=$(legacy "$kv"); then
-      echo "$c: the scene has no '${kv%%=*}' yet: using '${rep:-the default}' for $kv" >&2
-      for r in $rep; do args+=(--set "$r"); done
-    else
-      echo "$c: skipped: the scene does not declare '${kv%%=*}' (needed for $kv)" >&2
-      ok=0
-    fi
-  done
-  ((ok)) || continue
-  [[ $size == scale && $c == md && $md_steps != 0 ]] && args+=(--steps "$md_steps")
+  for kv in $common ${model[$c]}; do args+=(--set "$kv"); done
+  # Full MD at scale is timed over MD_STEPS steps, unless the command line gives --steps.
+  [[ $size == scale && $c == md && $md_steps != 0 && " $* " != *" --steps "* ]] && args+=(--steps "$md_steps")
   args+=("$@")
   printf '%q ' "$mdsph" "${args[@]}" >"$out/$c.cmd"; echo >>"$out/$c.cmd"
   cat /proc/loadavg >"$out/$c.loadavg"
