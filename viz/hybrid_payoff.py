@@ -319,6 +319,9 @@ def main():
         base = os.path.dirname(os.path.abspath(a.out)) if a.out else os.getcwd()
         plot_rel = os.path.relpath(os.path.abspath(a.plot), base)
     text = report(rows, runs, a, verdict, plot_rel)
+    # Paths inside the repository are written relative to its root (the report lives in docs/).
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    text = text.replace(root + os.sep, "")
     if a.out:
         with open(a.out, "w") as f:
             f.write(text)
