@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/core/params.hpp"
+#include "engine/core/particle_store.hpp"
 #include "engine/core/sph_settings.hpp"
 #include "engine/core/tensor.hpp"
 #include "engine/material/constitutive.hpp"
@@ -22,6 +23,13 @@ struct SolidFields {
   std::vector<int>& yielded;
   std::vector<double>& pressure;
   std::vector<Sym6>& stress;
+
+  // The fields of the particle store (deviatoric_stress, plastic_strain, yielded, pressure,
+  // stress), which the engine must have declared.
+  static SolidFields of(ParticleStore& ps) {
+    return {ps.get<Sym6>("deviatoric_stress"), ps.get<double>("plastic_strain"),
+            ps.get<int>("yielded"), ps.get<double>("pressure"), ps.get<Sym6>("stress")};
+  }
 };
 
 struct SolidMaterial {

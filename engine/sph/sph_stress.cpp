@@ -112,9 +112,7 @@ void SPHStress::step(Scene& scene) {
     pass1(std::false_type{});
 
   // Pass 2: per particle, corrected gradient, constitutive update, stress.
-  const material::SolidFields fields{ps.get<Sym6>("deviatoric_stress"),
-                                     ps.get<double>("plastic_strain"), ps.get<int>("yielded"),
-                                     ps.get<double>("pressure"), ps.get<Sym6>("stress")};
+  const material::SolidFields fields = material::SolidFields::of(ps);
   const material::SolidMaterial& solid = solid_;
   const double rho0 = scene.sph.rho0, dt = scene.dt;
   const bool advance = !scene.initial_pass;

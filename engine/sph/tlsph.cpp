@@ -1,6 +1,7 @@
 #include "engine/sph/tlsph.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -17,6 +18,22 @@
 #include "engine/sph/sph_setup.hpp"
 
 namespace mdsph {
+
+namespace {
+// Current separation x_j - x_i of reference pair p: the reference X plus the relative
+// displacement, taken as the nearest periodic image (positions may have been wrapped).
+struct CurrentSeparation {
+  const Vec3 *x, *X0;
+  Vec3 box_len, inv_len;
+  std::array<bool, 3> periodic;
+  Vec3 operator()(std::size_t p, std::size_t i, std::size_t j) const {
+    Vec3 d = x[j] - x[i] - X0[p];
+    for (int a = 0; a < 3; ++a)
+      if (periodic[a]) d[a] -= box_len[a] * std::nearbyint(d[a] * inv_len[a]);
+    return Vec3(X0[p] + d);
+  }
+};
+}  // namespace
 
 ParamSchema TLSPH::schema() {
   ParamSchema s = material::SolidMaterial::schema();
@@ -382,14 +399,7 @@ void TLSPH::step(Scene& scene) {
   const double* V0p = V0.data();
   const std::size_t* rowp = ref_row_.data();
   const std::int32_t* pj = ref_.j.data();
-  // Current separation x_j - x_i of reference pair p: the reference X plus the relative
-  // displacement, taken as the nearest periodic image (positions may have been wrapped).
-  auto current = [=](std::size_t p, std::size_t i, std::size_t j) {
-    Vec3 d = xp[j] - xp[i] - X0p[p];
-    for (int a = 0; a < 3; ++a)
-      if (periodic[a]) d[a] -= box_len[a] * std::nearbyint(d[a] * inv_len[a]);
-    return Vec3(X0p[p] + d);
-  };
+  const CurrentSeparation current{xp, X0p, box_len, inv_len, periodic};
 
   // Pass 1: raw deformation gradient and its rate (both partners get + V_partner x_ij (x) g).
   std::vector<Mat3>&Fraw = Fraw_, &Fdraw = Fdraw_;
@@ -423,9 +433,7 @@ void TLSPH::step(Scene& scene) {
 
   // Pass 2: per particle, F, L, constitutive update, Cauchy and Piola-Kirchhoff stress.
   auto& rho = ps.get<double>("density");
-  const material::SolidFields fields{ps.get<Sym6>("deviatoric_stress"),
-                                     ps.get<double>("plastic_strain"), ps.get<int>("yielded"),
-                                     ps.get<double>("pressure"), ps.get<Sym6>("stress")};
+  const material::SolidFields fields = material::SolidFields::of(ps);
   const material::SolidMaterial& solid = solid_;
   const double rho0 = scene.sph.rho0, dt = scene.dt;
   const bool advance = !scene.initial_pass;
@@ -537,12 +545,7 @@ void TLSPH::step_mts(Scene& scene) {
   const std::size_t* rowp = ref_row_.data();
   const std::int32_t *pj = ref_.j.data(), *rowo = row_order_.data(), *elo = elem_order_.data();
   const int *sp = stride_->data(), *psp = pair_stride_.data();
-  auto current = [=](std::size_t p, std::size_t i, std::size_t j) {
-    Vec3 d = xp[j] - xp[i] - X0p[p];
-    for (int a = 0; a < 3; ++a)
-      if (periodic[a]) d[a] -= box_len[a] * std::nearbyint(d[a] * inv_len[a]);
-    return Vec3(X0p[p] + d);
-  };
+  const CurrentSeparation current{xp, X0p, box_len, inv_len, periodic};
   const auto due = [step](int s) { return step % s == 0; };
 
   // Pass 1: raw deformation gradient of the due elements (pairs with a due partner).
@@ -572,9 +575,7 @@ void TLSPH::step_mts(Scene& scene) {
   // of F (L = dF/dt F_mid^-1 with F_mid the mean of both ends: exact for rigid increments), the
   // constitutive update over s_i dt, and A = J sigma F^-T B^T.
   auto& rho = ps.get<double>("density");
-  const material::SolidFields fields{ps.get<Sym6>("deviatoric_stress"),
-                                     ps.get<double>("plastic_strain"), ps.get<int>("yielded"),
-                                     ps.get<double>("pressure"), ps.get<Sym6>("stress")};
+  const material::SolidFields fields = material::SolidFields::of(ps);
   const material::SolidMaterial& solid = solid_;
   const double rho0 = scene.sph.rho0, dt = scene.dt;
   const bool advance = !scene.initial_pass;
