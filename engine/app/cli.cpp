@@ -36,6 +36,9 @@ int guarded(std::ostream& err, Command&& command) {
   } catch (const NumericalError& e) {
     err << "mdsph: numerical failure: " << e.what() << "\n";
     return kExitNumerical;
+  } catch (const IOError& e) {
+    err << "mdsph: I/O error: " << e.what() << "\n";
+    return kExitIO;
   } catch (const std::exception& e) {
     err << "mdsph: error: " << e.what() << "\n";
     return kExitBadInput;
@@ -71,7 +74,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     return kExitBadInput;
   }
   if (vm.count("help")) {
-    out << kUsage << "\n" << opts << "\nExit status: 0 ok, 2 bad input, 3 numerical failure.\n";
+    out << kUsage << "\n" << opts << "\nExit status: 0 ok, 2 bad input, 3 numerical failure, 4 I/O error, 130 SIGINT, 143 SIGTERM.\n";
     return kExitOk;
   }
   if (vm.count("version")) {

@@ -1,4 +1,4 @@
-// The two kinds of failure a run can end with, and their exit statuses.
+// The kinds of failure a run can end with, and their exit statuses.
 #pragma once
 
 #include <cstdint>
@@ -10,6 +10,9 @@ namespace mdsph {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitNumerical = 3;
+inline constexpr int kExitIO = 4;             // a write or read of an output/checkpoint failed
+inline constexpr int kExitInterrupted = 130;  // SIGINT (128 + 2)
+inline constexpr int kExitTerminated = 143;   // SIGTERM (128 + 15)
 
 // Bad input: a scene, parameter, file or command line that cannot be run. Exit status 2.
 // `where` is "file:line" of the scene statement responsible, when known.
@@ -31,6 +34,13 @@ class NumericalError : public std::runtime_error {
                  const std::string& what)
       : std::runtime_error("step " + std::to_string(step) + ", particle id " +
                            std::to_string(particle_id) + ", engine " + engine + ": " + what) {}
+};
+
+// An output or checkpoint could not be written (full disk, permissions, I/O error), or a
+// checkpoint could not be read back. Exit status 4. The message names the file and the reason.
+class IOError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 }  // namespace mdsph
