@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash .ci/deps.sh
 bash .ci/build.sh
-./build/mdsph run scenes/nanoindent.lua --out out/nanoindent
+./build/mdsph run scenes/nanoindent.lua --out out/nanoindent --overwrite
 /usr/bin/python3 viz/check_vtu.py out/nanoindent/particles.pvd
 scheme="scheme=recommended: bridge B + ghost=current, TLSPH side, lj_consistent"
 /usr/bin/python3 viz/plot_von_mises_map.py out/nanoindent out/nanoindent/von_mises.png --label "$scheme"

@@ -41,6 +41,13 @@ add_test(NAME cli_exit_codes
                  ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli_exit_codes PROPERTIES TIMEOUT 300)
 
+# Robustness: restart bit-identity (with kill -9 and SIGTERM), full disks and I/O errors.
+foreach(name restart disk_full)
+  add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/robustness/${name}.sh
+                                $<TARGET_FILE:mdsph> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_WAIT_POLICY=passive)
+endforeach()
+
 # The PVD/VTU series of the LJ crystal scene must be readable by python3-vtk9 with every array.
 find_program(SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(SYSTEM_PYTHON3)

@@ -16,6 +16,7 @@ namespace mdsph {
 
 const char* const kUsage =
     "usage: mdsph run SCENE.lua [--out DIR] [--steps N] [--set NAME=VALUE]... [--threads N]\n"
+    "                 [--checkpoint-every N] [--restart CHECKPOINT] [--overwrite]\n"
     "       mdsph plan SCENE.lua [--set NAME=VALUE]...\n"
     "       mdsph calibrate HISTORY.csv [--mode uniaxial_strain|uniaxial_stress]\n"
     "                 [--hardening swift|ludwik|linear] [--convention paper|consistent]\n"
@@ -56,6 +57,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   po::options_description opts("options");
   opts.add_options()("help,h", "show this help")("version", "show the version");
   add_scene_options(opts);
+  add_run_options(opts);
   opts.add_options()("markdown",
                      "with `engines`: print the engine reference as Markdown (docs/engines.md)");
   po::options_description hidden;
@@ -74,7 +76,10 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     return kExitBadInput;
   }
   if (vm.count("help")) {
-    out << kUsage << "\n" << opts << "\nExit status: 0 ok, 2 bad input, 3 numerical failure, 4 I/O error, 130 SIGINT, 143 SIGTERM.\n";
+    out << kUsage << "\n"
+        << opts
+        << "\nExit status: 0 ok, 2 bad input, 3 numerical failure, 4 I/O error, 130 SIGINT, 143 "
+           "SIGTERM.\n";
     return kExitOk;
   }
   if (vm.count("version")) {

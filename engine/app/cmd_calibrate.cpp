@@ -8,6 +8,7 @@
 #include "engine/app/calibration.hpp"
 #include "engine/app/commands.hpp"
 #include "engine/core/errors.hpp"
+#include "engine/io/output_files.hpp"
 
 namespace po = boost::program_options;
 
@@ -59,9 +60,7 @@ int calibrate_command(const std::vector<std::string>& args, std::ostream& out, s
   out << calibration::table(f);
   if (vm.count("material")) {
     const std::string file = vm["material"].as<std::string>();
-    std::ofstream m(file);
-    if (!m) throw ConfigError("calibrate: cannot write '" + file + "'");
-    m << calibration::material_lua(f, path);
+    write_file_atomically(file, calibration::material_lua(f, path));  // IOError on failure
     out << "material written to " << file << "\n";
   }
   return kExitOk;

@@ -1,8 +1,12 @@
-// `mdsph run SCENE.lua`: the simulation itself, with a progress line and the timing summary.
+// `mdsph run SCENE.lua`: the simulation itself, with a progress line, checkpoints, the handling
+// of SIGINT/SIGTERM, and the timing summary.
 #include <chrono>
+#include <csignal>
 #include <cstdlib>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <iterator>
 #include <system_error>
 
 #include <omp.h>
@@ -12,21 +16,108 @@
 #include "engine/app/progress.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/core/pipeline.hpp"
+#include "engine/io/checkpoint.hpp"
+#include "engine/io/output_files.hpp"
 
 namespace mdsph {
+
+namespace {
+
+volatile std::sig_atomic_t g_signal = 0;
+
+extern "C" void on_stop_signal(int sig) {
+  g_signal = sig;
+}
+
+// SIGINT and SIGTERM end the run after the current step, with complete files (and a checkpoint
+// when checkpointing is on). A second signal of the same kind kills at once (SA_RESETHAND).
+class StopSignals {
+ public:
+  StopSignals() {
+    g_signal = 0;
+    struct sigaction sa {};
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESETHAND;
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  struct sigaction old_int_ {
+  }, old_term_{};
+};
+
+RunIdentity identity(const SceneArgs& args, const LoadedScene& loaded) {
+  RunIdentity id;
+  id.scene_name = std::filesystem::path(args.scene_path).filename().string();
+  std::ifstream in(args.scene_path, std::ios::binary);
+  id.scene_hash = fnv1a_hex(
+      std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()));
+  for (const auto& p : loaded.params)
+    id.params.emplace_back(p.name, p.has_value ? to_string(p.value) : std::string("(unset)"));
+  id.steps = loaded.steps;
+  id.threads = omp_get_max_threads();
+  id.version = MDSPH_VERSION;
+  return id;
+}
+
+// A fresh run into a folder that holds an earlier run's files: refused, or (--overwrite) those
+// files are removed first, so no old VTU lingers beside a new collection.
+void prepare_output_folder(const SceneArgs& args, std::ostream& err) {
+  const auto& dir = args.out_dir;
+  if (args.restart) {
+    if (const std::size_t n = remove_temporary_files(dir))
+      err << "mdsph: removed " << n << " temporary file(s) a killed run left in " << dir.string()
+          << "\n";
+    return;
+  }
+  const auto earlier = earlier_outputs(dir);
+  if (earlier.empty()) return;
+  if (!args.overwrite) {
+    std::string names;
+    for (std::size_t k = 0; k < earlier.size() && k < 3; ++k)
+      names += (k ? ", " : "") + earlier[k].filename().string();
+    if (earlier.size() > 3) names += ", ... (" + std::to_string(earlier.size()) + " files)";
+    throw ConfigError("output folder " + dir.string() + " holds files of an earlier run (" + names +
+                      "): give --overwrite to replace them, --out for another folder, or "
+                      "--restart " +
+                      (dir / kCheckpointFile).string() + " to continue that run");
+  }
+  std::error_code ec;
+  for (const auto& p : earlier)
+    if (!std::filesystem::remove(p, ec) && ec)
+      throw IOError("--overwrite: cannot remove " + p.string() + ": " + ec.message());
+}
+
+}  // namespace
 
 int run_command(const SceneArgs& args, std::ostream& out, std::ostream& err) {
   LoadedScene loaded = load_scene(args);
   Scene& scene = *loaded.scene;
   Pipeline pipeline(std::move(loaded.engines));
   const std::filesystem::path& out_dir = args.out_dir;
+  const RunIdentity id = identity(args, loaded);
 
+  std::optional<Checkpoint> checkpoint;
+  if (args.restart) {
+    checkpoint = read_checkpoint(*args.restart);
+    for (const auto& w : check_identity(checkpoint->id, id)) err << "mdsph: warning: " << w << "\n";
+  }
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec)
     throw ConfigError("cannot create output folder " + out_dir.string() + ": " + ec.message());
   scene.output_dir = out_dir;
-  pipeline.setup(scene);
+  scene.restarting = checkpoint.has_value();
+  pipeline.setup(scene);  // writes no file: a scene refused here leaves the folder untouched
+  prepare_output_folder(args, err);
   err << "mdsph: " << args.scene_path << ": " << scene.particles.size() << " particles, "
       << loaded.steps << " steps of " << scene.dt << " ps, " << omp_get_max_threads()
       << " threads (" << (args.threads > 0 ? "--threads" : "default: all cores")
@@ -36,26 +127,65 @@ int run_command(const SceneArgs& args, std::ostream& out, std::ostream& err) {
   Progress progress(err, &err == &std::cerr && isatty(STDERR_FILENO));
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
-  scene.last_step = scene.step + loaded.steps;
-  pipeline.initialize(scene);
+  if (checkpoint) {
+    restore_checkpoint(*checkpoint, scene, pipeline);
+    checkpoint.reset();
+    err << "mdsph: restarted from " << args.restart->string() << " at step " << scene.step
+        << " (t = " << scene.time << " ps)\n";
+  } else {
+    pipeline.initialize(scene);
+  }
+  const long first = scene.step;
+  const long steps = std::max(0L, loaded.steps - first);
   const auto t1 = clock::now();
-  progress.start(scene.step);
-  pipeline.run(scene, loaded.steps, [&](const Scene& s) { progress(s); });
+
+  const std::filesystem::path checkpoint_path = out_dir / kCheckpointFile;
+  long last_checkpoint = -1;
+  auto save = [&](Scene& s) {
+    write_checkpoint(checkpoint_path, id, s, pipeline);
+    last_checkpoint = s.step;
+  };
+  StopSignals signals;
+  progress.start(first);
+  const long last = first + steps;
+  pipeline.run(scene, steps, [&](Scene& s) {
+    progress(s);
+    if (args.checkpoint_every > 0 && (s.step % args.checkpoint_every == 0 || s.step == last))
+      save(s);
+    return g_signal == 0;
+  });
+  const int stopped_by = g_signal;
+  if (stopped_by && args.checkpoint_every > 0 && last_checkpoint != scene.step) save(scene);
   const auto t2 = clock::now();
   const double setup = std::chrono::duration<double>(t1 - t0).count();
   const double loop = std::chrono::duration<double>(t2 - t1).count();
+  const long done = scene.step - first;
   pipeline.print_timing(out);
-  const double atom_steps = double(loaded.steps) * double(scene.particles.size());
+  const double atom_steps = double(done) * double(scene.particles.size());
   out << "loop time " << std::fixed << std::setprecision(3) << loop << " s, "
       << std::setprecision(1) << (atom_steps > 0 ? loop * 1e9 / atom_steps : 0.0)
-      << " ns per particle-step (steps 1.." << loaded.steps
-      << "; setup and step 0: " << std::setprecision(3) << setup << " s), "
-      << scene.neighbors.builds() << " neighbour-list builds\n";
+      << " ns per particle-step (steps " << first + 1 << ".." << scene.step << "; "
+      << (args.restart ? "restart" : "setup and step 0") << ": " << std::setprecision(3) << setup
+      << " s), " << scene.neighbors.builds() << " neighbour-list builds\n";
   if (scene.neighbors.cutoff > 0)
     out << "neighbours per particle within the cutoff " << std::setprecision(3)
         << scene.neighbors.cutoff << " Å: " << std::setprecision(1)
         << scene.neighbors.mean_neighbors(scene.particles.x(), scene.neighbors.cutoff) << "\n";
   out.unsetf(std::ios::floatfield);
+  if (last_checkpoint >= 0)
+    err << "mdsph: checkpoint of step " << last_checkpoint << " in " << checkpoint_path.string()
+        << "\n";
+  if (stopped_by) {
+    err << "mdsph: stopped by " << (stopped_by == SIGINT ? "SIGINT" : "SIGTERM") << " after step "
+        << scene.step << " of " << last << " (t = " << scene.time << " ps); the output files are "
+        << "complete up to it; "
+        << (last_checkpoint == scene.step
+                ? "continue with --restart " + checkpoint_path.string() +
+                      " (and the same scene and --set values)"
+                : std::string("no checkpoint (checkpointing is off: --checkpoint-every N)"))
+        << "\n";
+    return stopped_by == SIGINT ? kExitInterrupted : kExitTerminated;
+  }
   return kExitOk;
 }
 

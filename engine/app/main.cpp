@@ -1,3 +1,4 @@
+#include <csignal>
 #include <cstdlib>
 #include <iostream>
 
@@ -13,5 +14,15 @@ int main(int argc, char** argv) {
   // kept. If the restart fails, the run goes on with the runtime's default.
   if (!std::getenv("OMP_WAIT_POLICY") && setenv("OMP_WAIT_POLICY", "passive", 1) == 0)
     execv("/proc/self/exe", argv);
-  return mdsph::run_cli(std::vector<std::string>(argv + 1, argv + argc), std::cout, std::cerr);
+  // A file-size limit (ulimit -f) makes a write fail with EFBIG, reported like a full disk,
+  // instead of killing the process.
+  std::signal(SIGXFSZ, SIG_IGN);
+  const int status =
+      mdsph::run_cli(std::vector<std::string>(argv + 1, argv + argc), std::cout, std::cerr);
+  // The results printed on stdout (timing tables, plans, fits) count as output too.
+  if (!(std::cout << std::flush)) {
+    std::cerr << "mdsph: I/O error: cannot write standard output\n";
+    return status == 0 ? 4 : status;
+  }
+  return status;
 }

@@ -19,6 +19,15 @@ void add_scene_options(po::options_description& opts) {
       "threads,t", po::value<int>(), "OpenMP threads (default: all cores)");
 }
 
+void add_run_options(po::options_description& opts) {
+  opts.add_options()("checkpoint-every", po::value<long>(),
+                     "run: keep a checkpoint of every N-th step (and of the last) in the output "
+                     "folder, checkpoint.mdsph (default 0 = off)")(
+      "restart", po::value<std::string>(),
+      "run: continue the run of a checkpoint (same scene and --set values; --steps is the last "
+      "step)")("overwrite", "run: remove an earlier run's files from the output folder first");
+}
+
 SceneArgs scene_args(const std::string& scene_path, const po::variables_map& vm) {
   SceneArgs a;
   a.scene_path = scene_path;
@@ -34,9 +43,24 @@ SceneArgs scene_args(const std::string& scene_path, const po::variables_map& vm)
     a.threads = vm["threads"].as<int>();
     if (a.threads < 1) throw ConfigError("--threads must be at least 1");
   }
-  a.out_dir = vm.count("out")
-                  ? std::filesystem::path(vm["out"].as<std::string>())
-                  : std::filesystem::path("out") / std::filesystem::path(scene_path).stem();
+  if (vm.count("checkpoint-every")) {
+    a.checkpoint_every = vm["checkpoint-every"].as<long>();
+    if (a.checkpoint_every < 0)
+      throw ConfigError("--checkpoint-every must be 0 (off) or a number of steps, got " +
+                        std::to_string(a.checkpoint_every));
+  }
+  if (vm.count("restart")) a.restart = std::filesystem::path(vm["restart"].as<std::string>());
+  a.overwrite = vm.count("overwrite") > 0;
+  if (a.restart && a.overwrite)
+    throw ConfigError(
+        "--restart continues a run in its folder; it cannot be combined with "
+        "--overwrite");
+  // A restart continues in its checkpoint's folder unless --out names another.
+  const std::filesystem::path restart_dir =
+      a.restart ? (a.restart->has_parent_path() ? a.restart->parent_path() : ".") : "";
+  a.out_dir = vm.count("out") ? std::filesystem::path(vm["out"].as<std::string>())
+              : a.restart     ? restart_dir
+                          : std::filesystem::path("out") / std::filesystem::path(scene_path).stem();
   return a;
 }
 

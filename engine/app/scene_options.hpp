@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "lua/scene_script.hpp"
@@ -20,7 +21,14 @@ struct SceneArgs {
   SceneOptions options;           // --set NAME=VALUE..., --steps N
   std::filesystem::path out_dir;  // --out DIR, default out/<scene file name without .lua>
   int threads = 0;                // --threads N; 0: OpenMP's default (all cores)
+  // `mdsph run` only:
+  long checkpoint_every = 0;                     // --checkpoint-every N (steps; 0 = off)
+  std::optional<std::filesystem::path> restart;  // --restart CHECKPOINT
+  bool overwrite = false;                        // --overwrite: clear an earlier run's files
 };
+
+// Adds --checkpoint-every, --restart and --overwrite (the options of `mdsph run` alone).
+void add_run_options(boost::program_options::options_description& opts);
 
 // Adds --out, --steps, --set and --threads to `opts` (in that order: --help lists them so).
 void add_scene_options(boost::program_options::options_description& opts);

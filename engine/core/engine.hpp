@@ -12,6 +12,7 @@
 //   reordered() after an engine (CellBinner's spatial sort) permuted the particles: remap any
 //               particle index or per-particle array the engine keeps outside the field store.
 //               Particles are identified by `id`, never by index, outside one step.
+//   persist()   the engine's evolving state outside the field store, for checkpoints (below).
 //
 // Parameters are validated against the engine's schema before construction (registry.hpp).
 #pragma once
@@ -24,6 +25,7 @@
 #include "engine/core/errors.hpp"
 #include "engine/core/params.hpp"
 #include "engine/core/sph_settings.hpp"
+#include "engine/core/state_io.hpp"
 #include "engine/core/trigger.hpp"
 
 namespace mdsph {
@@ -113,6 +115,12 @@ class Engine {
   // now at new_index_of_old[old]. Fields move with their particles; an engine that keeps particle
   // indices or per-particle data outside the store across steps remaps them here.
   virtual void reordered(Scene&, const std::vector<std::int32_t>& /*new_index_of_old*/) {}
+  // Checkpoint and restart (engine/io/checkpoint.hpp): list every member that evolves during a
+  // run and is not in the field store or the Scene (flags, counters, window sums, file lists),
+  // one io(name, member) call each; the same function saves and loads. On restart it runs after
+  // setup() and after reordered() gave the setup-time data the checkpoint's particle order.
+  // Caches derived from the store or the neighbour list need not be listed.
+  virtual void persist(Scene&, StateIO&) {}
 
   const Trigger& trigger() const { return trigger_; }
   const ParamTable& params() const { return params_; }

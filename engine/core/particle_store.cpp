@@ -228,4 +228,15 @@ FieldType ParticleStore::type_of(std::string_view name) const {
   return info->type;
 }
 
+void ParticleStore::persist(StateIO& io) {
+  io.check("particles", std::uint64_t(size()), "the number of particles");
+  io.check("fields", allocated(), "the set of allocated particle fields");
+  io("next_id", next_id_);
+  io("permutations", permutations_);
+  io("new_index_of_old", new_index_of_old_);
+  for (auto& [name, data] : columns_)
+    std::visit([&, &name = name](auto& v) { io.bytes(name, v.data(), v.size() * sizeof(v[0])); },
+               data);
+}
+
 }  // namespace mdsph

@@ -17,6 +17,8 @@
 
 #include <Eigen/Dense>
 
+#include "engine/core/state_io.hpp"
+
 namespace mdsph {
 
 using Vec3 = Eigen::Vector3d;
@@ -90,6 +92,11 @@ class ParticleStore {
     return const_cast<ParticleStore*>(this)->get<T>(name);
   }
   FieldType type_of(std::string_view name) const;
+
+  // Every allocated field and the id counter, for checkpoints (state_io.hpp). On load the
+  // particle count and the allocated fields must be those of the checkpoint; each field's
+  // storage stays where it is.
+  void persist(StateIO& io);
 
   // Call fn(const std::vector<T>&) with the allocated field `name`, whatever its element type T
   // (int, int64, uint32, double, Vec3, Sym6, Mat3). For outputs that take any field by name.

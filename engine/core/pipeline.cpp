@@ -188,16 +188,40 @@ void Pipeline::initialize(Scene& scene) {
   initial_done_ = true;
 }
 
-void Pipeline::run(Scene& scene, long steps, const std::function<void(const Scene&)>& progress) {
+long Pipeline::run(Scene& scene, long steps, const std::function<bool(Scene&)>& after_step) {
   initialize(scene);
   scene.last_step = scene.step + steps;
-  for (long s = 0; s < steps; ++s) {
+  long done = 0;
+  while (done < steps) {
     ++scene.step;
     scene.time += scene.dt;
     pass(scene, true);
-    if (progress) progress(scene);
+    ++done;
+    if (after_step && !after_step(scene)) break;
   }
-  for (auto& e : engines_) e->finish(scene);
+  for (auto& e : engines_) located(*e, [&] { e->finish(scene); });
+  return done;
+}
+
+void Pipeline::save_state(Scene& scene, StateIO& io) {
+  for (std::size_t k = 0; k < engines_.size(); ++k) {
+    Engine& e = *engines_[k];
+    io.set_context("engine " + std::to_string(k + 1) + " (" + e.name() + ")");
+    io.check("engine", e.name(), "the engine list");
+    located(e, [&] { e.persist(scene, io); });
+  }
+}
+
+void Pipeline::restore_state(Scene& scene, StateIO& io,
+                             const std::vector<std::int32_t>& new_index_of_old) {
+  for (auto& e : engines_) located(*e, [&] { e->reordered(scene, new_index_of_old); });
+  for (std::size_t k = 0; k < engines_.size(); ++k) {
+    Engine& e = *engines_[k];
+    io.set_context("engine " + std::to_string(k + 1) + " (" + e.name() + ")");
+    io.check("engine", e.name(), "the engine list");
+    located(e, [&] { e.persist(scene, io); });
+  }
+  initial_done_ = true;
 }
 
 void Pipeline::print_plan(std::ostream& os, const Scene& scene) const {

@@ -27,8 +27,16 @@ class Pipeline {
   void setup(Scene& scene);  // throws ConfigError
   // Compute the initial state (the step-0 pass: forces, first outputs). run() calls it if needed.
   void initialize(Scene& scene);
-  // Advance `steps` steps, then let every engine finish. `progress` is called after every step.
-  void run(Scene& scene, long steps, const std::function<void(const Scene&)>& progress = {});
+  // Advance up to `steps` steps, then let every engine finish. `after_step` is called after
+  // every step; when it returns false the run stops there (a signal). Returns the steps done.
+  long run(Scene& scene, long steps, const std::function<bool(Scene&)>& after_step = {});
+
+  // Checkpoints (engine/io/checkpoint.hpp): every engine's persist(), in list order.
+  void save_state(Scene& scene, StateIO& io);
+  // Restart, after setup(): the scene and store were loaded from the checkpoint, whose particle
+  // order is new_index_of_old[setup index]; the engines remap their setup-time data to it, then
+  // load their state. The step-0 pass is not run again.
+  void restore_state(Scene& scene, StateIO& io, const std::vector<std::int32_t>& new_index_of_old);
 
   void print_plan(std::ostream& os, const Scene& scene) const;
   void print_timing(std::ostream& os) const;

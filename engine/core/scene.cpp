@@ -29,4 +29,26 @@ std::uint32_t Scene::find_group(const std::string& name) const {
   throw ConfigError("unknown group '" + name + "'; defined groups: " + valid);
 }
 
+void Scene::persist(StateIO& io) {
+  io.set_context("scene");
+  io("step", step);
+  io("time", time);
+  io.check("dt", dt, "the time step");
+  io("box_lo", box.lo);
+  io("box_hi", box.hi);
+  io.check("box_periodic", box.periodic, "the box periodicity");
+  io("position_version", position_version);
+  io.check("groups", group_names, "the set of groups");
+  std::vector<std::string> names;
+  std::vector<double> values;
+  for (const auto& o : observables) names.push_back(o.name), values.push_back(o.value);
+  io.check("observables", names, "the history columns");
+  io("observable_values", values);
+  for (std::size_t k = 0; k < observables.size(); ++k) observables[k].value = values[k];
+  io.set_context("neighbour list");
+  neighbors.persist(io);
+  io.set_context("particle store");
+  particles.persist(io);
+}
+
 }  // namespace mdsph

@@ -46,6 +46,12 @@ struct Scene {
   std::uint32_t group_bit(const std::string& name);         // creates the group if new
   std::uint32_t find_group(const std::string& name) const;  // ConfigError if unknown; 0 = all
 
+  // Restart (engine/io/checkpoint.hpp): set while the run is being continued from a
+  // checkpoint, so that writers continue their files instead of starting them.
+  bool restarting = false;
+  // Time, box, observables, groups, neighbour list and particle store, for checkpoints.
+  void persist(StateIO& io);
+
   // The resource "sph_pair_forces": SPH pair forces of the last SPHForce step, per
   // neighbour-list entry (eV/Å, the force on the row particle; zero for pairs SPHForce did not
   // compute). SPHForce provides it on demand: it fills `f` on steps where an engine that reads

@@ -130,8 +130,8 @@ void BridgeForce::refresh_candidates(const Scene& scene) {
         throw ConfigError(name() + ": SPH particle id " + std::to_string(scene.particles.id()[s]) +
                           " (smoothing length " + std::to_string(h[s]) +
                           " Å) is within reach of an atom; the MD region must border the finest "
-                          "SPH level, whose h is the sph{} h (" + std::to_string(scene.sph.h) +
-                          " Å): put more fine layers between them");
+                          "SPH level, whose h is the sph{} h (" +
+                          std::to_string(scene.sph.h) + " Å): put more fine layers between them");
     }
   }
   for_each_list_entry(list, [&](std::size_t e, std::size_t i, std::size_t j) {
@@ -334,6 +334,10 @@ void BridgeForce::correct_ghost_forces(std::vector<Vec3>& f, const std::vector<V
   }
   // Zero where no correction was recorded: f - 0 leaves f unchanged, to the bit.
   parallel_for(f.size(), [&](std::size_t i) { f[i] -= ghost[i]; });
+}
+
+void BridgeForce::persist(Scene&, StateIO& io) {
+  io("ghost_recorded", ghost_recorded_);
 }
 
 }  // namespace mdsph

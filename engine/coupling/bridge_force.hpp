@@ -45,6 +45,7 @@ class BridgeForce : public Engine {
   void declare(FieldAccess& access) const override;
   void setup(Scene& scene) override;
   void step(Scene& scene) override;
+  void persist(Scene& scene, StateIO& io) override;
   // The candidate pairs hold particle indices: taken again at the next step (the list is rebuilt
   // after a sort anyway).
   void reordered(Scene&, const std::vector<std::int32_t>&) override { built_ = -1; }

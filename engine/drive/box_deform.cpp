@@ -71,4 +71,10 @@ void BoxDeform::step(Scene& scene) {
   for (int k = 0; k < 3; ++k) scene.observables[obs_[k]].value = strain_[k];
 }
 
+void BoxDeform::persist(Scene&, StateIO& io) {
+  io("length0", length0_);
+  io("strain", strain_);
+  io("t0", t0_);
+}
+
 }  // namespace mdsph

@@ -27,6 +27,7 @@ class BoxDeform : public Engine {
   void setup(Scene& scene) override;
   void pre_step(Scene& scene) override;
   void step(Scene& scene) override;
+  void persist(Scene& scene, StateIO& io) override;
 
  private:
   int axis_ = 1;

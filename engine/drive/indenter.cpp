@@ -68,4 +68,9 @@ void Indenter::step(Scene& scene) {
   scene.observables[obs_force_].value = reaction;
 }
 
+void Indenter::persist(Scene&, StateIO& io) {
+  io("centre0", centre0_);
+  io("surface", surface_);
+}
+
 }  // namespace mdsph

@@ -24,6 +24,7 @@ class Indenter : public Engine {
   void declare(FieldAccess& access) const override;
   void setup(Scene& scene) override;
   void step(Scene& scene) override;
+  void persist(Scene& scene, StateIO& io) override;
 
   // Force on a particle at distance vector d = x - centre (eV/Å), for tests.
   Vec3 force_on(const Vec3& d) const;

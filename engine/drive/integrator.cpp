@@ -112,4 +112,8 @@ void Integrator::step(Scene& scene) {
   throw NumericalError(name(), scene.step, -1, "kinetic energy overflowed");
 }
 
+void Integrator::persist(Scene&, StateIO& io) {
+  io("kicked", kicked_);
+}
+
 }  // namespace mdsph

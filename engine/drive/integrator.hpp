@@ -24,6 +24,7 @@ class Integrator : public Engine {
   void setup(Scene& scene) override;
   void pre_step(Scene& scene) override;
   void step(Scene& scene) override;
+  void persist(Scene& scene, StateIO& io) override;
 
  private:
   double kick(Scene& scene);  // returns sum |v|^2 (non-finite if any velocity is)

@@ -106,4 +106,11 @@ void RigidDriver::step(Scene& scene) {
   scene.observables[obs_[3]].value = omega_ * t;
 }
 
+void RigidDriver::persist(Scene&, StateIO& io) {
+  io("centre0", centre0_);
+  io("r0", r0_);
+  io("placed", placed_);
+  io("t0", t0_);
+}
+
 }  // namespace mdsph

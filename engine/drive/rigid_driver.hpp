@@ -30,6 +30,7 @@ class RigidDriver : public Engine {
   void setup(Scene& scene) override;
   void pre_step(Scene& scene) override;
   void step(Scene& scene) override;
+  void persist(Scene& scene, StateIO& io) override;
   void reordered(Scene& scene, const std::vector<std::int32_t>& new_index_of_old) override;
 
   // Torque applied by the driver at the last step (eV), for tests.

@@ -64,18 +64,18 @@ void History::declare(FieldAccess& access) const {
 
 void History::setup(Scene& scene) {
   has_pe_ = scene.particles.has("potential_energy");
-  if (scene.dry_run) return;
-  const auto path = scene.output_dir / file_;
-  out_.open(path, std::ios::trunc);
-  if (!out_) throw ConfigError("History: cannot write " + path.string());
   header_written_ = false;  // written at the first row: engines listed later add observables
 }
 
 void History::step(Scene& scene) {
+  // Opened at the first row (setup writes nothing, so a scene refused at setup leaves the
+  // output folder as it was); on restart persist() reopened it where the checkpoint left it.
+  if (!out_.is_open()) out_.open(scene.output_dir / file_);
+  std::string row;
   if (!header_written_) {
-    out_ << header();
-    for (const auto& o : scene.observables) out_ << "," << o.name;
-    out_ << "\n";
+    row = header();
+    for (const auto& o : scene.observables) row += "," + o.name;
+    row += "\n";
     header_written_ = true;
   }
   const GlobalSums g =
@@ -86,17 +86,31 @@ void History::step(Scene& scene) {
                 scene.step, scene.time, g.kinetic, g.potential, g.kinetic + g.potential,
                 g.temperature, g.momentum[0], g.momentum[1], g.momentum[2], g.angular_momentum[0],
                 g.angular_momentum[1], g.angular_momentum[2]);
-  out_ << std::string_view(line, std::strlen(line) - 1);
+  row.append(line, std::strlen(line) - 1);
   for (const auto& o : scene.observables) {
     std::snprintf(line, sizeof line, ",%.12g", o.value);
-    out_ << line;
+    row += line;
   }
-  out_ << "\n";
+  row += "\n";
+  out_.write(row);
   out_.flush();
 }
 
 void History::finish(Scene&) {
-  out_.flush();
+  out_.close();
+}
+
+// The rows written so far are kept on restart; the ones a killed run wrote after the
+// checkpoint are cut off, and the restarted run writes them again.
+void History::persist(Scene& scene, StateIO& io) {
+  io("header_written", header_written_);
+  std::uint64_t bytes = out_.bytes();
+  io("file_bytes", bytes);
+  if (!io.loading() || scene.dry_run) return;
+  if (bytes == 0)
+    out_.open(scene.output_dir / file_);  // nothing written yet: start it (again)
+  else
+    out_.open_truncated_to(scene.output_dir / file_, bytes);
 }
 
 }  // namespace mdsph

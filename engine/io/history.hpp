@@ -3,12 +3,12 @@
 // linear momentum (3) and angular momentum about the centre of mass (3).
 #pragma once
 
-#include <fstream>
 #include <string>
 #include <vector>
 
 #include "engine/core/engine.hpp"
 #include "engine/core/particle_store.hpp"
+#include "engine/io/output_files.hpp"
 
 namespace mdsph {
 
@@ -37,12 +37,13 @@ class History : public Engine {
   void setup(Scene& scene) override;
   void step(Scene& scene) override;
   void finish(Scene& scene) override;
+  void persist(Scene& scene, StateIO& io) override;
 
   static const char* header();
 
  private:
   std::string file_;
-  std::ofstream out_;
+  AppendFile out_;
   bool has_pe_ = false;
   bool header_written_ = false;
 };

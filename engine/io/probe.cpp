@@ -126,4 +126,9 @@ void Probe::step(Scene& scene) {
   samples_ = 0;
 }
 
+void Probe::persist(Scene&, StateIO& io) {
+  io("running", running_);
+  io("samples", samples_);
+}
+
 }  // namespace mdsph

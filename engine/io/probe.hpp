@@ -23,6 +23,7 @@ class Probe : public Engine {
   void declare(FieldAccess& access) const override;
   void setup(Scene& scene) override;
   void step(Scene& scene) override;
+  void persist(Scene& scene, StateIO& io) override;
 
  private:
   std::string name_, field_, group_;

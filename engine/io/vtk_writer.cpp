@@ -181,16 +181,20 @@ void VTKWriter::step(Scene& scene) {
   std::snprintf(name, sizeof name, "_%06ld.vtu", scene.step);
   const std::string file = prefix_ + name;
   const auto path = scene.output_dir / file;
-  const std::string tmp = path.string() + ".tmp";
+  // VTK writes into memory and the file is written here, with every write checked (VTK's own
+  // file error path crashes on a full disk).
   vtkNew<vtkXMLUnstructuredGridWriter> writer;
-  writer->SetFileName(tmp.c_str());
+  writer->WriteToOutputStringOn();
   writer->SetInputData(grid);
   writer->SetDataModeToBinary();
   writer->SetCompressorTypeToZLib();
-  if (writer->Write() != 1) throw std::runtime_error("VTKWriter: cannot write " + tmp);
-  commit_file(tmp, path);
-
+  if (writer->Write() != 1) throw IOError("VTKWriter: VTK could not encode " + path.string());
+  write_file_atomically(path, writer->GetOutputString());
   written_.emplace_back(scene.time, file);
+  write_collection(scene);
+}
+
+void VTKWriter::write_collection(const Scene& scene) const {
   std::ostringstream pvd;
   pvd.precision(12);
   pvd << "<?xml version=\"1.0\"?>\n"
@@ -200,6 +204,25 @@ void VTKWriter::step(Scene& scene) {
     pvd << "    <DataSet timestep=\"" << t << "\" group=\"\" part=\"0\" file=\"" << f << "\"/>\n";
   pvd << "  </Collection>\n</VTKFile>\n";
   write_file_atomically(scene.output_dir / (prefix_ + ".pvd"), pvd.str());
+}
+
+// On restart: the files listed at the checkpoint stay; the ones a killed run wrote after it are
+// removed (the restarted run writes them again), and the collection lists the kept ones.
+void VTKWriter::persist(Scene& scene, StateIO& io) {
+  io("written", written_);
+  io("stress_sum", sum_);
+  io("samples", samples_);
+  if (!io.loading() || scene.dry_run) return;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(scene.output_dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    const bool ours = name.size() == prefix_.size() + 11 && name.rfind(prefix_ + "_", 0) == 0 &&
+                      name.compare(name.size() - 4, 4, ".vtu") == 0;
+    const bool kept = std::any_of(written_.begin(), written_.end(),
+                                  [&](const auto& w) { return w.second == name; });
+    if (ours && !kept) std::filesystem::remove(entry.path(), ec);
+  }
+  write_collection(scene);
 }
 
 }  // namespace mdsph

@@ -30,6 +30,7 @@ class VTKWriter : public Engine {
   void setup(Scene& scene) override;
   void step(Scene& scene) override;
   void reordered(Scene& scene, const std::vector<std::int32_t>& new_index_of_old) override;
+  void persist(Scene& scene, StateIO& io) override;
 
   // Array names a writer can be asked for.
   static std::vector<std::string> valid_arrays();
@@ -41,6 +42,8 @@ class VTKWriter : public Engine {
   std::vector<std::pair<double, std::string>> written_;  // (time, file name)
   std::vector<Sym6> sum_, mean_;                         // stress window sum and mean
   long samples_ = 0;
+
+  void write_collection(const Scene& scene) const;  // PREFIX.pvd listing written_
 };
 
 }  // namespace mdsph

@@ -72,4 +72,9 @@ void CellBinner::step(Scene& scene) {
   scene.neighbors.build(scene.box, x, omp_get_max_threads());
 }
 
+
+void CellBinner::persist(Scene&, StateIO& io) {
+  io("rebuilds", rebuilds_);
+}
+
 }  // namespace mdsph

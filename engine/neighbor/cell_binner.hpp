@@ -24,6 +24,7 @@ class CellBinner : public Engine {
   void declare(FieldAccess& access) const override;
   void setup(Scene& scene) override;
   void step(Scene& scene) override;
+  void persist(Scene& scene, StateIO& io) override;
 
  private:
   void sort(Scene& scene);

@@ -197,4 +197,17 @@ bool NeighborList::needs_rebuild(const std::vector<Vec3>& x) const {
   return worst > limit2;
 }
 
+void NeighborList::persist(StateIO& io) {
+  io.check("cutoff", cutoff, "the neighbour-list cutoff");
+  io.check("skin", skin, "the neighbour-list skin");
+  io("builds", builds_);
+  io("x_at_build", x_at_build_);
+  io("row", row);
+  io("shifted", shifted);
+  io("partner", partner);
+  io("image", image);
+  io("images", images);
+  io("shift", shift);
+}
+
 }  // namespace mdsph

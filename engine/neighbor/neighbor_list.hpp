@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "engine/core/box.hpp"
+#include "engine/core/state_io.hpp"
 
 namespace mdsph {
 
@@ -44,6 +45,9 @@ class NeighborList {
   std::size_t rows() const { return row.empty() ? 0 : row.size() - 1; }
   std::size_t pairs() const { return partner.size(); }
   long builds() const { return builds_; }
+  // The list and its reference positions, for checkpoints: a restarted run rebuilds at the
+  // same steps as the uninterrupted one and sums its pairs in the same order.
+  void persist(StateIO& io);
 
   std::vector<std::size_t> row;            // CSR offsets, size n + 1
   std::vector<std::size_t> shifted;        // first entry of row i with a nonzero image, size n

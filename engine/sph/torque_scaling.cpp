@@ -222,4 +222,9 @@ void TorqueScaling::gauss(Scene& scene) {
   });
 }
 
+void TorqueScaling::persist(Scene&, StateIO& io) {
+  io("before", before_);
+  io("gauss_torque", gauss_torque_);
+}
+
 }  // namespace mdsph

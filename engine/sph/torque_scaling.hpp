@@ -36,6 +36,7 @@ class TorqueScaling : public Engine {
   void declare(FieldAccess& access) const override;
   void setup(Scene& scene) override;
   void step(Scene& scene) override;
+  void persist(Scene& scene, StateIO& io) override;
 
   // |internal torque| of the body before the fix at the last step (eV), and what is left after
   // it (recomputed from the stored pair forces; for tests).

@@ -98,7 +98,7 @@ md_ns=() lmp_ns=() ratios=()
 for ((r = 1; r <= REPEATS; ++r)); do
   out="$TMP/mdsph_$r"
   mkdir -p "$out"
-  if ! OMP_NUM_THREADS=1 "${PIN[@]}" "$MDSPH" run "$SCENE" --out "$out/run" --threads 1 \
+  if ! OMP_NUM_THREADS=1 "${PIN[@]}" "$MDSPH" run "$SCENE" --out "$out/run" --overwrite --threads 1 \
       --set cells="$CELLS" --set steps="$STEPS" >"$out/stdout" 2>"$out/stderr"; then
     cat "$out/stdout" "$out/stderr" >&2
     die "mdsph run $r failed"

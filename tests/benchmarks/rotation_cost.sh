@@ -20,7 +20,7 @@ for v in "std --set torque=none --set correction=gradient" "scale --set torque=s
   "plain --set correction=none"; do
   read -r name sets <<<"$v"
   # shellcheck disable=SC2086
-  bench_best "$repeats" "$mdsph" run "$root/scenes/rotating_cylinder.lua" --out "$tmp/run" \
+  bench_best "$repeats" "$mdsph" run "$root/scenes/rotating_cylinder.lua" --out "$tmp/run" --overwrite \
     --threads 1 --set mode=free --set radius=50 --set spacing=4 --set dt=0.01 --set elastic=true \
     --set revolutions=0.1 --set vtk_every=100000 $sets
   [[ -z $base ]] && base=$best

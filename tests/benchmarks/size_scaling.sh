@@ -36,7 +36,7 @@ run() {
   shift 3
   for ((r = 1; r <= repeats; ++r)); do
     OMP_NUM_THREADS=1 /usr/bin/time -f '%M %e' -o "$tmp/time" "${pin[@]}" "$mdsph" run "$scene" \
-      --out "$tmp/run" --threads 1 "$@" >"$tmp/out" 2>"$tmp/err" || { cat "$tmp/err" >&2; exit 1; }
+      --out "$tmp/run" --overwrite --threads 1 "$@" >"$tmp/out" 2>"$tmp/err" || { cat "$tmp/err" >&2; exit 1; }
     ns=$(sed -n 's/^loop time [0-9.]* s, \([0-9.]*\) ns per particle-step.*/\1/p' "$tmp/out")
     read -r mem wall < <(tail -n1 "$tmp/time")
     if [[ -z $best_ns ]] || awk -v a="$ns" -v b="$best_ns" 'BEGIN { exit !(a < b) }'; then

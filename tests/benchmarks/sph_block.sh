@@ -22,7 +22,7 @@ printf '%-22s %12s %12s %14s %12s\n' "case" "ns/part-step" "neighbours" "ns/neig
 for case in "updated cubic_spline 1.3" "updated cubic_spline 1.2" "updated wendland_c2 1.3" \
   "total cubic_spline 1.3"; do
   read -r formulation kernel hf <<<"$case"
-  bench_best "$repeats" "$mdsph" run "$here/bench_sph.lua" --out "$tmp/run" --threads 1 \
+  bench_best "$repeats" "$mdsph" run "$here/bench_sph.lua" --out "$tmp/run" --overwrite --threads 1 \
     --set kernel="$kernel" --set h_factor="$hf" --set formulation="$formulation"
   nb=$(sed -n 's/^neighbours per particle within the cutoff .*: \([0-9.]*\)$/\1/p' "$tmp/best")
   awk -v c="${formulation:0:1} $kernel h=$hf" -v ns="$best" -v nb="$nb" \

@@ -43,6 +43,7 @@ time_one() {
   local bin=$1 threads=$2 cpus=0 a=${args[$case]}
   [[ $threads -gt 1 ]] && cpus=0-$((threads - 1))
   [[ $bin != "$mdsph" && -n ${BASELINE_ROOT:-} ]] && a=${a//$root/$BASELINE_ROOT}
+  rm -rf "$tmp/run"  # (not --overwrite: a BASELINE binary may predate it)
   # shellcheck disable=SC2086
   taskset -c "$cpus" "$bin" run $a --out "$tmp/run" --threads "$threads" \
     >"$tmp/last" 2>"$tmp/err" || { cat "$tmp/err" >&2; exit 1; }

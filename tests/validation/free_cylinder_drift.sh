@@ -35,7 +35,7 @@ for c in $CASES; do
   a=$(args "$c")
   status=done
   # shellcheck disable=SC2086
-  "$mdsph" run "$root/scenes/rotating_cylinder.lua" --out "$out/$c" --threads 1 "${coarse[@]}" $a \
+  "$mdsph" run "$root/scenes/rotating_cylinder.lua" --out "$out/$c" --overwrite --threads 1 "${coarse[@]}" $a \
     >"$out/$c.log" 2>&1 || status="stopped (exit $?): $(tail -1 "$out/$c.log")"
   awk -F, -v c="$c" -v status="$status" '
     NR == 1 { for (k = 1; k <= NF; ++k) if ($k ~ /^Lz\[/) col = k; next }

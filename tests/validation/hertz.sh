@@ -11,5 +11,5 @@ out=${2:-$root/out/hertz}
 shift $(($# > 2 ? 2 : $#))
 mdsph="$build/mdsph"
 [[ -x $mdsph ]] || { echo "no mdsph in $build: build it first (bash .ci/build.sh)" >&2; exit 1; }
-"$mdsph" run "$root/scenes/hertz.lua" --out "$out" --threads "${THREADS:-2}" "$@"
+"$mdsph" run "$root/scenes/hertz.lua" --out "$out" --overwrite --threads "${THREADS:-2}" "$@"
 /usr/bin/python3 "$root/viz/plot_hertz.py" "$out" "$out/hertz.png"

@@ -79,7 +79,7 @@ esac
 
 for c in $cases; do
   [[ -v "model[$c]" ]] || { echo "unknown case '$c'; valid: ${!model[*]}" >&2; exit 2; }
-  args=(run "$scene" --out "$out/$c" --threads "$threads")
+  args=(run "$scene" --out "$out/$c" --overwrite --threads "$threads")
   for kv in $common ${model[$c]}; do args+=(--set "$kv"); done
   # Full MD at scale is timed over MD_STEPS steps, unless the command line gives --steps.
   [[ $size == scale && $c == md && $md_steps != 0 && " $* " != *" --steps "* ]] && args+=(--steps "$md_steps")

@@ -34,7 +34,7 @@ declare -A sets=(
 for c in ${CASES-md b_ljc b a c}; do
   [[ -v "sets[$c]" ]] || { echo "unknown case '$c'; valid: ${!sets[*]}" >&2; exit 2; }
   # shellcheck disable=SC2086
-  "$mdsph" run "$root/scenes/nanoindent.lua" --out "$out/$c" --threads "${THREADS:-2}" ${sets[$c]} "$@" \
+  "$mdsph" run "$root/scenes/nanoindent.lua" --out "$out/$c" --overwrite --threads "${THREADS:-2}" ${sets[$c]} "$@" \
     >"$out/$c.log" 2>&1 || { echo "case $c failed (exit $?): see $out/$c.log"; tail -3 "$out/$c.log"; continue; }
   echo "$c: $(grep -E '^loop time' "$out/$c.log")"
 done

@@ -34,7 +34,7 @@ for ci in "${pick[@]}"; do
   read -r dx dt <<<"$c"
   dir="$out/dx_$dx"
   start=$(date +%s.%N)
-  "$mdsph" run "$root/scenes/plate.lua" --out "$dir" --threads "${THREADS:-2}" \
+  "$mdsph" run "$root/scenes/plate.lua" --out "$dir" --overwrite --threads "${THREADS:-2}" \
     --set spacing="$dx" --set dt="$dt" --set periods=1.35 "${sets[@]}" --set alpha="$alpha" >"$dir.log" 2>&1
   end=$(date +%s.%N)
   /usr/bin/python3 - "$dir" "$dx" "$dt" "$start" "$end" "$out/plate_convergence.csv" <<'PY'

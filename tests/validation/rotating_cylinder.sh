@@ -33,7 +33,7 @@ args() {
 run_case() {
   local c=$1
   # shellcheck disable=SC2046
-  if ./build/mdsph run scenes/rotating_cylinder.lua --out "$OUT/$c" --threads 1 $(args "$c") \
+  if ./build/mdsph run scenes/rotating_cylinder.lua --out "$OUT/$c" --overwrite --threads 1 $(args "$c") \
       > "$OUT/$c.log" 2>&1; then
     echo "$c: done ($(grep -o 'loop time [0-9.]* s' "$OUT/$c.log"))"
   else

@@ -1,0 +1,127 @@
+#!/usr/bin/env bash
+# Checkpoint and restart are bit-identical: N steps, a checkpoint, kill -9, a restart from the
+# checkpoint, N more steps give the same files, byte for byte, as 2N uninterrupted steps — the
+# history, the VTU series and its collection, and the final checkpoint, which holds every
+# particle field and every engine's state. Also: checkpointing does not change the run; SIGTERM
+# ends a run with exit 143, complete files and a checkpoint to continue from; a restart with
+# other parameters, a damaged checkpoint and a fresh run into an old run's folder are refused.
+# usage: restart.sh PATH/TO/mdsph SOURCE_DIR
+set -uo pipefail
+mdsph=$(realpath "$1")
+src=$2
+tmp=$(mktemp -d)
+[[ -n ${KEEP:-} ]] || trap 'rm -rf "$tmp"' EXIT
+pass=0 fail=0
+ok() { pass=$((pass + 1)); }
+bad() {
+  fail=$((fail + 1))
+  echo "FAIL: $*"
+}
+# same A B WHAT: the two files are byte-identical.
+same() { if cmp -s "$1" "$2"; then ok; else bad "$3: $1 and $2 differ ($(cmp "$1" "$2" 2>&1 | head -1))"; fi; }
+last_vtu() { ls "$1"/*.vtu | sort | tail -1; }
+
+# bit_identical NAME N SCENE SETS...: the kill -9 test of one scene (path from the source
+# folder), 2N steps.
+bit_identical() {
+  local name=$1 n=$2 scene=$3
+  shift 3
+  local sets=("$@") steps=$((2 * n))
+  local d=$tmp/$name
+  mkdir -p "$d"
+  local run=("$mdsph" run "$src/$scene" --threads 2 --steps "$steps" "${sets[@]}")
+  "${run[@]}" --out "$d/whole" --checkpoint-every "$n" >"$d/whole.log" 2>&1 || bad "$name: uninterrupted run failed: $(tail -2 "$d/whole.log")"
+  "${run[@]}" --out "$d/plain" >"$d/plain.log" 2>&1 || bad "$name: run without checkpoints failed"
+  # The interrupted run: killed with SIGKILL as soon as its first checkpoint exists.
+  "${run[@]}" --out "$d/cut" --checkpoint-every "$n" >"$d/cut.log" 2>&1 &
+  local pid=$! waited=0
+  until [[ -e $d/cut/checkpoint.mdsph ]] || ! kill -0 $pid 2>/dev/null; do
+    sleep 0.02
+    waited=$((waited + 1))
+  done
+  kill -9 $pid 2>/dev/null
+  wait $pid
+  local rc=$?
+  if [[ $rc -ne 137 ]]; then
+    bad "$name: the run to kill ended by itself (status $rc) before kill -9; make it longer"
+    return
+  fi
+  cp "$d/cut/checkpoint.mdsph" "$d/first_checkpoint"
+  "$mdsph" run "$src/$scene" --threads 2 --steps "$steps" "${sets[@]}" \
+    --restart "$d/cut/checkpoint.mdsph" --checkpoint-every "$n" >"$d/restart.log" 2>&1 ||
+    bad "$name: restart failed: $(tail -3 "$d/restart.log")"
+  grep -q "restarted from .* at step $n " "$d/restart.log" || bad "$name: restart did not start at step $n: $(grep restarted "$d/restart.log")"
+  for f in history.csv particles.pvd checkpoint.mdsph; do
+    same "$d/whole/$f" "$d/cut/$f" "$name: $f after kill -9 and restart"
+  done
+  same "$(last_vtu "$d/whole")" "$(last_vtu "$d/cut")" "$name: last VTU after kill -9 and restart"
+  [[ $(ls "$d/whole"/*.vtu | wc -l) -eq $(ls "$d/cut"/*.vtu | wc -l) ]] && ok || bad "$name: VTU counts differ"
+  ls "$d/cut"/*.tmp >/dev/null 2>&1 && bad "$name: temporary files left behind" || ok
+  # Checkpointing itself changes nothing.
+  same "$d/whole/history.csv" "$d/plain/history.csv" "$name: history with and without checkpoints"
+  same "$(last_vtu "$d/whole")" "$(last_vtu "$d/plain")" "$name: last VTU with and without checkpoints"
+  echo "$name: 2 x $n steps, kill -9 after the checkpoint of step $n, restart: $(wc -l <"$d/cut/history.csv") history lines, $(ls "$d/cut"/*.vtu | wc -l) VTU files"
+}
+
+indent=(--set cells_x=6 --set cells_z=6 --set md_layers=6 --set sph_layers=8 --set radius=8
+  --set gap=0.3 --set speed=5 --set relax=0.05 --set vtk_every=40 --set map_average=10
+  --set history_every=10)
+bit_identical nanoindent 300 scenes/nanoindent.lua "${indent[@]}"
+# The graded slab with multiple time stepping, checkpointed between two element updates (step 290
+# is not a multiple of the strides 8 and 16).
+bit_identical nanoindent_graded_mts 290 scenes/nanoindent.lua "${indent[@]}" --set cells_x=8 \
+  --set cells_z=8 --set levels=2 --set mts=true --set thickness=40
+bit_identical rotating_cylinder 200 scenes/rotating_cylinder.lua --set vtk_every=50 --set history_every=10
+bit_identical sorted_crystal 190 tests/robustness/sorted_crystal.lua
+
+# SIGTERM: finishes the step, writes a checkpoint and complete files, exit 143; the restart from
+# that checkpoint ends where the uninterrupted run does.
+d=$tmp/term
+"$mdsph" run "$src/scenes/nanoindent.lua" --threads 2 --steps 600 "${indent[@]}" --out "$d" \
+  --checkpoint-every 1000 >"$d.log" 2>&1 &
+pid=$!
+until [[ $(ls "$d"/*.vtu 2>/dev/null | wc -l) -ge 2 ]] || ! kill -0 $pid 2>/dev/null; do sleep 0.02; done
+kill -TERM $pid
+wait $pid
+rc=$?
+if [[ $rc -eq 143 ]] && grep -q "stopped by SIGTERM after step" "$d.log" && [[ -e $d/checkpoint.mdsph ]]; then ok; else bad "SIGTERM: status $rc, $(tail -2 "$d.log")"; fi
+tail -c 1 "$d/history.csv" | od -c | grep -q '\\n' && ok || bad "SIGTERM: history.csv does not end with a complete row"
+/usr/bin/python3 - "$d/particles.pvd" <<'PY' && ok || bad "SIGTERM: particles.pvd is not complete XML"
+import sys, xml.etree.ElementTree as ET
+ET.parse(sys.argv[1])
+PY
+"$mdsph" run "$src/scenes/nanoindent.lua" --threads 2 --steps 600 "${indent[@]}" \
+  --restart "$d/checkpoint.mdsph" --checkpoint-every 1000 >"$d.restart.log" 2>&1 || bad "SIGTERM: restart failed: $(tail -2 "$d.restart.log")"
+"$mdsph" run "$src/scenes/nanoindent.lua" --threads 2 --steps 600 "${indent[@]}" --out "$tmp/term_whole" \
+  >/dev/null 2>&1 || bad "SIGTERM: uninterrupted run failed"
+same "$tmp/term_whole/history.csv" "$d/history.csv" "SIGTERM: history after restart"
+same "$(last_vtu "$tmp/term_whole")" "$(last_vtu "$d")" "SIGTERM: last VTU after restart"
+
+# Refusals (exit 2, with the reason).
+ck=$tmp/nanoindent/first_checkpoint
+expect() {
+  local want=$1 pattern=$2
+  shift 2
+  local out rc
+  out=$("$@" 2>&1)
+  rc=$?
+  if [[ $rc -eq $want ]] && grep -Eq -- "$pattern" <<<"$out"; then ok; else bad "$* -> status $rc (want $want): $(head -3 <<<"$out")"; fi
+}
+expect 2 "parameter 'radius' was 8 at the checkpoint, now 9" \
+  "$mdsph" run "$src/scenes/nanoindent.lua" --steps 600 "${indent[@]}" --set radius=9 --restart "$ck" --out "$tmp/r1"
+expect 2 "taken from scene nanoindent.lua, not rotating_cylinder.lua" \
+  "$mdsph" run "$src/scenes/rotating_cylinder.lua" --restart "$ck" --out "$tmp/r2"
+cp "$ck" "$tmp/damaged"
+printf 'X' | dd of="$tmp/damaged" bs=1 seek=2000 conv=notrunc status=none
+expect 2 "checksum does not match" "$mdsph" run "$src/scenes/nanoindent.lua" --steps 600 "${indent[@]}" --restart "$tmp/damaged" --out "$tmp/r3"
+head -c 100 "$ck" >"$tmp/short"
+expect 2 "not a valid mdsph checkpoint" "$mdsph" run "$src/scenes/nanoindent.lua" "${indent[@]}" --restart "$tmp/short" --out "$tmp/r4"
+expect 2 "is not a checkpoint file \(it does not exist\)" "$mdsph" run "$src/scenes/nanoindent.lua" --restart "$tmp/none" --out "$tmp/r5"
+expect 2 "holds files of an earlier run \(checkpoint.mdsph, history.csv" \
+  "$mdsph" run "$src/scenes/nanoindent.lua" --steps 10 "${indent[@]}" --out "$tmp/nanoindent/whole"
+expect 0 "" "$mdsph" run "$src/scenes/nanoindent.lua" --steps 10 "${indent[@]}" --out "$tmp/nanoindent/whole" --overwrite
+if [[ ! -e $tmp/nanoindent/whole/checkpoint.mdsph && $(ls "$tmp/nanoindent/whole"/*.vtu | wc -l) -eq 1 ]]; then ok; else bad "--overwrite did not clear the old series"; fi
+expect 2 "cannot be combined with --overwrite" "$mdsph" run "$src/scenes/nanoindent.lua" --restart "$ck" --overwrite
+
+echo "restart: $pass passed, $fail failed"
+[[ $fail -eq 0 ]]
