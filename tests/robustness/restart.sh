@@ -74,6 +74,42 @@ bit_identical nanoindent_graded_mts 290 scenes/nanoindent.lua "${indent[@]}" --s
 bit_identical rotating_cylinder 200 scenes/rotating_cylinder.lua --set vtk_every=50 --set history_every=10
 bit_identical sorted_crystal 190 tests/robustness/sorted_crystal.lua
 
+# kill -9 at random moments (a checkpoint every 7 steps: often in the middle of writing one),
+# each time restarted from whatever checkpoint survived; after 8 kills the run may end: still the
+# same files.
+d=$tmp/random
+"$mdsph" run "$src/tests/robustness/sorted_crystal.lua" --threads 2 --steps 600 --out "$d/whole" \
+  >/dev/null 2>&1 || bad "random kills: uninterrupted run failed"
+kills=0 restarts=0
+for ((k = 0; k < 9; ++k)); do
+  if [[ -e $d/cut/checkpoint.mdsph ]]; then
+    extra=(--restart "$d/cut/checkpoint.mdsph")
+    restarts=$((restarts + 1))
+  else
+    rm -rf "$d/cut"
+    extra=(--out "$d/cut")
+  fi
+  "$mdsph" run "$src/tests/robustness/sorted_crystal.lua" --threads 2 --steps 600 \
+    --checkpoint-every 7 "${extra[@]}" >"$d/log" 2>&1 &
+  pid=$!
+  if ((k < 8)); then
+    sleep "0.$((RANDOM % 4 + 1))$((RANDOM % 10))"
+    if kill -9 $pid 2>/dev/null; then kills=$((kills + 1)); fi
+  fi
+  wait $pid
+  rc=$?
+  [[ $rc -eq 0 ]] && break
+  [[ $rc -eq 137 ]] || { bad "random kills: run ended with status $rc: $(tail -2 "$d/log")"; break; }
+done
+if [[ $rc -eq 0 ]]; then
+  same "$d/whole/history.csv" "$d/cut/history.csv" "random kills: history"
+  same "$d/whole/particles.pvd" "$d/cut/particles.pvd" "random kills: collection"
+  same "$(last_vtu "$d/whole")" "$(last_vtu "$d/cut")" "random kills: last VTU"
+  echo "random kills: $kills kill -9, $restarts restarts, then the run ended; files identical"
+else
+  bad "random kills: the run did not finish"
+fi
+
 # SIGTERM: finishes the step, writes a checkpoint and complete files, exit 143; the restart from
 # that checkpoint ends where the uninterrupted run does.
 d=$tmp/term
