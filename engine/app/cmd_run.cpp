@@ -140,9 +140,13 @@ int run_command(const SceneArgs& args, std::ostream& out, std::ostream& err) {
   const auto t1 = clock::now();
 
   const std::filesystem::path checkpoint_path = out_dir / kCheckpointFile;
-  long last_checkpoint = -1;
+  long last_checkpoint = -1, checkpoints = 0;
+  double checkpoint_seconds = 0;
   auto save = [&](Scene& s) {
+    const auto c0 = clock::now();
     write_checkpoint(checkpoint_path, id, s, pipeline);
+    checkpoint_seconds += std::chrono::duration<double>(clock::now() - c0).count();
+    ++checkpoints;
     last_checkpoint = s.step;
   };
   StopSignals signals;
@@ -174,7 +178,9 @@ int run_command(const SceneArgs& args, std::ostream& out, std::ostream& err) {
   out.unsetf(std::ios::floatfield);
   if (last_checkpoint >= 0)
     err << "mdsph: checkpoint of step " << last_checkpoint << " in " << checkpoint_path.string()
-        << "\n";
+        << " (" << checkpoints << " written, " << std::fixed << std::setprecision(3)
+        << checkpoint_seconds / double(checkpoints) << " s each, in the loop time)\n"
+        << std::defaultfloat;
   if (stopped_by) {
     err << "mdsph: stopped by " << (stopped_by == SIGINT ? "SIGINT" : "SIGTERM") << " after step "
         << scene.step << " of " << last << " (t = " << scene.time << " ps); the output files are "
