@@ -76,6 +76,10 @@ class FieldAccess {
     integrates_ = true;
     held_groups_ = std::move(held);
   }
+  // An engine that does work on the particles from outside (Indenter, RigidDriver, BoxDeform,
+  // an Integrator with driven `moving` groups): the total energy is not conserved, so the
+  // Watchdog's energy check is off in its scene.
+  void does_work() { does_work_ = true; }
 
   const std::vector<std::string>& reads() const { return reads_; }
   const std::vector<std::string>& optional_reads() const { return optional_reads_; }
@@ -86,12 +90,14 @@ class FieldAccess {
   const std::vector<std::string>& placed_groups() const { return placed_groups_; }
   bool integrates() const { return integrates_; }
   const std::vector<std::string>& held_groups() const { return held_groups_; }
+  bool works() const { return does_work_; }
 
  private:
   const SPHSettings* sph_ = nullptr;
   std::vector<std::string> reads_, optional_reads_, samples_, writes_, provides_;
   std::vector<std::string> placed_groups_, held_groups_;
   bool integrates_ = false;
+  bool does_work_ = false;
   double cutoff_ = 0.0;
 };
 

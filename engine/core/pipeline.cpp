@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "engine/check/watchdog.hpp"  // every run has a Watchdog (engine/check/watchdog.hpp)
 #include "engine/core/errors.hpp"
 
 namespace mdsph {
@@ -33,7 +34,8 @@ bool contains(const std::vector<std::string>& v, const std::string& s) {
 
 }  // namespace
 
-Pipeline::Pipeline(std::vector<std::unique_ptr<Engine>> engines) : engines_(std::move(engines)) {
+Pipeline::Pipeline(std::vector<std::unique_ptr<Engine>> engines)
+    : engines_(with_watchdog(std::move(engines))) {  // Watchdog hook 1: a default one, last
   access_.resize(engines_.size());
   resolved_optional_.resize(engines_.size());
   timing_.resize(engines_.size());
@@ -58,6 +60,7 @@ void Pipeline::declare(const Scene& scene) {
 void Pipeline::setup(Scene& scene) {
   if (engines_.empty()) throw ConfigError("the scene lists no engines (call engines{...})");
   declare(scene);
+  brief_watchdog(engines_, access_);  // Watchdog hook 2: it learns who writes what
   // A group placed by one engine (RigidDriver) must be held by every time integrator.
   for (std::size_t k = 0; k < engines_.size(); ++k)
     for (const auto& g : access_[k].placed_groups())

@@ -1,5 +1,6 @@
 #include "engine/core/registry.hpp"
 
+#include "engine/check/watchdog.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/coupling/bridge_force.hpp"
 #include "engine/drive/box_deform.hpp"
@@ -39,6 +40,7 @@ const Registry& Registry::instance() {
     r.add<VTKWriter>("VTKWriter");
     r.add<History>("History");
     r.add<Probe>("Probe");
+    r.add<Watchdog>("Watchdog");
     return r;
   }();
   return reg;

@@ -31,6 +31,7 @@ void BoxDeform::declare(FieldAccess& access) const {
   access.writes("position");
   if (zero_stress_) access.samples("stress");
   access.writes("observables");  // strain_xx, strain_yy, strain_zz
+  access.does_work();
 }
 
 void BoxDeform::setup(Scene& scene) {

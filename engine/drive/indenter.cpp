@@ -32,6 +32,7 @@ void Indenter::declare(FieldAccess& access) const {
   access.reads("force");
   access.writes("force");
   access.writes("observables");  // indenter_y, indenter_depth, indenter_force
+  access.does_work();
 }
 
 void Indenter::setup(Scene& scene) {

@@ -36,6 +36,7 @@ void Integrator::declare(FieldAccess& access) const {
   access.writes("position");
   access.writes("velocity");
   access.integrates_all_but(params().get_list("fixed"));
+  if (!params().get_list("moving").empty()) access.does_work();  // driven grips
 }
 
 void Integrator::setup(Scene& scene) {

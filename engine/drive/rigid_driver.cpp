@@ -39,6 +39,7 @@ void RigidDriver::declare(FieldAccess& access) const {
   access.writes("velocity");
   access.writes("observables");  // NAME_torque_x/y/z, NAME_angle
   access.places_group(params().get_string("group"));
+  access.does_work();
 }
 
 void RigidDriver::setup(Scene& scene) {

@@ -73,6 +73,55 @@ void add_array(vtkPointData* pd, const io::OutputField& f, const std::vector<T>&
 
 }  // namespace
 
+void write_particles_vtu(const Scene& scene, const std::vector<io::OutputField>& arrays,
+                         const std::filesystem::path& path, const std::vector<Sym6>* stress) {
+  const auto& ps = scene.particles;
+  const std::size_t n = ps.size();
+  vtkNew<vtkUnstructuredGrid> grid;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(n));
+  for (std::size_t i = 0; i < n; ++i) points->SetPoint(static_cast<vtkIdType>(i), ps.x()[i].data());
+  grid->SetPoints(points);
+  vtkNew<vtkCellArray> cells;
+  for (std::size_t i = 0; i < n; ++i) {
+    const vtkIdType id = static_cast<vtkIdType>(i);
+    cells->InsertNextCell(1, &id);
+  }
+  grid->SetCells(VTK_VERTEX, cells);
+
+  auto* pd = grid->GetPointData();
+  for (const auto& f : arrays) {
+    if (stress && f.source->name == "stress") {  // possibly the window mean
+      add_array(pd, f, *stress, n);
+      continue;
+    }
+    ps.visit(f.source->name, [&](const auto& data) { add_array(pd, f, data, n); });
+  }
+  vtkNew<vtkDoubleArray> time;
+  time->SetName("TimeValue");
+  time->InsertNextValue(scene.time);
+  grid->GetFieldData()->AddArray(time);
+
+  const std::string tmp = path.string() + ".tmp";
+  vtkNew<vtkXMLUnstructuredGridWriter> writer;
+  writer->SetFileName(tmp.c_str());
+  writer->SetInputData(grid);
+  writer->SetDataModeToBinary();
+  writer->SetCompressorTypeToZLib();
+  if (writer->Write() != 1) throw std::runtime_error("VTKWriter: cannot write " + tmp);
+  commit_file(tmp, path);
+}
+
+std::vector<io::OutputField> allocated_output_fields(const Scene& scene) {
+  std::vector<io::OutputField> out;
+  for (const auto& a : io::output_field_names()) {
+    io::OutputField f = io::output_field(a, "VTKWriter");
+    if (scene.particles.has(f.source->name)) out.push_back(std::move(f));
+  }
+  return out;
+}
+
 std::vector<std::string> VTKWriter::valid_arrays() {
   return io::output_field_names();
 }
@@ -151,44 +200,10 @@ void VTKWriter::step(Scene& scene) {
   } else if (!trigger_.reports(scene.step)) {
     return;
   }
-  vtkNew<vtkUnstructuredGrid> grid;
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(static_cast<vtkIdType>(n));
-  for (std::size_t i = 0; i < n; ++i) points->SetPoint(static_cast<vtkIdType>(i), ps.x()[i].data());
-  grid->SetPoints(points);
-  vtkNew<vtkCellArray> cells;
-  for (std::size_t i = 0; i < n; ++i) {
-    const vtkIdType id = static_cast<vtkIdType>(i);
-    cells->InsertNextCell(1, &id);
-  }
-  grid->SetCells(VTK_VERTEX, cells);
-
-  auto* pd = grid->GetPointData();
-  for (const auto& f : arrays_) {
-    if (f.source->name == "stress") {  // possibly the window mean
-      add_array(pd, f, *stress, n);
-      continue;
-    }
-    ps.visit(f.source->name, [&](const auto& data) { add_array(pd, f, data, n); });
-  }
-  vtkNew<vtkDoubleArray> time;
-  time->SetName("TimeValue");
-  time->InsertNextValue(scene.time);
-  grid->GetFieldData()->AddArray(time);
-
   char name[64];
   std::snprintf(name, sizeof name, "_%06ld.vtu", scene.step);
   const std::string file = prefix_ + name;
-  const auto path = scene.output_dir / file;
-  const std::string tmp = path.string() + ".tmp";
-  vtkNew<vtkXMLUnstructuredGridWriter> writer;
-  writer->SetFileName(tmp.c_str());
-  writer->SetInputData(grid);
-  writer->SetDataModeToBinary();
-  writer->SetCompressorTypeToZLib();
-  if (writer->Write() != 1) throw std::runtime_error("VTKWriter: cannot write " + tmp);
-  commit_file(tmp, path);
+  write_particles_vtu(scene, arrays_, scene.output_dir / file, stress);
 
   written_.emplace_back(scene.time, file);
   std::ostringstream pvd;

@@ -3,6 +3,7 @@
 // so ParaView opens the series at once. Stress is written in GPa; von_mises is derived from it.
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
@@ -12,6 +13,16 @@
 #include "engine/io/output_fields.hpp"
 
 namespace mdsph {
+
+// One VTU file of the particles' current state: the points, one array per entry of `arrays`
+// (the stress array from `stress` when given: VTKWriter's window mean), the time as field data;
+// written under a temporary name, then renamed. VTKWriter's files and the Watchdog's state at
+// detection both go through it.
+void write_particles_vtu(const Scene& scene, const std::vector<io::OutputField>& arrays,
+                         const std::filesystem::path& path,
+                         const std::vector<Sym6>* stress = nullptr);
+// Every output array whose field the scene allocates, in file order (von_mises after stress).
+std::vector<io::OutputField> allocated_output_fields(const Scene& scene);
 
 class VTKWriter : public Engine {
  public:
