@@ -78,9 +78,10 @@ std::string fmt(const double* v, int n) {
 ParamSchema Watchdog::schema() {
   return {
       p_bool("enabled", true, "false: no checks at all"),
-      p_real("max_displacement", 0.5, 0.0, {}, "",
+      p_real("max_displacement", 1.0, 0.0, {}, "",
              "largest displacement of a particle in one step, as a fraction of the "
-             "neighbour-list skin (CellBinner{skin}; 1 Å without a CellBinner); 0 = off"),
+             "neighbour-list skin (CellBinner{skin}; 1 Å without a CellBinner; the minimum "
+             "image along periodic axes); 0 = off"),
       p_bool("box", true, "stop when a particle leaves the box along a non-periodic axis"),
       p_real("box_margin", 0.0, 0.0, {}, "Å", "distance outside the box tolerated by `box`"),
       p_real("density_min", 0.5, 0.0, {}, "",
