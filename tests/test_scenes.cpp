@@ -259,9 +259,15 @@ TEST_CASE("a pure MD scene allocates no SPH field and plan lists none") {
   CHECK(line ==
         "particle fields allocated: force group id kind mass position potential_energy "
         "stress velocity");
+  // No SPH field in the plan's field lines (the Watchdog's parameters density_min and
+  // density_max are parameter lines, "name = value", and do not count).
+  std::istringstream lines(r.out);
+  std::string fields;
+  for (std::string l; std::getline(lines, l);)
+    if (l.find(" = ") == std::string::npos) fields += l + "\n";
   for (const char* sph :
        {"density", "pressure", "plastic_strain", "deviatoric", "velocity_gradient"})
-    CHECK(r.out.find(sph) == std::string::npos);
+    CHECK(fields.find(sph) == std::string::npos);
 }
 
 TEST_CASE("optional LJ outputs are allocated only when some engine reads them") {

@@ -90,7 +90,7 @@ ParamSchema Watchdog::schema() {
              "largest SPH density ratio rho/rho0; a huge value switches it off"),
       p_real("energy_jump", 0.01, 0.0, {}, "",
              "largest rise of the total energy K + U between two steps on which the potential "
-             "energy is computed (History/VTKWriter rows), as a fraction of K + |U| at the "
+             "energy is computed (History/VTKWriter rows), as a fraction of K + abs(U) at the "
              "first; only in scenes where no engine does work and an engine provides "
              "potential_energy; 0 = off"),
       p_bool("vtu", true, "write the state at detection to watchdog_stepNNNNNN.vtu"),
@@ -109,11 +109,12 @@ Watchdog::Watchdog(const ParamTable& p)
       energy_jump_(p.get_real("energy_jump")) {}
 
 void Watchdog::declare(FieldAccess& access) const {
-  // Reads only what exists anyway: no optional read, so no provided field (atom stress,
-  // potential energy) is computed for the watchdog's sake.
+  // Reads only what the scene writes anyway: no optional read, so no provided field (atom
+  // stress, potential energy) is computed for the watchdog's sake, and no read of `force`,
+  // which a list without force engines never writes (the checks look at it, a core field,
+  // whatever its writers).
   access.reads("position");
   access.reads("velocity");
-  access.reads("force");
   access.reads("mass");
   access.reads("group");
 }
@@ -123,6 +124,7 @@ void Watchdog::setup(Scene& scene) {
   checked_.clear();
   movers_.clear();
   previous_ = ps.x();
+  previous_step_ = scene.step;
   have_energy_ = false;
   energy_on_ = false;
   if (!enabled_) return;
@@ -268,7 +270,9 @@ void Watchdog::step(Scene& scene) {
   const bool any_open = box_ && !(per[0] && per[1] && per[2]);
   const Vec3 lo = box.lo - Vec3::Constant(box_margin_), hi = box.hi + Vec3::Constant(box_margin_);
   const double limit = max_displacement_ * scene.neighbors.skin, limit2 = limit * limit;
-  const bool moves = max_displacement_ > 0;
+  // Only between consecutive steps: a second look at the same step (the step-0 pass after
+  // setup, a test that moves particles by hand and runs the engines again) compares nothing.
+  const bool moves = max_displacement_ > 0 && scene.step == previous_step_ + 1;
   struct Found {  // the first particle that moved too far, and the first outside the box
     std::size_t moved = kNone, outside = kNone;
   };
@@ -316,7 +320,8 @@ void Watchdog::step(Scene& scene) {
              (box_margin_ > 0 ? ", margin " + fmt(box_margin_) + " Å" : std::string()) +
              "; velocity " + fmt(ps.v()[i].data(), 3) + " Å/ps");
   }
-  if (moves) std::copy(x.begin(), x.end(), previous_.begin());
+  if (max_displacement_ > 0) std::copy(x.begin(), x.end(), previous_.begin());
+  previous_step_ = scene.step;
 
   // 3. SPH density ratio.
   const double rho0 = scene.sph.rho0;

@@ -84,6 +84,7 @@ class Watchdog : public Engine {
   std::vector<EngineRecord> engines_;  // every engine of the pipeline but this one
   std::vector<Checked> checked_;       // in the order a step computes them
   std::vector<Vec3> previous_;         // positions after the last check
+  long previous_step_ = 0;             // the step of that check
   std::vector<Vec3> moved_;            // scratch of reordered()
   struct Mover {
     std::pair<std::string, std::string> engine;
