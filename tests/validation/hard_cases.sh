@@ -8,7 +8,7 @@
 #   tests/validation/hard_cases.sh            (from the repository root, with the build in build/)
 #
 # MDSPH=path/to/mdsph and OUT=folder (default: a temporary folder, removed at the end) override
-# the defaults; THREADS (default 2) is passed to every run. About 10 minutes on 2 busy cores.
+# the defaults; THREADS (default 2) is passed to every run. About 4 minutes on 2 busy cores.
 set -uo pipefail
 mdsph=${MDSPH:-build/mdsph}
 threads=${THREADS:-2}
