@@ -82,6 +82,13 @@ struct Loader {
   std::vector<std::string> created_at;
   std::map<std::string, bool> sets_used;
   bool box_set = false, simulation_set = false, engines_set = false;
+  std::string box_at, simulation_at;  // file:line of the call that set them
+  // The particles each builder call created (ids first..end-1), for setup messages.
+  struct Built {
+    std::int64_t first = 0, end = 0;
+    std::string what;  // "fcc{} at scene.lua:12"
+  };
+  std::vector<Built> built;
   Vec3 layer_spacing = Vec3::Zero();  // from the last lattice built
   std::vector<int> params_tables;     // registry references of the tables params{} returned
 };

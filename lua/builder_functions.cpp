@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "engine/build/builders.hpp"
+#include "engine/build/setup_checks.hpp"
 #include "lua/binding.hpp"
 
 namespace mdsph::lua {
@@ -254,9 +255,21 @@ Args args_of(lua_State* L, SceneFunction (*make)()) {
 
 // ---- the functions -----------------------------------------------------------------------------
 
+// Remember which call created the particles from index `first` on (ids are given in order).
+void record_built(lua_State* L, std::size_t first, const char* fn) {
+  Loader& ld = loader(L);
+  const auto& id = ld.out->scene->particles.id();
+  if (first >= id.size()) return;
+  const auto [lo, hi] = std::minmax_element(id.begin() + long(first), id.end());
+  ld.built.push_back({*lo, *hi + 1, std::string(fn) + " at " + scene_location(L)});
+}
+
 int l_box(lua_State* L) {
   return guarded(L, [&] {
     Loader& ld = loader(L);
+    if (ld.box_set)
+      throw ConfigError("box{} is called a second time; the box was already set at " + ld.box_at +
+                        " (call box{} or read_xyz{} once)");
     Args a = args_of(L, fn_box);
     Box& b = ld.out->scene->box;
     b.lo = a.vec3("lo");
@@ -274,6 +287,7 @@ int l_box(lua_State* L) {
     for (int k = 0; k < 3; ++k)
       if (!(b.hi[k] > b.lo[k])) throw ConfigError("box: hi must exceed lo along every axis");
     ld.box_set = true;
+    ld.box_at = scene_location(L);
     return 0;
   });
 }
@@ -281,12 +295,16 @@ int l_box(lua_State* L) {
 int l_simulation(lua_State* L) {
   return guarded(L, [&] {
     Loader& ld = loader(L);
+    if (ld.simulation_set)
+      throw ConfigError("simulation{} is called a second time; it was already called at " +
+                        ld.simulation_at + " (give dt and steps once)");
     Args a = args_of(L, fn_simulation);
     const double dt = a.real("dt");
     if (!(dt > 0)) throw ConfigError("simulation: dt must be in (0, 1] ps");
     ld.out->scene->dt = dt;
     ld.out->steps = a.integer("steps");
     ld.simulation_set = true;
+    ld.simulation_at = scene_location(L);
     return 0;
   });
 }
@@ -309,24 +327,37 @@ int l_fcc(lua_State* L) {
     FccSpec s;
     s.a = a.real("a");
     const LValue* c = a.lua("cells");
+    std::array<double, 3> n{};
     if (c->type == LValue::Int)
-      s.cells = {int(c->i), int(c->i), int(c->i)};
+      n = {double(c->i), double(c->i), double(c->i)};
     else {
       auto v = a.numbers_of(*c, "cells", 3, "");
       for (int k = 0; k < 3; ++k) {
         if (std::floor(v[k]) != v[k]) throw ConfigError("fcc: cells must be integers");
-        s.cells[k] = int(v[k]);
+        n[k] = v[k];
       }
     }
+    {
+      std::ostringstream what;
+      for (int k = 0; k < 3; ++k)
+        if (n[k] < 1) {
+          what << "fcc: cells must be at least 1 along every axis, got " << n[k];
+          throw ConfigError(what.str());
+        }
+      what << "fcc: cells = {" << n[0] << ", " << n[1] << ", " << n[2] << "}";
+      check_particle_cap(*ld.out->scene, 4.0 * n[0] * n[1] * n[2], what.str());
+    }
+    for (int k = 0; k < 3; ++k) s.cells[k] = int(n[k]);
     s.origin = a.vec3("origin");
     s.mass = a.real("mass");
     s.kind = kind_of(a.string("kind"));
     s.groups = group_bits(*ld.out->scene, a.strings("group"));
     const std::size_t first = ld.out->scene->particles.size();
-    const std::size_t n = build_fcc(*ld.out->scene, s);
+    const std::size_t count = build_fcc(*ld.out->scene, s);
     set_smoothing_length(*ld.out->scene, first, a.real("h"), "fcc", s.kind);
+    record_built(L, first, "fcc{}");
     ld.layer_spacing = Vec3::Constant(0.5 * s.a);
-    lua_pushinteger(L, lua_Integer(n));
+    lua_pushinteger(L, lua_Integer(count));
     return 1;
   });
 }
@@ -408,8 +439,11 @@ int l_block(lua_State* L) {
       if (std::abs(n[k] * dx - (hi[k] - lo[k])) > 1e-6 * dx)
         throw ConfigError("block: hi - lo must be a whole number of spacings along every axis");
     }
-    if (double(n[0]) * double(n[1]) * double(n[2]) > 5e7)
-      throw ConfigError("block: more than 5e7 particles");
+    {
+      std::ostringstream what;
+      what << "block: " << n[0] << " x " << n[1] << " x " << n[2] << " sites";
+      check_particle_cap(scene, double(n[0]) * double(n[1]) * double(n[2]), what.str());
+    }
     const double mass = density * dx * dx * dx;
     const std::size_t first = scene.particles.size();
     lua_Integer added = 0;
@@ -423,6 +457,7 @@ int l_block(lua_State* L) {
         }
     if (added == 0) throw ConfigError("block: where excluded every lattice site");
     set_smoothing_length(scene, first, a.real("h"), "block", kind);
+    record_built(L, first, "block{}");
     ld.layer_spacing = Vec3::Constant(dx);
     lua_pushinteger(L, added);
     return 1;
@@ -571,9 +606,13 @@ int l_read_xyz(lua_State* L) {
       }
     }
     if (ld.box_set)
-      throw ConfigError("read_xyz sets the box from the file; do not call box{} as well");
+      throw ConfigError("read_xyz sets the box from the file, but the box was already set at " +
+                        ld.box_at + "; do not call box{} (or read_xyz{}) as well");
+    const std::size_t first = ld.out->scene->particles.size();
     const std::size_t n = read_extended_xyz(*ld.out->scene, file, kind, masses);
     ld.box_set = true;
+    ld.box_at = scene_location(L);
+    record_built(L, first, "read_xyz{}");
     lua_pushinteger(L, lua_Integer(n));
     return 1;
   });

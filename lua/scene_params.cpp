@@ -53,7 +53,12 @@ const char* type_word(LValue::Type t) {
 
 // A Lua value of the parameter's type as a ParamValue; integers are accepted for numbers.
 ParamValue to_param(const std::string& owner, LValue::Type type, const LValue& v) {
-  if (type == LValue::Real && v.is_number()) return v.number();
+  if (type == LValue::Real && v.is_number()) {
+    if (!std::isfinite(v.number()))
+      throw ConfigError(owner + " is " + (std::isnan(v.number()) ? "NaN" : "infinite") +
+                        ": NaN and infinite values are not allowed; give a finite number");
+    return v.number();
+  }
   if (type == LValue::Int && v.type == LValue::Real && std::floor(v.d) == v.d)
     return std::int64_t(v.d);
   if (v.type != type)
@@ -83,8 +88,11 @@ ParamValue parse_set(const DeclaredParam& p, LValue::Type type, const std::strin
     }
     case LValue::Real: {
       const double v = std::strtod(s.c_str(), &end);
-      if (s.empty() || *end != '\0' || !std::isfinite(v))
+      if (s.empty() || *end != '\0')
         throw ConfigError(bad + "expected a number" + (p.unit.empty() ? "" : " in " + p.unit));
+      if (!std::isfinite(v))
+        throw ConfigError(bad + "NaN and infinite values are not allowed; give a finite number" +
+                          (p.unit.empty() ? "" : " in " + p.unit));
       return v;
     }
     default:

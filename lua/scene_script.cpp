@@ -4,9 +4,11 @@
 #include "lua/scene_script.hpp"
 
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "engine/build/setup_checks.hpp"
 #include "engine/core/registry.hpp"
 #include "engine/core/units.hpp"
 #include "engine/material/presets.hpp"
@@ -36,10 +38,21 @@ int l_strict_index(lua_State* L) {
   });
 }
 
+// error(x) with x not a string (a table, nil, a number...): name the scene line and the type
+// instead of printing a table address. Strings already carry their file:line.
 int message_handler(lua_State* L) {
-  if (lua_type(L, 1) != LUA_TSTRING) {
-    luaL_tolstring(L, 1, nullptr);  // error objects that are not strings
+  const int t = lua_type(L, 1);
+  if (t == LUA_TSTRING) return 1;
+  std::string where = scene_location(L);
+  std::string msg = where + ": the scene raised an error with " +
+                    (t == LUA_TNIL ? std::string("nil") : std::string("a ") + luaL_typename(L, 1)) +
+                    " instead of a message; write error(\"what went wrong\")";
+  if (t == LUA_TNUMBER || t == LUA_TBOOLEAN) {
+    msg += " (the value was ";
+    msg += luaL_tolstring(L, 1, nullptr);
+    msg += ")";
   }
+  lua_pushlstring(L, msg.data(), msg.size());
   return 1;
 }
 
@@ -103,6 +116,10 @@ LoadedScene load_scene(const std::string& path, const SceneOptions& options) {
   ld.out = &out;
   out.scene->scene_file = path;
 
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw ConfigError("the scene file '" + path +
+                      "' is a directory; give the path of a scene script (.lua)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError("cannot open scene file '" + path + "'");
   std::stringstream buf;
@@ -177,6 +194,15 @@ LoadedScene load_scene(const std::string& path, const SceneOptions& options) {
     if (ld.created[k])
       throw ConfigError(ld.created[k]->name() + " is created but not listed in engines{...}",
                         ld.created_at[k]);
+  try {
+    check_initial_positions(*out.scene, [&](std::int64_t id) {
+      for (const auto& b : ld.built)
+        if (id >= b.first && id < b.end) return b.what;
+      return std::string();
+    });
+  } catch (const ConfigError& e) {
+    throw ConfigError(e.what(), path);
+  }
   if (options.steps) {
     if (*options.steps < 0) throw ConfigError("--steps must be >= 0");
     out.steps = *options.steps;

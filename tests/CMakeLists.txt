@@ -41,6 +41,11 @@ add_test(NAME cli_exit_codes
                  ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli_exit_codes PROPERTIES TIMEOUT 300)
 
+# The bad-input corpus (tests/bad_input/run.sh): every case's exit status and message.
+add_test(NAME bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/run.sh
+                                $<TARGET_FILE:mdsph> ${CMAKE_SOURCE_DIR})
+set_tests_properties(bad_input PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_WAIT_POLICY=passive)
+
 # The PVD/VTU series of the LJ crystal scene must be readable by python3-vtk9 with every array.
 find_program(SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(SYSTEM_PYTHON3)

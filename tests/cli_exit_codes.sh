@@ -51,7 +51,7 @@ expect 2 "missing command" --
 expect 2 "unknown command 'jump'" -- jump scenes/x.lua
 expect 2 "missing scene file" -- run
 expect 2 "cannot open scene file 'nope.lua'" -- run nope.lua
-expect 2 "--threads must be at least 1" -- run "$src/scenes/lj_crystal.lua" --threads 0 --out "$tmp/o"
+expect 2 "--threads 0 is out of range: valid 1\.\.[0-9]+" -- run "$src/scenes/lj_crystal.lua" --threads 0 --out "$tmp/o"
 expect 2 "--set expects NAME=VALUE" -- plan "$src/scenes/lj_crystal.lua" --set cells
 expect 2 "bad_key.lua:3: CellBinner: unknown parameter 'skim'" -- run "$tmp/bad_key.lua" --out "$tmp/o"
 expect 2 "does not declare a parameter 'colour'" -- plan "$src/scenes/lj_crystal.lua" --set colour=red

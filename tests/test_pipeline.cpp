@@ -94,7 +94,7 @@ TEST_CASE("TorqueScaling after SPHForce plans; the plan lists resources and cuto
   CHECK(has(block("SPHForce"), "reads resources: neighbors sph_wave_speed"));
   CHECK(has(block("SPHForce"), "provides resources on demand: sph_pair_forces"));
   CHECK(has(block("TorqueScaling"), "reads resources: neighbors sph_pair_forces"));
-  CHECK(has(block("TorqueScaling"), "writes resources: observables"));
+  CHECK(has(block("TorqueScaling"), "adds to resources: observables"));
   CHECK(has(block("History"), "reads resources (optional, present in this scene): observables"));
 }
 
@@ -284,4 +284,56 @@ TEST_CASE("the store holds 3x3 tensors, zero for new particles") {
   CHECK(components(FieldType::Mat3) == 9);
   CHECK(find_field("atom_norm") != nullptr);
   CHECK(find_field("sph_wave_speed")->resource());
+}
+
+TEST_CASE("wiring: one owner per field, file and pair set; both engines named with file:line") {
+  std::string text;
+  // Two integrators would kick and drift twice per step.
+  int rc = plan("two_integrators",
+                "  ForceReset {}, CellBinner {}, SPHDensity {},\n"  // line 6
+                "  Integrator {},\n"                                // line 7
+                "  Integrator {} }\n",                              // line 8
+                text);
+  CHECK(rc == kExitBadInput);
+  CHECK(has(text, "two_integrators.lua:8: Integrator writes 'position', which Integrator ("));
+  CHECK(has(text, "two_integrators.lua:7) already writes: two time integrators"));
+  // Forces are a sum: several force engines may add to them, but the same pairs only once.
+  rc = plan("two_sph_forces",
+            std::string("  ForceReset {}, CellBinner {}, SPHDensity {},\n") + kStress +
+                "  SPHForce {},\n"  // line 8
+                "  SPHForce {},\n"  // line 9
+                "  Integrator {} }\n",
+            text);
+  CHECK(rc == kExitBadInput);
+  CHECK(has(text,
+            "two_sph_forces.lua:9: SPHForce computes the SPH forces of the SPH-SPH pairs, "
+            "which SPHForce ("));
+  CHECK(has(text, "two_sph_forces.lua:8) already computes"));
+  // An owner after an accumulator would discard the sum.
+  rc = plan("reset_late",
+            std::string("  CellBinner {}, SPHDensity {},\n") + kStress +
+                "  SPHForce {},\n"    // line 8
+                "  ForceReset {},\n"  // line 9
+                "  Integrator {} }\n",
+            text);
+  CHECK(rc == kExitBadInput);
+  CHECK(has(text, "reset_late.lua:9: ForceReset sets 'force' after SPHForce ("));
+  CHECK(has(text, "reset_late.lua:8) added to it"));
+  // Two writers of one output file; two History files with their own names plan.
+  rc = plan("two_files",
+            "  ForceReset {}, Integrator {},\n"
+            "  History {},\n"               // line 7
+            "  History { every = 5 } }\n",  // line 8
+            text);
+  CHECK(rc == kExitBadInput);
+  CHECK(
+      has(text, "two_files.lua:8: History writes the output file 'history.csv', which History ("));
+  rc = plan("two_named_files",
+            "  ForceReset {}, Integrator {},\n"
+            "  History {},\n"
+            "  History { every = 5, file = \"coarse.csv\" } }\n",
+            text);
+  INFO(text);
+  CHECK(rc == 0);
+  CHECK(has(text, "output files: coarse.csv"));
 }

@@ -98,8 +98,15 @@ void print_engines_markdown(std::ostream& out) {
       };
       list("reads", access.reads());
       list("reads if available", access.optional_reads());
-      list("writes", access.writes());
+      std::vector<std::string> owned;
+      for (const auto& f : access.writes())
+        if (access.owns(f)) owned.push_back(f);
+      list("writes", owned);
+      list("adds to", access.accumulated());
+      list("writes part of", access.partial());
       list("provides on demand", access.provides());
+      list("output files", access.files());
+      list("computes once per scene", access.pair_sets());
       out << "\n";
     }
     if (e.schema.empty()) {

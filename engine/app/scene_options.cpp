@@ -1,5 +1,7 @@
 #include "engine/app/scene_options.hpp"
 
+#include <algorithm>
+#include <string>
 #include <vector>
 
 #include <omp.h>
@@ -10,6 +12,10 @@
 namespace po = boost::program_options;
 
 namespace mdsph {
+
+int max_threads() {
+  return kThreadsPerCore * std::max(1, omp_get_num_procs());
+}
 
 void add_scene_options(po::options_description& opts) {
   opts.add_options()("out,o", po::value<std::string>(), "output folder (default out/<scene name>)")(
@@ -32,7 +38,11 @@ SceneArgs scene_args(const std::string& scene_path, const po::variables_map& vm)
   if (vm.count("steps")) a.options.steps = vm["steps"].as<long>();
   if (vm.count("threads")) {
     a.threads = vm["threads"].as<int>();
-    if (a.threads < 1) throw ConfigError("--threads must be at least 1");
+    const int most = max_threads();
+    if (a.threads < 1 || a.threads > most)
+      throw ConfigError("--threads " + std::to_string(a.threads) + " is out of range: valid 1.." +
+                        std::to_string(most) + " (" + std::to_string(kThreadsPerCore) + " x the " +
+                        std::to_string(omp_get_num_procs()) + " cores of this machine)");
   }
   a.out_dir = vm.count("out")
                   ? std::filesystem::path(vm["out"].as<std::string>())

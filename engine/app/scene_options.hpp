@@ -22,11 +22,16 @@ struct SceneArgs {
   int threads = 0;                // --threads N; 0: OpenMP's default (all cores)
 };
 
+// --threads accepts 1 .. kThreadsPerCore x the cores OpenMP sees (max_threads()): more threads
+// than that only oversubscribe, and absurd counts crash the OpenMP runtime.
+inline constexpr int kThreadsPerCore = 4;
+int max_threads();
+
 // Adds --out, --steps, --set and --threads to `opts` (in that order: --help lists them so).
 void add_scene_options(boost::program_options::options_description& opts);
 
 // The options above as given in `vm`, for the scene file `scene_path`. ConfigError on a --set
-// without NAME=VALUE or --threads below 1.
+// without NAME=VALUE or --threads outside 1..max_threads().
 SceneArgs scene_args(const std::string& scene_path,
                      const boost::program_options::variables_map& vm);
 

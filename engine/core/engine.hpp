@@ -64,7 +64,31 @@ class FieldAccess {
     reads_.emplace_back(field);
     samples_.emplace_back(field);
   }
+  // Writes: three kinds, checked by the pipeline at setup.
+  //  writes(f)       the engine owns f: it sets the value (every particle it concerns) from
+  //                  scratch. At most one engine of a scene may own a field (two Integrators
+  //                  both own position and velocity: refused).
+  //  accumulates(f)  the engine adds its contribution to f (forces += pair forces, history
+  //                  columns to the observables). Any number of engines may accumulate; an owner
+  //                  of f listed after an accumulator would discard its contribution (refused).
+  //  writes_part(f)  the engine corrects or fills in part of f next to its owner (CellBinner
+  //                  wraps positions, RigidDriver places its group, BridgeForce writes the
+  //                  transition atoms' stress). Any number.
   void writes(std::string_view field) { writes_.emplace_back(field); }
+  void accumulates(std::string_view field) {
+    writes_.emplace_back(field);
+    accumulates_.emplace_back(field);
+  }
+  void writes_part(std::string_view field) {
+    writes_.emplace_back(field);
+    partial_.emplace_back(field);
+  }
+  // A file in the output folder the engine writes (a name or a pattern such as
+  // "particles_NNNNNN.vtu"); two engines may not write the same file.
+  void writes_file(std::string name) { files_.push_back(std::move(name)); }
+  // An interaction that must be computed once: a second engine that declares the same key (a
+  // second LJForce over the MD-MD pairs, TLSPH next to SPHForce) would double its forces.
+  void computes_pairs(std::string key) { pair_sets_.push_back(std::move(key)); }
   // An optional output, computed only on steps where an engine that reads it runs.
   void provides(std::string_view field) { provides_.emplace_back(field); }
   void needs_neighbors(double cutoff) { cutoff_ = cutoff > cutoff_ ? cutoff : cutoff_; }
@@ -80,7 +104,20 @@ class FieldAccess {
   const std::vector<std::string>& reads() const { return reads_; }
   const std::vector<std::string>& optional_reads() const { return optional_reads_; }
   const std::vector<std::string>& sampled() const { return samples_; }
-  const std::vector<std::string>& writes() const { return writes_; }
+  const std::vector<std::string>& writes() const { return writes_; }  // of every kind
+  // Owned (exclusive) writes: writes() minus the accumulated and partial ones.
+  bool owns(const std::string& field) const {
+    for (const auto* v : {&accumulates_, &partial_})
+      for (const auto& f : *v)
+        if (f == field) return false;
+    for (const auto& f : writes_)
+      if (f == field) return true;
+    return false;
+  }
+  const std::vector<std::string>& accumulated() const { return accumulates_; }
+  const std::vector<std::string>& partial() const { return partial_; }
+  const std::vector<std::string>& files() const { return files_; }
+  const std::vector<std::string>& pair_sets() const { return pair_sets_; }
   const std::vector<std::string>& provides() const { return provides_; }
   double neighbor_cutoff() const { return cutoff_; }
   const std::vector<std::string>& placed_groups() const { return placed_groups_; }
@@ -90,6 +127,7 @@ class FieldAccess {
  private:
   const SPHSettings* sph_ = nullptr;
   std::vector<std::string> reads_, optional_reads_, samples_, writes_, provides_;
+  std::vector<std::string> accumulates_, partial_, files_, pair_sets_;
   std::vector<std::string> placed_groups_, held_groups_;
   bool integrates_ = false;
   double cutoff_ = 0.0;

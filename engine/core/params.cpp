@@ -137,7 +137,16 @@ ParamTable validate_params(const ParamSchema& schema,
       case ParamType::Real:
         if (auto* i = std::get_if<std::int64_t>(&v)) v = static_cast<double>(*i);
         if (v.index() != 2) throw wrong("a number" + (s.unit.empty() ? "" : " in " + s.unit));
-        if (!std::isfinite(std::get<double>(v))) throw wrong("a finite number");
+        if (!std::isfinite(std::get<double>(v))) {
+          std::string range;
+          if (s.min || s.max)
+            range = " in [" + (s.min ? format_real(*s.min) : std::string("-inf")) + ", " +
+                    (s.max ? format_real(*s.max) : std::string("inf")) + "]";
+          const double x = std::get<double>(v);
+          throw ConfigError(label + " is " + (std::isnan(x) ? "NaN" : x > 0 ? "inf" : "-inf") +
+                            ": NaN and infinite values are not allowed; give a finite number" +
+                            range + (s.unit.empty() ? "" : " " + s.unit));
+        }
         break;
       case ParamType::String:
         if (v.index() != 3) throw wrong("a string");

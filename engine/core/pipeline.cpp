@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <iomanip>
+#include <map>
 #include <ostream>
 #include <set>
 #include <sstream>
@@ -55,6 +56,56 @@ void Pipeline::declare(const Scene& scene) {
   }
 }
 
+// One owner per field, per output file and per pair interaction (FieldAccess::writes,
+// writes_file, computes_pairs); an owner after an accumulator of the same field would discard
+// what it added. Each message names both engines with their scene file:line.
+void Pipeline::check_wiring() const {
+  std::map<std::string, std::size_t> owner, first_accumulator, file_writer, pair_engine;
+  for (std::size_t k = 0; k < engines_.size(); ++k) {
+    const Engine& e = *engines_[k];
+    const FieldAccess& a = access_[k];
+    for (const auto& f : a.writes()) {
+      if (!a.owns(f)) {
+        if (contains(a.accumulated(), f)) first_accumulator.emplace(f, k);
+        continue;
+      }
+      if (auto it = owner.find(f); it != owner.end() && it->second != k) {
+        const Engine& first = *engines_[it->second];
+        std::string why = "only one engine may set a field";
+        if (access_[it->second].integrates() && a.integrates())
+          why = "two time integrators would kick and drift the particles twice per step";
+        throw ConfigError(e.name() + " writes '" + f + "', which " + where(first) +
+                              " already writes: " + why + "; remove one of them",
+                          e.origin());
+      }
+      owner.emplace(f, k);
+      if (auto it = first_accumulator.find(f); it != first_accumulator.end())
+        throw ConfigError(e.name() + " sets '" + f + "' after " + where(*engines_[it->second]) +
+                              " added to it, which would discard that contribution; list " +
+                              e.name() + " before " + engines_[it->second]->name(),
+                          e.origin());
+    }
+    for (const auto& file : a.files()) {
+      if (auto it = file_writer.find(file); it != file_writer.end() && it->second != k)
+        throw ConfigError(e.name() + " writes the output file '" + file + "', which " +
+                              where(*engines_[it->second]) +
+                              " also writes; give one of them another name (History{file = "
+                              "...}, VTKWriter{prefix = ...})",
+                          e.origin());
+      file_writer.emplace(file, k);
+    }
+    for (const auto& key : a.pair_sets()) {
+      if (auto it = pair_engine.find(key); it != pair_engine.end() && it->second != k)
+        throw ConfigError(e.name() + " computes the " + key + ", which " +
+                              where(*engines_[it->second]) +
+                              " already computes: those forces would count twice; remove one "
+                              "of them",
+                          e.origin());
+      pair_engine.emplace(key, k);
+    }
+  }
+}
+
 void Pipeline::setup(Scene& scene) {
   if (engines_.empty()) throw ConfigError("the scene lists no engines (call engines{...})");
   declare(scene);
@@ -67,6 +118,7 @@ void Pipeline::setup(Scene& scene) {
                                 where(*engines_[l]) + " also moves; list it in " +
                                 engines_[l]->name() + "{ fixed = { \"" + g + "\" } }",
                             engines_[k]->origin());
+  check_wiring();
   std::set<std::string> available;
   for (const auto& f : field_catalogue())
     if (f.initial()) available.insert(f.name);
@@ -224,8 +276,18 @@ void Pipeline::print_plan(std::ostream& os, const Scene& scene) const {
       list(res ? "reads resources (optional, present in this scene)"
                : "reads (optional, present in this scene)",
            resolved_optional_[k], res);
-      list(res ? "writes resources" : "writes", a.writes(), res);
+      std::vector<std::string> owned;
+      for (const auto& f : a.writes())
+        if (a.owns(f)) owned.push_back(f);
+      list(res ? "writes resources" : "writes", owned, res);
+      list(res ? "adds to resources" : "adds to", a.accumulated(), res);
+      list(res ? "writes part of resources" : "writes part of", a.partial(), res);
       list(res ? "provides resources on demand" : "provides on demand", a.provides(), res);
+    }
+    if (!a.files().empty()) {
+      os << "     output files:";
+      for (const auto& f : a.files()) os << " " << f;
+      os << "\n";
     }
     if (a.neighbor_cutoff() > 0) os << "     neighbour cutoff: " << a.neighbor_cutoff() << " Å\n";
   }

@@ -42,6 +42,7 @@ class Pipeline {
     double ns = 0;
   };
   void declare(const Scene& scene);
+  void check_wiring() const;  // one owner per field, output file and pair interaction
   void pass(Scene& scene, bool pre);
   void update_demand(Scene& scene);
   void reordered(Scene& scene);  // calls Engine::reordered of every engine

@@ -81,14 +81,15 @@ void BridgeForce::declare(FieldAccess& access) const {
   access.reads("density");
   access.reads("neighbors");
   access.reads("force");
-  access.writes("force");
+  access.accumulates("force");
   // Reads the SPH particles' stress (SPHStress, checked at setup) and writes the atoms'.
-  access.writes("stress");
+  access.writes_part("stress");
   access.writes("transition");
   if (ghost_ == Ghost::Initial) access.writes("ghost_force");
   access.reads("sph_wave_speed");  // set with the SPH stress by SPHStress or TLSPH
   access.needs_neighbors(cutoff_);
   access.needs_neighbors(access.sph().support());
+  access.computes_pairs("coupling forces of the MD-SPH pairs");
 }
 
 void BridgeForce::setup(Scene& scene) {
@@ -130,8 +131,8 @@ void BridgeForce::refresh_candidates(const Scene& scene) {
         throw ConfigError(name() + ": SPH particle id " + std::to_string(scene.particles.id()[s]) +
                           " (smoothing length " + std::to_string(h[s]) +
                           " Å) is within reach of an atom; the MD region must border the finest "
-                          "SPH level, whose h is the sph{} h (" + std::to_string(scene.sph.h) +
-                          " Å): put more fine layers between them");
+                          "SPH level, whose h is the sph{} h (" +
+                          std::to_string(scene.sph.h) + " Å): put more fine layers between them");
     }
   }
   for_each_list_entry(list, [&](std::size_t e, std::size_t i, std::size_t j) {

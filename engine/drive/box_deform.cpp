@@ -28,9 +28,9 @@ BoxDeform::BoxDeform(const ParamTable& p)
 
 void BoxDeform::declare(FieldAccess& access) const {
   access.reads("position");
-  access.writes("position");
+  access.writes_part("position");
   if (zero_stress_) access.samples("stress");
-  access.writes("observables");  // strain_xx, strain_yy, strain_zz
+  access.accumulates("observables");  // strain_xx, strain_yy, strain_zz
 }
 
 void BoxDeform::setup(Scene& scene) {

@@ -30,8 +30,8 @@ Indenter::Indenter(const ParamTable& p)
 void Indenter::declare(FieldAccess& access) const {
   access.reads("position");
   access.reads("force");
-  access.writes("force");
-  access.writes("observables");  // indenter_y, indenter_depth, indenter_force
+  access.accumulates("force");
+  access.accumulates("observables");  // indenter_y, indenter_depth, indenter_force
 }
 
 void Indenter::setup(Scene& scene) {

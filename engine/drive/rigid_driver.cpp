@@ -35,9 +35,9 @@ RigidDriver::RigidDriver(const ParamTable& p)
 void RigidDriver::declare(FieldAccess& access) const {
   access.reads("group");
   access.reads("force");
-  access.writes("position");
-  access.writes("velocity");
-  access.writes("observables");  // NAME_torque_x/y/z, NAME_angle
+  access.writes_part("position");
+  access.writes_part("velocity");
+  access.accumulates("observables");  // NAME_torque_x/y/z, NAME_angle
   access.places_group(params().get_string("group"));
 }
 

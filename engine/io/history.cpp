@@ -60,6 +60,7 @@ void History::declare(FieldAccess& access) const {
   access.reads("mass");
   access.reads_if_available("potential_energy");
   access.reads_if_available("observables");  // one column each; reporters must come first
+  access.writes_file(file_);
 }
 
 void History::setup(Scene& scene) {

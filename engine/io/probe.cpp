@@ -47,7 +47,7 @@ Probe::Probe(const ParamTable& p)
 void Probe::declare(FieldAccess& access) const {
   access.reads("group");
   access.samples(io::output_field(field_, "Probe").source->name);
-  access.writes("observables");  // NAME_<component>[unit]
+  access.accumulates("observables");  // NAME_<component>[unit]
 }
 
 void Probe::setup(Scene& scene) {

@@ -105,6 +105,8 @@ VTKWriter::VTKWriter(const ParamTable& p)
 
 void VTKWriter::declare(FieldAccess& access) const {
   access.reads("position");
+  access.writes_file(prefix_ + ".pvd");
+  access.writes_file(prefix_ + "_NNNNNN.vtu");
   if (requested_.empty()) {
     for (const auto& f : field_catalogue())
       if (f.default_output()) access.reads_if_available(f.name);

@@ -37,10 +37,11 @@ void LJForce::declare(FieldAccess& access) const {
   access.reads("kind");
   access.reads("neighbors");
   access.reads("force");
-  access.writes("force");
+  access.accumulates("force");
   access.provides("potential_energy");
   access.provides("stress");
   access.needs_neighbors(cutoff_);
+  access.computes_pairs("LJ forces of the MD-MD pairs");
 }
 
 void LJForce::setup(Scene& scene) {

@@ -35,7 +35,7 @@ CellBinner::CellBinner(const ParamTable& p)
 
 void CellBinner::declare(FieldAccess& access) const {
   access.reads("position");
-  access.writes("position");  // wrapped into the box at rebuilds
+  access.writes_part("position");  // wrapped into the box at rebuilds
   access.writes("neighbors");
 }
 

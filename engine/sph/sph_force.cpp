@@ -56,7 +56,7 @@ void SPHForce::declare(FieldAccess& access) const {
   access.reads("stress");
   access.reads("neighbors");
   access.reads("force");
-  access.writes("force");
+  access.accumulates("force");
   if (correction_) access.reads("kernel_correction");
   if (hourglass_ > 0) {
     access.reads("strain_rate");
@@ -65,6 +65,7 @@ void SPHForce::declare(FieldAccess& access) const {
   access.reads("sph_wave_speed");      // viscosity and time-step guard
   access.provides("sph_pair_forces");  // on steps where a reader (TorqueScaling) runs
   access.needs_neighbors(access.sph().support());
+  access.computes_pairs("SPH forces of the SPH-SPH pairs");
 }
 
 void SPHForce::setup(Scene& scene) {

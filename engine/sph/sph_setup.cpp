@@ -8,6 +8,30 @@
 
 namespace mdsph::sph {
 
+namespace {
+
+// The advice after a failed time-step check. `material` is the limit of the material alone,
+// cfl h / c_L (the particle at rest, no force): when dt is within it, the velocity or the
+// acceleration of the particle made the limit small, which means the state had already blown up,
+// and a dt computed from that state is no cure.
+std::string advice(double dt, double limit, double material) {
+  std::ostringstream os;
+  if (dt > material) {
+    os << "; use dt <= " << material
+       << " ps (cfl h/c_L of the material at rest; large velocities or forces lower it further)";
+    return os.str();
+  }
+  os << "; dt is within the limit of the material at rest (cfl h/c_L = " << material
+     << " ps), so this particle's velocity or acceleration had already grown out of bounds: the "
+        "state blew up before this step, and a time step of "
+     << limit
+     << " ps, computed from it, would not cure it. Look for the cause in the steps before (the "
+        "drive, the material, overlapping particles; the first output frames)";
+  return os.str();
+}
+
+}  // namespace
+
 void check_time_step(const Scene& scene, double h, double cfl, bool with_forces,
                      const std::string& engine) {
   const auto& ps = scene.particles;
@@ -40,7 +64,7 @@ void check_time_step(const Scene& scene, double h, double cfl, bool with_forces,
   if (scene.dt <= limit) return;
   std::ostringstream os;
   os << "time step " << scene.dt << " ps exceeds the SPH limit " << limit << " ps = " << why
-     << "; use dt <= " << limit << " ps";
+     << advice(scene.dt, limit, cfl * h / cL);
   throw NumericalError(engine, scene.step, ps.id()[who], os.str());
 }
 
@@ -73,10 +97,11 @@ void check_time_step(const Scene& scene, const std::vector<double>& h_of,
      << limit * s << " ps with h = " << h_of[i] << " Å, c_L = " << cL
      << " Å/ps, |v| = " << ps.v()[i].norm() << " Å/ps";
   if (with_forces) os << ", |a| = " << a << " Å/ps²";
-  if (stride)
+  const double material = cfl * h_of[i] / cL;
+  if (stride && scene.dt * s > material)
     os << "; lower dt or TLSPH{mts_cfl}";
   else
-    os << "; use dt <= " << limit << " ps";
+    os << advice(scene.dt * s, limit * s, material);
   throw NumericalError(engine, scene.step, ps.id()[i], os.str());
 }
 

@@ -48,8 +48,8 @@ ParamSchema TLSPH::schema() {
                      "steps (s_i a power of two from its CFL limit mts_cfl h_i / c_L, no larger "
                      "than its neighbours'), applied as impulses of s_i dt (impulse r-RESPA; "
                      "momentum exact). false: every step"));
-  s.push_back(p_int("max_stride", 16, 1, 1024, "steps",
-                    "mts: the largest stride s_i (a power of two)"));
+  s.push_back(
+      p_int("max_stride", 16, 1, 1024, "steps", "mts: the largest stride s_i (a power of two)"));
   s.push_back(p_real("mts_cfl", 0.25, 0.01, 1.0, "",
                      "mts: Courant factor that sets the strides, s_i dt <= mts_cfl h_i / c_L "
                      "(the guard's cfl still checks s_i dt)"));
@@ -79,8 +79,8 @@ void TLSPH::declare(FieldAccess& access) const {
   access.reads("mass");
   access.reads("kind");
   access.reads("force");
-  access.writes("force");
-  access.writes("density");
+  access.accumulates("force");
+  access.writes_part("density");
   access.writes("deviatoric_stress");
   access.writes("plastic_strain");
   access.writes("yielded");
@@ -95,11 +95,12 @@ void TLSPH::declare(FieldAccess& access) const {
   access.writes("deformation_rate");
   access.writes("velocity_gradient");
   access.writes("piola_stress_corrected");
-  access.writes("smoothing_length");  // 0 entries (not given by the scene) become the sph{} h
+  access.writes_part("smoothing_length");  // 0 entries (not given by the scene) become the sph{} h
   if (mts_) access.writes("time_stride");
   // TLSPH keeps its own reference pairs; a CellBinner listed with it (coupled engines) builds
   // at least the kernel support.
   access.needs_neighbors(access.sph().support());
+  access.computes_pairs("SPH forces of the SPH-SPH pairs");
 }
 
 void TLSPH::setup(Scene& scene) {
@@ -226,7 +227,8 @@ void TLSPH::build_graded_pairs(const Scene& scene) {
       levels.push_back(hs[i]);
   std::sort(levels.begin(), levels.end());
   std::vector<int> level(n, -1);
-  std::vector<Vec3> lo(levels.size(), Vec3::Constant(1e300)), hi(levels.size(), Vec3::Constant(-1e300));
+  std::vector<Vec3> lo(levels.size(), Vec3::Constant(1e300)),
+      hi(levels.size(), Vec3::Constant(-1e300));
   for (std::size_t i = 0; i < n; ++i) {
     if (kind[i] != int(Kind::SPH)) continue;
     const int l = int(std::lower_bound(levels.begin(), levels.end(), hs[i]) - levels.begin());
@@ -249,7 +251,8 @@ void TLSPH::build_graded_pairs(const Scene& scene) {
       // a == b); periodic axes are not pruned.
       auto near = [&](std::size_t i, int other) {
         for (int d = 0; d < 3; ++d)
-          if (!scene.box.periodic[d] && (X[i][d] < lo[other][d] - rc || X[i][d] > hi[other][d] + rc))
+          if (!scene.box.periodic[d] &&
+              (X[i][d] < lo[other][d] - rc || X[i][d] > hi[other][d] + rc))
             return false;
         return true;
       };
@@ -266,8 +269,9 @@ void TLSPH::build_graded_pairs(const Scene& scene) {
       list.build(scene.box, x, threads);  // wraps x
       for_each_list_entry(list, [&](std::size_t e, std::size_t qi, std::size_t qj) {
         const std::size_t i = idx[qi], j = idx[qj];
-        const bool wanted = a == b ? level[i] == a && level[j] == a
-                                   : (level[i] == a && level[j] == b) || (level[i] == b && level[j] == a);
+        const bool wanted =
+            a == b ? level[i] == a && level[j] == a
+                   : (level[i] == a && level[j] == b) || (level[i] == b && level[j] == a);
         if (!wanted) return;
         const Vec3 Xij = x[qj] + list.shift[list.image[e]] - x[qi];
         const double r = Xij.norm();

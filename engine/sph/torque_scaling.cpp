@@ -67,8 +67,8 @@ void TorqueScaling::declare(FieldAccess& access) const {
   access.reads("neighbors");
   access.reads("sph_pair_forces");
   access.reads("force");
-  access.writes("force");
-  access.writes("observables");
+  access.accumulates("force");
+  access.accumulates("observables");
 }
 
 void TorqueScaling::setup(Scene& scene) {
