@@ -3,6 +3,7 @@
 // lua/scene_params.cpp, lua/builder_functions.cpp and lua/engine_functions.cpp.
 #include "lua/scene_script.hpp"
 
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -39,20 +40,23 @@ int l_strict_index(lua_State* L) {
 }
 
 // error(x) with x not a string (a table, nil, a number...): name the scene line and the type
-// instead of printing a table address. Strings already carry their file:line.
+// instead of printing a table address. Strings already carry their file:line. The message is
+// built in C++ and copied out before the one Lua call that may raise (the binding's rule).
 int message_handler(lua_State* L) {
   const int t = lua_type(L, 1);
   if (t == LUA_TSTRING) return 1;
-  std::string where = scene_location(L);
-  std::string msg = where + ": the scene raised an error with " +
-                    (t == LUA_TNIL ? std::string("nil") : std::string("a ") + luaL_typename(L, 1)) +
-                    " instead of a message; write error(\"what went wrong\")";
-  if (t == LUA_TNUMBER || t == LUA_TBOOLEAN) {
-    msg += " (the value was ";
-    msg += luaL_tolstring(L, 1, nullptr);
-    msg += ")";
+  char text[4096];
+  {
+    std::ostringstream os;
+    os << scene_location(L) << ": the scene raised an error with "
+       << (t == LUA_TNIL ? std::string("nil") : std::string("a ") + lua_typename(L, t))
+       << " instead of a message; write error(\"what went wrong\")";
+    if (t == LUA_TNUMBER) os << " (the value was " << lua_tonumber(L, 1) << ")";
+    if (t == LUA_TBOOLEAN)
+      os << " (the value was " << (lua_toboolean(L, 1) ? "true" : "false") << ")";
+    std::snprintf(text, sizeof text, "%s", os.str().c_str());
   }
-  lua_pushlstring(L, msg.data(), msg.size());
+  lua_pushstring(L, text);
   return 1;
 }
 

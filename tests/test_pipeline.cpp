@@ -309,7 +309,7 @@ TEST_CASE("wiring: one owner per field, file and pair set; both engines named wi
             "two_sph_forces.lua:9: SPHForce computes the SPH forces of the SPH-SPH pairs, "
             "which SPHForce ("));
   CHECK(has(text, "two_sph_forces.lua:8) already computes"));
-  // An owner after an accumulator would discard the sum.
+  // An owner after an accumulator would discard the sum: the accumulator reads the field first.
   rc = plan("reset_late",
             std::string("  CellBinner {}, SPHDensity {},\n") + kStress +
                 "  SPHForce {},\n"    // line 8
@@ -317,8 +317,7 @@ TEST_CASE("wiring: one owner per field, file and pair set; both engines named wi
                 "  Integrator {} }\n",
             text);
   CHECK(rc == kExitBadInput);
-  CHECK(has(text, "reset_late.lua:9: ForceReset sets 'force' after SPHForce ("));
-  CHECK(has(text, "reset_late.lua:8) added to it"));
+  CHECK(has(text, "reset_late.lua:8: SPHForce reads 'force', which is written only by ForceReset"));
   // Two writers of one output file; two History files with their own names plan.
   rc = plan("two_files",
             "  ForceReset {}, Integrator {},\n"

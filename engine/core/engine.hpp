@@ -69,8 +69,9 @@ class FieldAccess {
   //                  scratch. At most one engine of a scene may own a field (two Integrators
   //                  both own position and velocity: refused).
   //  accumulates(f)  the engine adds its contribution to f (forces += pair forces, history
-  //                  columns to the observables). Any number of engines may accumulate; an owner
-  //                  of f listed after an accumulator would discard its contribution (refused).
+  //                  columns to the observables). Any number of engines may accumulate. Force
+  //                  engines also read `force`, so an owner listed after one (ForceReset, which
+  //                  would discard the sum) is an order error.
   //  writes_part(f)  the engine corrects or fills in part of f next to its owner (CellBinner
   //                  wraps positions, RigidDriver places its group, BridgeForce writes the
   //                  transition atoms' stress). Any number.

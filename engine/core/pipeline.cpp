@@ -24,7 +24,9 @@ void located(const Engine& e, Fn&& fn) {
     fn();
   } catch (const ConfigError& err) {
     if (!err.where().empty()) throw;
-    throw ConfigError(e.name() + ": " + err.what(), e.origin());
+    const std::string what = err.what();
+    const bool named = what.rfind(e.name() + ":", 0) == 0 || what.rfind(e.name() + " ", 0) == 0;
+    throw ConfigError(named ? what : e.name() + ": " + what, e.origin());
   }
 }
 
@@ -57,18 +59,15 @@ void Pipeline::declare(const Scene& scene) {
 }
 
 // One owner per field, per output file and per pair interaction (FieldAccess::writes,
-// writes_file, computes_pairs); an owner after an accumulator of the same field would discard
-// what it added. Each message names both engines with their scene file:line.
+// writes_file, computes_pairs). Each message names both engines with their scene file:line.
+// (ForceReset after a force engine is an order error: force engines read `force` too.)
 void Pipeline::check_wiring() const {
-  std::map<std::string, std::size_t> owner, first_accumulator, file_writer, pair_engine;
+  std::map<std::string, std::size_t> owner, file_writer, pair_engine;
   for (std::size_t k = 0; k < engines_.size(); ++k) {
     const Engine& e = *engines_[k];
     const FieldAccess& a = access_[k];
     for (const auto& f : a.writes()) {
-      if (!a.owns(f)) {
-        if (contains(a.accumulated(), f)) first_accumulator.emplace(f, k);
-        continue;
-      }
+      if (!a.owns(f)) continue;
       if (auto it = owner.find(f); it != owner.end() && it->second != k) {
         const Engine& first = *engines_[it->second];
         std::string why = "only one engine may set a field";
@@ -79,11 +78,6 @@ void Pipeline::check_wiring() const {
                           e.origin());
       }
       owner.emplace(f, k);
-      if (auto it = first_accumulator.find(f); it != first_accumulator.end())
-        throw ConfigError(e.name() + " sets '" + f + "' after " + where(*engines_[it->second]) +
-                              " added to it, which would discard that contribution; list " +
-                              e.name() + " before " + engines_[it->second]->name(),
-                          e.origin());
     }
     for (const auto& file : a.files()) {
       if (auto it = file_writer.find(file); it != file_writer.end() && it->second != k)
