@@ -265,7 +265,16 @@ __CASES__
 2 ;; calibrate: hardening must be swift, ludwik or linear ;; calibrate $D/too_few_points.csv --hardening soft
 2 ;; calibrate: convention must be paper or consistent ;; calibrate $D/too_few_points.csv --convention mine
 2 ;; for option '--max-strain' is invalid ;; calibrate $D/too_few_points.csv --max-strain lots
-# ---- output folder: see the pending list ----------------------------------------------------
+# ---- output folder, checkpoints and restarts (the full-disk cases are tests/robustness/disk_full.sh)
+2 ;; cannot create output folder /proc/x ;; run $SRC/scenes/lj_crystal.lua --set cells=2 --steps 1 --out /proc/x
+2 ;; cannot create output folder .*README\.md: Not a directory ;; run $SRC/scenes/lj_crystal.lua --set cells=2 --steps 1 --out $SRC/README.md
+2 ;; --checkpoint-every must be 0 \(off\) or a number of steps, got -5 ;; run $SRC/scenes/lj_crystal.lua --set cells=2 --steps 1 --checkpoint-every -5 --out $T/ck
+2 ;; for option '--checkpoint-every' is invalid ;; run $SRC/scenes/lj_crystal.lua --checkpoint-every often --out $T/ck
+2 ;; --restart: .*nothere\.mdsph is not a checkpoint file \(it does not exist\) ;; run $SRC/scenes/lj_crystal.lua --restart $T/nothere.mdsph
+2 ;; --restart: .*is not a checkpoint file ;; run $SRC/scenes/lj_crystal.lua --restart $SRC/scenes
+2 ;; --restart: .*lj_crystal\.lua is not a valid mdsph checkpoint: it does not start with the checkpoint signature ;; run $SRC/scenes/lj_crystal.lua --restart $SRC/scenes/lj_crystal.lua --out $T/ck2
+2 ;; cannot be combined with --overwrite ;; run $SRC/scenes/lj_crystal.lua --restart $T/x.mdsph --overwrite
+2 ;; holds files of an earlier run \(history\.csv, particles\.pvd, particles_000000\.vtu\): give --overwrite ;; run $SRC/scenes/lj_crystal.lua --set cells=2 --steps 0 --out $D/earlier_run
 pending:
 # Pending: known failures waiting for a fix by another change; run them with --pending.
 # The extended-XYZ reader (more atom lines than the count says are ignored today):
@@ -276,7 +285,3 @@ pending:
 2 ;; nan_value\.csv:7: .*nan ;; calibrate $D/nan_value.csv
 2 ;; inf_value\.csv:7: .*inf ;; calibrate $D/inf_value.csv
 2 ;; long_row\.csv:7: .*(long|cells|columns) ;; calibrate $D/long_row.csv
-# Safe output (an output folder that cannot be made is an I/O error, exit status 4; today it is
-# exit status 2 with the same message):
-4 ;; cannot create output folder /proc/x ;; run $SRC/scenes/lj_crystal.lua --set cells=2 --steps 1 --out /proc/x
-4 ;; cannot create output folder .*README\.md: Not a directory ;; run $SRC/scenes/lj_crystal.lua --set cells=2 --steps 1 --out $SRC/README.md
