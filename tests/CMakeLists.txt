@@ -16,10 +16,17 @@ target_compile_definitions(mdsph_tests PRIVATE MDSPH_SOURCE_DIR="${CMAKE_SOURCE_
 # (bridge took 13 min of wall clock for 5 min of CPU there), at least 300 s.
 set(MDSPH_TEST_TIMEOUTS threads=900 graded=900 bridge=1800 rotation=1200 scenes=900 sph=900 tlsph=900 calibration=900
                         nve=900 constitutive=600 output=600)
+# MDSPH_TEST_EXCLUDE: doctest test-case names (wildcards, comma-separated) that every entry
+# leaves out; the sanitizer pass of the CI (.ci/sanitize.sh) sets it to skip its slowest cases.
+set(MDSPH_TEST_EXCLUDE "" CACHE STRING "doctest test cases (wildcards, comma-separated) to skip")
+set(MDSPH_TEST_FLAGS --no-intro=true)
+if(MDSPH_TEST_EXCLUDE)
+  list(APPEND MDSPH_TEST_FLAGS "--test-case-exclude=${MDSPH_TEST_EXCLUDE}")
+endif()
 foreach(src IN LISTS MDSPH_TEST_SOURCES)
   get_filename_component(stem ${src} NAME_WE)
   string(REGEX REPLACE "^test_" "" name ${stem})
-  add_test(NAME ${name} COMMAND mdsph_tests --no-intro=true --source-file=*/${stem}.cpp)
+  add_test(NAME ${name} COMMAND mdsph_tests ${MDSPH_TEST_FLAGS} --source-file=*/${stem}.cpp)
   set(timeout 300)
   foreach(entry IN LISTS MDSPH_TEST_TIMEOUTS)
     if(entry MATCHES "^${name}=([0-9]+)$")
@@ -57,4 +64,10 @@ if(SYSTEM_PYTHON3)
   add_test(NAME viz_scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viz_scripts.sh
                                     $<TARGET_FILE:mdsph> ${CMAKE_SOURCE_DIR})
   set_tests_properties(viz_scripts PROPERTIES TIMEOUT 300)
+endif()
+
+# libFuzzer targets (clang, with MDSPH_SANITIZE=ON): tests/fuzz/run.sh, docs/fuzzing.md.
+option(MDSPH_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
+if(MDSPH_FUZZ)
+  add_subdirectory(fuzz)
 endif()

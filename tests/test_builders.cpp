@@ -89,6 +89,57 @@ TEST_CASE("extended XYZ: box, periodicity, species masses and origin from the he
   CHECK(t.particles.x()[2].isApprox(Vec3(4, 5, 6)));
 }
 
+TEST_CASE("extended XYZ: bad files give ConfigError with file:line and what was expected") {
+  const auto dir = test::temp_dir("xyz_bad");
+  const std::string header = "Lattice=\"10 0 0 0 10 0 0 0 10\" Properties=species:S:1:pos:R:3\n";
+  // The message of reading `text`, which must be refused.
+  auto error_of = [&](const std::string& name, const std::string& text) {
+    const auto path = (dir / name).string();
+    std::ofstream(path) << text;
+    Scene s;
+    try {
+      read_extended_xyz(s, path, Kind::MD, {});
+    } catch (const ConfigError& e) {
+      return e.message();
+    }
+    FAIL("no ConfigError for " << name);
+    return std::string();
+  };
+  auto path_of = [&](const std::string& name) { return (dir / name).string(); };
+  // Fewer atom lines than line 1 says: the line where the next atom was expected.
+  std::string m = error_of("few.xyz", "3\n" + header + "Al 0 0 0\nAl 1 1 1\n");
+  CHECK(m.find(path_of("few.xyz") + ":5") == 0);
+  CHECK(m.find("line 1 says 3 atoms but the file ends after 2 atom lines") != std::string::npos);
+  // More: the first line after the n atoms that is not blank (trailing blank lines are fine).
+  m = error_of("many.xyz", "1\n" + header + "Al 0 0 0\n\nAl 1 1 1\n");
+  CHECK(m.find(path_of("many.xyz") + ":5") == 0);
+  CHECK(m.find("line 1 says 1 atoms but more lines follow them") != std::string::npos);
+  {
+    const auto ok = path_of("trailing_blank.xyz");
+    std::ofstream(ok) << "1\n" << header << "Al 0 0 0\n\n  \n";
+    Scene s;
+    CHECK(read_extended_xyz(s, ok, Kind::MD, {}) == 1);
+  }
+  // A blank line among the atoms.
+  m = error_of("blank.xyz", "2\n" + header + "Al 0 0 0\n\nAl 1 1 1\n");
+  CHECK(m.find(path_of("blank.xyz") + ":4: blank line where atom 2 of 2") == 0);
+  // Line 1 must be a count and nothing else.
+  m = error_of("count.xyz", "2 atoms\n" + header + "Al 0 0 0\nAl 1 1 1\n");
+  CHECK(m.find(path_of("count.xyz") + ":1: line 1 must be the number of atoms") == 0);
+  // Properties: counts must be whole numbers, and pos must have 3 columns (it once read past
+  // the end of the line: columns were counted from a negative or short count).
+  m = error_of("negative.xyz",
+               "1\nLattice=\"10 0 0 0 10 0 0 0 10\" Properties=species:S:1:x:R:-5:pos:R:3\n"
+               "Al 0 0 0\n");
+  CHECK(m.find("the count of 'x' must be a whole number from 1 to 1000") != std::string::npos);
+  m = error_of("short_pos.xyz",
+               "1\nLattice=\"10 0 0 0 10 0 0 0 10\" Properties=species:S:1:pos:R:1\nAl 0\n");
+  CHECK(m.find(":2: Properties: 'pos' must have 3 columns, got 1") != std::string::npos);
+  // A non-finite box.
+  m = error_of("huge.xyz", "0\nLattice=\"1e308 0 0 0 10 0 0 0 10\" Origin=\"1e308 0 0\"\n");
+  CHECK(m.find("the box finite") != std::string::npos);
+}
+
 TEST_CASE("parameter validation: types, ranges, choices, unknown keys, defaults") {
   const ParamSchema schema = {p_real("r", 1.0, 0.0, 2.0, "Å", "a length"),
                               p_int("n", 3, 1, {}, "", "a count"),

@@ -9,6 +9,7 @@
 
 #include "approx.hpp"
 #include "engine/app/calibration.hpp"
+#include "engine/core/errors.hpp"
 #include "engine/core/units.hpp"
 #include "engine/material/constitutive.hpp"
 #include "engine/sph/sph_stress.hpp"
@@ -83,6 +84,22 @@ TEST_CASE("Calibration: the 0 K LJ uniaxial-strain curve gives Table 1's E, nu, 
       CHECK(c.syy[k] == test::rel(3.264, 0.002));
       CHECK(c.sxx[k] == test::rel(1.824, 0.002));
     }
+
+  // The same curve cut at 2 % strain, before its yield at 2.25 %: no drop, and the slope only
+  // bends (the tangent reaches 90 % of the initial slope near 1.1 %, where the kink reading would
+  // put sigma_y at half its value). The fit refuses it.
+  calibration::Curve cut;
+  for (std::size_t k = 0; k < c.eps.size() && c.eps[k] <= 0.02; ++k) {
+    cut.eps.push_back(c.eps[k]), cut.eps_lat.push_back(c.eps_lat[k]);
+    cut.syy.push_back(c.syy[k]), cut.sxx.push_back(c.sxx[k]), cut.szz.push_back(c.szz[k]);
+  }
+  try {
+    (void)calibration::fit(cut, {});
+    FAIL("a curve cut before yield was fitted");
+  } catch (const ConfigError& e) {
+    MESSAGE(e.what());
+    CHECK(std::string(e.what()).find("cut before yield") != std::string::npos);
+  }
 
   // The fitted material file loads in a scene and gives the same numbers.
   const auto file = (dir / "material.lua").string();
@@ -170,5 +187,26 @@ TEST_CASE("calibrate command: table, material file, bad input") {
   std::ostringstream o3, e3;
   CHECK(run_cli({"calibrate", csv, "--hardening", "hollomon"}, o3, e3) == 2);
   CHECK(e3.str().find("swift, ludwik or linear") != std::string::npos);
+
+  // A NaN, inf or text cell, or a short row: exit 2 with file:line and the column, and no
+  // material file (a NaN once went through the fit into it as nu = nan).
+  const std::string header = "step,strain_yy[1],strain_xx[1],box_yy[GPa],box_xx[GPa],box_zz[GPa]\n";
+  for (const std::string bad : {"nan", "inf", "-nan", "1.5x", "", "abc"}) {
+    const auto bad_csv = (dir / "bad.csv").string();
+    std::ofstream(bad_csv) << header << "0,0,0,0,0,0\n1,1e-4,0,0.03," << bad << ",0.015\n";
+    const auto material = dir / "bad.lua";
+    std::ostringstream o4, e4;
+    CHECK(run_cli({"calibrate", bad_csv, "--material", material.string()}, o4, e4) == 2);
+    CHECK(e4.str().find(bad_csv + ":3: column 5 (box_xx[GPa]): '" + bad +
+                        "' is not a finite number") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(material));
+  }
+  {
+    const auto short_csv = (dir / "short.csv").string();
+    std::ofstream(short_csv) << header << "0,0,0,0,0,0\n1,1e-4,0,0.03\n";
+    std::ostringstream o5, e5;
+    CHECK(run_cli({"calibrate", short_csv}, o5, e5) == 2);
+    CHECK(e5.str().find(short_csv + ":3: short row") != std::string::npos);
+  }
   std::filesystem::remove_all(dir);
 }

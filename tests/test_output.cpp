@@ -63,7 +63,9 @@ TEST_CASE("lj_crystal writes a PVD series whose VTU files carry every listed arr
                                                 {"velocity", 3}, {"force", 3},
                                                 {"mass", 1},     {"potential_energy", 1},
                                                 {"stress", 6},   {"von_mises", 1}};
-  for (const auto& [name, comps] : arrays) {
+  for (const auto& entry : arrays) {  // not a structured binding: INFO captures it (clang 14)
+    const char* name = entry.first;
+    const int comps = entry.second;
     vtkDataArray* a = pd->GetArray(name);
     INFO("array " << name);
     REQUIRE(a != nullptr);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -72,13 +73,19 @@ std::array<double, 2> nelder_mead(Fn f, std::array<double, 2> start, std::array<
 Curve read_history(const std::string& path, const std::string& prefix) {
   std::ifstream in(path);
   if (!in) throw ConfigError("calibrate: cannot open '" + path + "'");
+  return read_history(in, path, prefix);
+}
+
+Curve read_history(std::istream& in, const std::string& path, const std::string& prefix) {
   std::string line;
   if (!std::getline(in, line)) throw ConfigError("calibrate: '" + path + "' is empty");
   std::map<std::string, std::size_t> col;
+  std::vector<std::string> names;  // header name of each column
   {
     std::stringstream ss(line);
     std::string name;
-    for (std::size_t k = 0; std::getline(ss, name, ','); ++k) col[strip_unit(name)] = k;
+    for (std::size_t k = 0; std::getline(ss, name, ','); ++k)
+      col[strip_unit(name)] = k, names.push_back(name);
   }
   const std::array<std::string, 5> need = {"strain_yy", "strain_xx", prefix + "_yy", prefix + "_xx",
                                            prefix + "_zz"};
@@ -89,21 +96,36 @@ Curve read_history(const std::string& path, const std::string& prefix) {
                         prefix + "_yy, " + prefix + "_xx, " + prefix + "_zz)");
   Curve c;
   std::size_t row = 1;
+  auto blank = [](const std::string& s) {
+    return std::all_of(s.begin(), s.end(),
+                       [](char ch) { return std::isspace(static_cast<unsigned char>(ch)); });
+  };
   while (std::getline(in, line)) {
     ++row;
+    if (blank(line)) continue;
+    const std::string where = "calibrate: " + path + ":" + std::to_string(row) + ": ";
     std::vector<double> v;
     std::stringstream ss(line);
     std::string cell;
     while (std::getline(ss, cell, ',')) {
+      // A finite number, with nothing but blanks after it: NaN, inf and "1.5x" are refused (a
+      // NaN row would go through the fit into the material file as nu = nan).
       char* end = nullptr;
-      v.push_back(std::strtod(cell.c_str(), &end));
-      if (end == cell.c_str())
-        throw ConfigError("calibrate: " + path + ":" + std::to_string(row) + ": '" + cell +
-                          "' is not a number");
+      const double d = std::strtod(cell.c_str(), &end);
+      const bool number = end != cell.c_str() && blank(std::string(end));
+      if (!number || !std::isfinite(d)) {
+        const std::size_t k = v.size();
+        throw ConfigError(where + "column " + std::to_string(k + 1) +
+                          (k < names.size() ? " (" + names[k] + ")" : std::string()) + ": '" +
+                          cell + "' is not a finite number");
+      }
+      v.push_back(d);
     }
     auto at = [&](const std::string& n) {
       if (col.at(n) >= v.size())
-        throw ConfigError("calibrate: " + path + ":" + std::to_string(row) + ": short row");
+        throw ConfigError(where + "short row: " + std::to_string(v.size()) +
+                          " values, no column '" + n + "' (column " +
+                          std::to_string(col.at(n) + 1) + ")");
       return v[col.at(n)];
     };
     c.eps.push_back(at("strain_yy"));
@@ -154,6 +176,29 @@ Fit fit(const Curve& c, const Options& o) {
     }
   }
   if (ky <= k1) throw ConfigError("calibrate: the curve does not yield before max_strain");
+  if (!f.dropped) {
+    // A curve that yields leaves its initial slope at a kink (J2: the tangent jumps from E to
+    // the hardening tangent within a step or two). An elastic branch that only bends, like the
+    // LJ curve before its drop, crosses 0.9 of the initial slope gradually: then the curve was
+    // cut before it yields, and the kink found would put sigma_y at about half its true value.
+    // Test: the secant over the last fifth of the elastic branch keeps 95 % of the initial slope.
+    const double s0 = (c.syy[k1 + 1] - c.syy[k1]) / (c.eps[k1 + 1] - c.eps[k1]);
+    const std::size_t k_lo = k1 + (ky - k1) * 4 / 5;
+    if (k_lo < ky) {
+      const double s_end = (c.syy[ky] - c.syy[k_lo]) / (c.eps[ky] - c.eps[k_lo]);
+      if (!(s_end >= 0.95 * s0)) {
+        char buf[512];
+        std::snprintf(buf, sizeof buf,
+                      "calibrate: sigma_yy neither drops nor leaves its initial slope at a kink: "
+                      "the slope falls gradually, from %.4g GPa at the start to %.4g GPa before "
+                      "strain %.5f (sigma_yy = %.4g GPa). The curve looks cut before yield (it "
+                      "ends at strain %.5f, sigma_yy = %.4g GPa); run the tension test further "
+                      "(scenes/tension_md.lua --set strain=...).",
+                      s0, s_end, c.eps[ky], c.syy[ky], c.eps[n - 1], c.syy[n - 1]);
+        throw ConfigError(buf);
+      }
+    }
+  }
   f.yield_index = ky;
   f.eps_y = c.eps[ky];
   f.sigma_y = c.syy[ky];

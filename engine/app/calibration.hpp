@@ -3,8 +3,11 @@
 //
 // The curve is sigma_yy(eps_yy) of a tension test along y with its lateral stresses (uniaxial
 // strain) or lateral strain (uniaxial stress). The fit reads it the way the paper's numbers read:
-//   yield: the first drop of sigma_yy (the LJ cutoff event), or where the curve first leaves its
-//          initial slope by more than 0.5 % when it does not drop (a J2 curve);
+//   yield: the first drop of sigma_yy (the LJ cutoff event), or where the tangent first falls
+//          below 90 % of the initial slope when it does not drop (a J2 curve). Without a drop
+//          the curve must leave its slope at a kink: if it bends gradually (the secant over the
+//          last fifth of the elastic branch is under 95 % of the initial slope) it was cut
+//          before yield, and the fit refuses it (ConfigError);
 //   E    = sigma_yy / eps_yy at yield (the secant modulus; the slope for a linear elastic branch);
 //   nu   = sigma_xx / (sigma_xx + sigma_yy) (uniaxial strain) or -eps_xx / eps_yy (uniaxial
 //          stress), averaged over the first tenth of the elastic branch;
@@ -16,6 +19,7 @@
 //          sigma_y + H eps_p.
 #pragma once
 
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -48,10 +52,15 @@ struct Fit {
 };
 
 // Read a history.csv: columns strain_yy, strain_xx and box_yy, box_xx, box_zz (names without the
-// [unit]; `prefix` replaces "box"). ConfigError naming the file and the missing column.
+// [unit]; `prefix` replaces "box"). ConfigError naming the file and the missing column, or the
+// file:row of a cell that is not a finite number (NaN, inf, text) or of a short row. Blank lines
+// are skipped.
 Curve read_history(const std::string& path, const std::string& prefix = "box");
+// The same from a stream; `path` names it in the messages.
+Curve read_history(std::istream& in, const std::string& path, const std::string& prefix = "box");
 
-// The fit above. ConfigError if the curve is too short, never yields or never hardens.
+// The fit above. ConfigError if the curve is too short, never yields, is cut before yield or
+// never hardens.
 Fit fit(const Curve& c, const Options& o);
 
 // The paper's Table 1 layout, this fit next to the paper's numbers.

@@ -1,7 +1,9 @@
 #include "engine/build/builders.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <numeric>
 #include <random>
@@ -106,6 +108,8 @@ double standard_mass(const std::string& s) {
 
 namespace {
 
+using uchar = unsigned char;
+
 // key=value pairs of an extended-XYZ comment line; values may be "quoted".
 std::map<std::string, std::string> parse_header(const std::string& line) {
   std::map<std::string, std::string> kv;
@@ -155,13 +159,22 @@ std::size_t read_extended_xyz(Scene& scene, const std::string& path, Kind kind,
                               const std::map<std::string, double>& masses) {
   std::ifstream in(path);
   if (!in) throw ConfigError("cannot open extended-XYZ file '" + path + "'");
+  return read_extended_xyz(scene, in, path, kind, masses);
+}
+
+std::size_t read_extended_xyz(Scene& scene, std::istream& in, const std::string& path, Kind kind,
+                              const std::map<std::string, double>& masses) {
   std::string line;
-  auto where = [&](int l) { return path + ":" + std::to_string(l); };
+  auto where = [&](long l) { return path + ":" + std::to_string(l); };
+  auto blank = [](const std::string& s) {
+    return std::all_of(s.begin(), s.end(), [](char c) { return std::isspace(uchar(c)); });
+  };
   if (!std::getline(in, line)) throw ConfigError("empty file, expected the atom count", where(1));
   long n = -1;
   {
     std::istringstream is(line);
-    if (!(is >> n) || n < 0)
+    std::string rest;
+    if (!(is >> n) || n < 0 || (is >> rest))
       throw ConfigError("line 1 must be the number of atoms, got \"" + line + "\"", where(1));
   }
   if (!std::getline(in, line)) throw ConfigError("missing comment line (Lattice=...)", where(2));
@@ -197,24 +210,44 @@ std::size_t read_extended_xyz(Scene& scene, const std::string& path, Kind kind,
     if (a != 3) throw ConfigError("pbc must hold 3 flags (T or F)", where(2));
   }
   // Properties: name:type:count triples. We need species and pos; mass and velo are optional.
-  std::string props = kv.count("properties") ? kv["properties"] : "species:S:1:pos:R:3";
+  // The columns we read must have the count we read from them (species 1, pos 3, mass 1,
+  // velo 3); other columns are skipped, whatever their count (1 to kMaxCount).
+  const std::string props = kv.count("properties") ? kv["properties"] : "species:S:1:pos:R:3";
+  constexpr long kMaxCount = 1000;
   int col = 0, c_species = -1, c_pos = -1, c_mass = -1, c_velo = -1;
   {
     std::vector<std::string> parts;
     std::stringstream ss(props);
     std::string item;
     while (std::getline(ss, item, ':')) parts.push_back(item);
-    if (parts.size() % 3 != 0)
+    if (parts.empty() || parts.size() % 3 != 0)
       throw ConfigError("Properties must be name:type:count triples, got \"" + props + "\"",
                         where(2));
     for (std::size_t p = 0; p < parts.size(); p += 3) {
       const std::string& nm = parts[p];
-      const int count = std::atoi(parts[p + 2].c_str());
-      if (nm == "species") c_species = col;
-      if (nm == "pos") c_pos = col;
-      if (nm == "mass" || nm == "masses") c_mass = col;
-      if (nm == "velo" || nm == "vel" || nm == "velocities") c_velo = col;
-      col += count;
+      const std::string& cs = parts[p + 2];
+      char* end = nullptr;
+      const long count = std::strtol(cs.c_str(), &end, 10);
+      if (cs.empty() || *end != '\0' || count < 1 || count > kMaxCount)
+        throw ConfigError("Properties: the count of '" + nm +
+                              "' must be a whole number from 1 to " + std::to_string(kMaxCount) +
+                              ", got \"" + cs + "\"",
+                          where(2));
+      auto need = [&](long want) {
+        if (count != want)
+          throw ConfigError("Properties: '" + nm + "' must have " + std::to_string(want) +
+                                " column" + (want == 1 ? "" : "s") + ", got " + cs,
+                            where(2));
+        return col;
+      };
+      if (nm == "species") c_species = need(1);
+      if (nm == "pos") c_pos = need(3);
+      if (nm == "mass" || nm == "masses") c_mass = need(1);
+      if (nm == "velo" || nm == "vel" || nm == "velocities") c_velo = need(3);
+      col += int(count);
+      if (col > kMaxCount)
+        throw ConfigError("Properties: more than " + std::to_string(kMaxCount) + " columns",
+                          where(2));
     }
     if (c_species < 0 || c_pos < 0)
       throw ConfigError("Properties must contain species:S:1 and pos:R:3, got \"" + props + "\"",
@@ -224,17 +257,24 @@ std::size_t read_extended_xyz(Scene& scene, const std::string& path, Kind kind,
   scene.box.hi = origin + Vec3(lat[0], lat[4], lat[8]);
   scene.box.periodic = pbc;
   for (int a = 0; a < 3; ++a)
-    if (!(scene.box.hi[a] > scene.box.lo[a]))
-      throw ConfigError("Lattice lengths must be positive", where(2));
+    if (!(scene.box.hi[a] > scene.box.lo[a]) || !std::isfinite(scene.box.lo[a]) ||
+        !std::isfinite(scene.box.hi[a]))
+      throw ConfigError("Lattice lengths must be positive and the box finite", where(2));
+  long l = 2;  // line number of the last line read
   for (long i = 0; i < n; ++i) {
-    const int l = int(i) + 3;
+    ++l;
     if (!std::getline(in, line))
-      throw ConfigError(
-          "file ends after " + std::to_string(i) + " of " + std::to_string(n) + " atoms", where(l));
+      throw ConfigError("line 1 says " + std::to_string(n) + " atoms but the file ends after " +
+                            std::to_string(i) + " atom lines",
+                        where(l));
     std::istringstream is(line);
     std::vector<std::string> tok;
     std::string t;
     while (is >> t) tok.push_back(t);
+    if (tok.empty())
+      throw ConfigError("blank line where atom " + std::to_string(i + 1) + " of " +
+                            std::to_string(n) + " (line 1) was expected",
+                        where(l));
     if (int(tok.size()) < col)
       throw ConfigError("expected " + std::to_string(col) + " columns (" + props + "), got " +
                             std::to_string(tok.size()),
@@ -261,6 +301,14 @@ std::size_t read_extended_xyz(Scene& scene, const std::string& path, Kind kind,
     const std::size_t idx =
         scene.particles.add(kind, Vec3(num(c_pos), num(c_pos + 1), num(c_pos + 2)), m, 0);
     if (c_velo >= 0) scene.particles.v()[idx] = Vec3(num(c_velo), num(c_velo + 1), num(c_velo + 2));
+  }
+  // Only one frame, and exactly n atoms: anything but blank lines after them is refused.
+  while (std::getline(in, line)) {
+    ++l;
+    if (!blank(line))
+      throw ConfigError("line 1 says " + std::to_string(n) +
+                            " atoms but more lines follow them (only one frame is read)",
+                        where(l));
   }
   return std::size_t(n);
 }

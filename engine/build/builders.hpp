@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstdint>
+#include <istream>
 #include <optional>
 #include <string>
 
@@ -43,8 +44,12 @@ void shuffle_particles(Scene& scene, std::uint64_t seed);
 // Extended XYZ: line 1 N; line 2 with Lattice="..." (orthorhombic), optional Origin="...",
 // Properties=species:S:1:pos:R:3 (other columns allowed after pos), pbc="T T F". Sets the box and
 // appends the atoms. Masses by species from `masses` or a built-in table. ConfigError on bad
-// input, with file:line.
+// input, with file:line: among others an atom count on line 1 that disagrees with the atom lines
+// (fewer lines, or more non-blank lines after them: one frame only).
 std::size_t read_extended_xyz(Scene& scene, const std::string& path, Kind kind,
+                              const std::map<std::string, double>& masses);
+// The same from a stream; `path` names it in the messages.
+std::size_t read_extended_xyz(Scene& scene, std::istream& in, const std::string& path, Kind kind,
                               const std::map<std::string, double>& masses);
 
 double standard_mass(const std::string& species);  // amu, 0 if unknown
