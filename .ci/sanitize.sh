@@ -10,7 +10,22 @@ cd "$(dirname "$0")/.."
 # long physics run that the ASan build takes minutes over, and whose code paths the other cases
 # of its file run as well, in shorter runs:
 skip=(
-  @SKIP@
+  "Bridge: an isolated coupled slab*"      # 10^4 steps of the coupled slab, five options
+  "Bridge patch test*"                      # uniaxial strain across the interface, five options
+  "nanoindent scene*"                       # the README scene, two short runs
+  "Bridge: a compressive pulse*"            # a pulse through the hybrid slab
+  "Free spinning cylinder*"                 # two revolutions
+  "Driven cylinder*"                        # three revolutions
+  "nanoindentation (README scene*"          # test_threads: the README scene on 1 and 2 threads
+  "rotating cylinder (total-Lagrangian*"    # test_threads: the cylinder on 1 and 2 threads
+  "graded SPH: the graded plate*"           # plate periods, graded and uniform
+  "graded SPH: a longitudinal pulse*"       # a pulse through a level step
+  "graded SPH: multiple time stepping*"     # 10^4 steps (the short mts patch test stays)
+  "graded SPH: an elastic graded block*"    # 2 x 4000 steps
+  "SPH scene:*"                             # P-wave column, plate period, tension curves
+  "TLSPH scene:*"                           # plate period
+  "NVE: LJ crystal at 20 K*"                # 10 ps of NVE
+  "NVE: energy fluctuation*"                # the same at three time steps
 )
 exclude=$(IFS=,; echo "${skip[*]}")
 

@@ -309,14 +309,18 @@ int l_fcc(lua_State* L) {
     FccSpec s;
     s.a = a.real("a");
     const LValue* c = a.lua("cells");
+    // A count past the range of int would be undefined behaviour to convert (and 10^6 cells
+    // along an edge is already far past memory); counts below 1 are build_fcc's error.
+    auto count = [](double v) {
+      if (std::floor(v) != v) throw ConfigError("fcc: cells must be integers");
+      if (v > 1e6) throw ConfigError("fcc: cells must be at most 1000000 along every axis");
+      return v < 1 ? 0 : int(v);
+    };
     if (c->type == LValue::Int)
-      s.cells = {int(c->i), int(c->i), int(c->i)};
+      s.cells.fill(count(double(c->i)));
     else {
       auto v = a.numbers_of(*c, "cells", 3, "");
-      for (int k = 0; k < 3; ++k) {
-        if (std::floor(v[k]) != v[k]) throw ConfigError("fcc: cells must be integers");
-        s.cells[k] = int(v[k]);
-      }
+      for (int k = 0; k < 3; ++k) s.cells[k] = count(v[k]);
     }
     s.origin = a.vec3("origin");
     s.mass = a.real("mass");
@@ -490,6 +494,9 @@ int l_select(lua_State* L) {
     sel.axis = axis_of(a.string("axis"));
     if (const LValue* layers = a.lua("layers")) {
       auto v = a.numbers_of(*layers, "layers", 2, "layer indices, from the lowest layer = 0");
+      for (double k : v)  // past the range of int the conversion would be undefined behaviour
+        if (!(std::abs(k) <= 1e9))
+          throw ConfigError("select: layers must be layer indices within +-10^9");
       sel.layers = std::array<int, 2>{int(v[0]), int(v[1])};
       sel.spacing = a.has("spacing") ? a.real("spacing") : ld.layer_spacing[sel.axis];
       if (!(sel.spacing > 0))

@@ -96,6 +96,16 @@ TEST_CASE("bad scenes: each error class names file:line and exits with status 2"
              9, "unknown group 'bottom'");
   expect_bad("engine_not_listed", scene_text("local spare = History {}\n", kGoodList), 5,
              "History is created but not listed");
+  // Counts and layer indices past the range of int (UBSan: the conversion was undefined).
+  expect_bad("huge_cells",
+             scene_text("fcc { a = 4.0, cells = {1e10, 1, 1}, mass = 1.0 }\n", kGoodList), 5,
+             "fcc: cells must be at most 1000000 along every axis");
+  expect_bad("huge_int_cells",
+             scene_text("fcc { a = 4.0, cells = 4294967298, mass = 1.0 }\n", kGoodList), 5,
+             "fcc: cells must be at most 1000000 along every axis");
+  expect_bad("huge_layer",
+             scene_text("select { layers = {0, 1e300}, group = \"top\" }\n", kGoodList), 5,
+             "select: layers must be layer indices within +-10^9");
 }
 
 TEST_CASE("bad --set: undeclared name and wrong type exit with status 2") {
