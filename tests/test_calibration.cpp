@@ -97,7 +97,7 @@ TEST_CASE("Calibration: the 0 K LJ uniaxial-strain curve gives Table 1's E, nu, 
     (void)calibration::fit(cut, {});
     FAIL("a curve cut before yield was fitted");
   } catch (const ConfigError& e) {
-    MESSAGE(e.what());
+    MESSAGE(std::string(e.what()));
     CHECK(std::string(e.what()).find("cut before yield") != std::string::npos);
   }
 
