@@ -94,8 +94,19 @@ extern "C" const char* __asan_default_options() {
   return "max_allocation_size_mb=256:allocator_may_return_null=1";
 }
 
+namespace {
+
+// The scene file of this process, removed at exit.
+struct SceneFile {
+  std::string path = scene_path();
+  ~SceneFile() { std::remove(path.c_str()); }
+};
+
+}  // namespace
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const std::string path = scene_path();
+  static const SceneFile file;
+  const std::string& path = file.path;
   {
     std::ofstream f(path, std::ios::binary | std::ios::trunc);
     f.write(reinterpret_cast<const char*>(data), std::streamsize(size));
