@@ -327,15 +327,19 @@ int l_fcc(lua_State* L) {
     FccSpec s;
     s.a = a.real("a");
     const LValue* c = a.lua("cells");
+    // A count past the range of int would be undefined behaviour to convert (and 10^6 cells
+    // along an edge is already far past memory); counts below 1 are refused below.
+    auto checked = [](double v) {
+      if (std::floor(v) != v) throw ConfigError("fcc: cells must be integers");
+      if (v > 1e6) throw ConfigError("fcc: cells must be at most 1000000 along every axis");
+      return v;
+    };
     std::array<double, 3> n{};
     if (c->type == LValue::Int)
-      n = {double(c->i), double(c->i), double(c->i)};
+      n.fill(checked(double(c->i)));
     else {
       auto v = a.numbers_of(*c, "cells", 3, "");
-      for (int k = 0; k < 3; ++k) {
-        if (std::floor(v[k]) != v[k]) throw ConfigError("fcc: cells must be integers");
-        n[k] = v[k];
-      }
+      for (int k = 0; k < 3; ++k) n[k] = checked(v[k]);
     }
     {
       std::ostringstream what;
@@ -525,6 +529,9 @@ int l_select(lua_State* L) {
     sel.axis = axis_of(a.string("axis"));
     if (const LValue* layers = a.lua("layers")) {
       auto v = a.numbers_of(*layers, "layers", 2, "layer indices, from the lowest layer = 0");
+      for (double k : v)  // past the range of int the conversion would be undefined behaviour
+        if (!(std::abs(k) <= 1e9))
+          throw ConfigError("select: layers must be layer indices within +-10^9");
       sel.layers = std::array<int, 2>{int(v[0]), int(v[1])};
       sel.spacing = a.has("spacing") ? a.real("spacing") : ld.layer_spacing[sel.axis];
       if (!(sel.spacing > 0))
