@@ -121,6 +121,9 @@ Curve read_history(std::istream& in, const std::string& path, const std::string&
       }
       v.push_back(d);
     }
+    if (v.size() > names.size())
+      throw ConfigError(where + "long row: " + std::to_string(v.size()) +
+                        " values, the header has " + std::to_string(names.size()) + " columns");
     auto at = [&](const std::string& n) {
       if (col.at(n) >= v.size())
         throw ConfigError(where + "short row: " + std::to_string(v.size()) +

@@ -170,7 +170,7 @@ __CASES__
 2 ;; inline\.lua:2: fcc: parameter 'mass' \(number\) is required ;; plan $L ;; box { hi = { 10, 10, 10 } }\nfcc { a = 4, cells = 1 }
 2 ;; fcc_cap\.lua:2: fcc: cells = \{1000, 1000, 1000\} adds 4e\+09 particles, more than the limit of 5e\+07 ;; plan $S/fcc_cap.lua
 2 ;; inline\.lua:2: fcc: cells = \{300, 300, 300\} adds 1\.08e\+08 particles ;; plan $L ;; box { hi = { 10, 10, 10 } }\nfcc { a = 4, cells = { 300, 300, 300 }, mass = 1 }
-2 ;; inline\.lua:2: fcc: cells = \{1e\+12, 1, 1\} adds 4e\+12 particles ;; plan $L ;; box { hi = { 10, 10, 10 } }\nfcc { a = 4, cells = { 1e12, 1, 1 }, mass = 1 }
+2 ;; inline\.lua:2: fcc: cells must be at most 1000000 along every axis ;; plan $L ;; box { hi = { 10, 10, 10 } }\nfcc { a = 4, cells = { 1e12, 1, 1 }, mass = 1 }
 2 ;; inline\.lua:3: fcc: cells = \{200, 200, 200\} adds 3\.2e\+07 particles to the 32000000 already built \(6\.4e\+07 in all\), more than the limit ;; plan $L ;; box { hi = { 10, 10, 10 } }\nfcc { a = 0.05, cells = 200, mass = 1 }\nfcc { a = 0.05, cells = 200, mass = 1 }
 2 ;; block_cap\.lua:3: block: 1000 x 1000 x 1000 sites adds 1e\+09 particles ;; plan $S/block_cap.lua
 2 ;; inline\.lua:2: block: spacing and density must be positive ;; plan $L ;; box { hi = { 10, 10, 10 } }\nblock { lo = { 0, 0, 0 }, hi = { 4, 4, 4 }, spacing = 0, density = 1 }
@@ -256,9 +256,9 @@ __CASES__
 2 ;; calibrate: cannot open '.*nothere\.csv' ;; calibrate $D/nothere.csv
 2 ;; calibrate: '.*empty\.csv' is empty ;; calibrate $D/empty.csv
 2 ;; has no column 'strain_yy' ;; calibrate $D/no_columns.csv
-2 ;; not_a_number\.csv:3: 'abc' is not a number ;; calibrate $D/not_a_number.csv
+2 ;; not_a_number\.csv:3: .*'abc' is not a finite number ;; calibrate $D/not_a_number.csv
 2 ;; short_row\.csv:3: short row ;; calibrate $D/short_row.csv
-2 ;; empty_cell\.csv:7: '' is not a number ;; calibrate $D/empty_cell.csv
+2 ;; empty_cell\.csv:7: .*'' is not a finite number ;; calibrate $D/empty_cell.csv
 2 ;; needs at least 10 strained points ;; calibrate $D/too_few_points.csv
 2 ;; needs at least 10 strained points ;; calibrate $D/header_only.csv
 2 ;; calibrate: mode must be uniaxial_strain or uniaxial_stress, got 'sideways' ;; calibrate $D/too_few_points.csv --mode sideways
@@ -275,13 +275,11 @@ __CASES__
 2 ;; --restart: .*lj_crystal\.lua is not a valid mdsph checkpoint: it does not start with the checkpoint signature ;; run $SRC/scenes/lj_crystal.lua --restart $SRC/scenes/lj_crystal.lua --out $T/ck2
 2 ;; cannot be combined with --overwrite ;; run $SRC/scenes/lj_crystal.lua --restart $T/x.mdsph --overwrite
 2 ;; holds files of an earlier run \(history\.csv, particles\.pvd, particles_000000\.vtu\): give --overwrite ;; run $SRC/scenes/lj_crystal.lua --set cells=2 --steps 0 --out $D/earlier_run
-pending:
-# Pending: known failures waiting for a fix by another change; run them with --pending.
-# The extended-XYZ reader (more atom lines than the count says are ignored today):
+# ---- readers: values that used to be accepted silently
 2 ;; too_many_atoms\.xyz:5: .*(more|extra|count) ;; plan $L ;; read_xyz { file = "$D/too_many_atoms.xyz" }
-# The calibration CSV reader (a cell is read by strtod up to its first bad character, NaN and inf
-# are taken as numbers, extra cells are ignored):
-2 ;; trailing_garbage\.csv:7: '0\.010x' is not a number ;; calibrate $D/trailing_garbage.csv
+2 ;; trailing_garbage\.csv:7: .*'0\.010x' is not a finite number ;; calibrate $D/trailing_garbage.csv
 2 ;; nan_value\.csv:7: .*nan ;; calibrate $D/nan_value.csv
 2 ;; inf_value\.csv:7: .*inf ;; calibrate $D/inf_value.csv
 2 ;; long_row\.csv:7: .*(long|cells|columns) ;; calibrate $D/long_row.csv
+pending:
+# Pending: known failures waiting for a fix by another change; run them with --pending.
