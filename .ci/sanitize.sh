@@ -38,4 +38,4 @@ cmake --build build-asan
 export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export ASAN_SYMBOLIZER_PATH=${ASAN_SYMBOLIZER_PATH:-$(command -v llvm-symbolizer || true)}
-ctest --test-dir build-asan --output-on-failure
+ctest --test-dir build-asan --output-on-failure -j2

@@ -5,5 +5,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash .ci/deps.sh
 bash .ci/build.sh
-ctest --test-dir build --output-on-failure
+ctest --test-dir build --output-on-failure -j2
 bash .ci/sanitize.sh

@@ -252,7 +252,8 @@ long Pipeline::run(Scene& scene, long steps, const std::function<bool(Scene&)>& 
   return done;
 }
 
-void Pipeline::save_state(Scene& scene, StateIO& io) {
+// Saving and loading are the same pass: each engine's entries behind its name.
+void Pipeline::persist_state(Scene& scene, StateIO& io) {
   for (std::size_t k = 0; k < engines_.size(); ++k) {
     Engine& e = *engines_[k];
     io.set_context("engine " + std::to_string(k + 1) + " (" + e.name() + ")");
@@ -264,12 +265,7 @@ void Pipeline::save_state(Scene& scene, StateIO& io) {
 void Pipeline::restore_state(Scene& scene, StateIO& io,
                              const std::vector<std::int32_t>& new_index_of_old) {
   for (auto& e : engines_) located(*e, [&] { e->reordered(scene, new_index_of_old); });
-  for (std::size_t k = 0; k < engines_.size(); ++k) {
-    Engine& e = *engines_[k];
-    io.set_context("engine " + std::to_string(k + 1) + " (" + e.name() + ")");
-    io.check("engine", e.name(), "the engine list");
-    located(e, [&] { e.persist(scene, io); });
-  }
+  persist_state(scene, io);  // io loads: the engines read their entries back
   initial_done_ = true;
 }
 

@@ -31,8 +31,9 @@ class Pipeline {
   // every step; when it returns false the run stops there (a signal). Returns the steps done.
   long run(Scene& scene, long steps, const std::function<bool(Scene&)>& after_step = {});
 
-  // Checkpoints (engine/io/checkpoint.hpp): every engine's persist(), in list order.
-  void save_state(Scene& scene, StateIO& io);
+  // Checkpoints (engine/io/checkpoint.hpp): every engine's persist(), in list order, saving
+  // or loading as `io` does.
+  void persist_state(Scene& scene, StateIO& io);
   // Restart, after setup(): the scene and store were loaded from the checkpoint, whose particle
   // order is new_index_of_old[setup index]; the engines remap their setup-time data to it, then
   // load their state. The step-0 pass is not run again.

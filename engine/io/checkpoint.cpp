@@ -58,7 +58,7 @@ void write_checkpoint(const std::filesystem::path& path, const RunIdentity& id, 
   persist_identity(m, copy);
   StateIO s = StateIO::saver(state);
   scene.persist(s);
-  pipeline.save_state(scene, s);
+  pipeline.persist_state(scene, s);
 
   std::string file(kMagic, sizeof kMagic);
   append(file, kCheckpointVersion);
