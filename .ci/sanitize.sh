@@ -37,5 +37,6 @@ cmake --build build-asan
 # detect_leaks: LeakSanitizer at exit; the symbolizer gives file:line in the stacks.
 export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+export MDSPH_SANITIZER_PASS=1  # tests/robustness/restart.sh runs its short version
 export ASAN_SYMBOLIZER_PATH=${ASAN_SYMBOLIZER_PATH:-$(command -v llvm-symbolizer || true)}
 ctest --test-dir build-asan --output-on-failure -j2

@@ -101,8 +101,9 @@ class StateIO {
     } else {  // std::vector<U>
       encode(b, std::uint64_t(v.size()));
       using U = typename T::value_type;
-      if constexpr (kRaw<U>)
-        b.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(U));
+      if constexpr (kRaw<U>) {
+        if (!v.empty()) b.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(U));
+      }
       else
         for (const auto& e : v) encode(b, e);
     }
@@ -135,7 +136,8 @@ class StateIO {
       if constexpr (kRaw<U>) {
         if (n > (b.size() - pos) / sizeof(U)) mismatch(key, "is shorter than its length");
         v.resize(n);
-        std::memcpy(static_cast<void*>(v.data()), take(n * sizeof(U)), n * sizeof(U));
+        const char* from = take(n * sizeof(U));
+        if (n) std::memcpy(static_cast<void*>(v.data()), from, n * sizeof(U));  // no null dest
       } else {
         if (n > b.size() - pos) mismatch(key, "is shorter than its length");
         v.resize(n);

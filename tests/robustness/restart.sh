@@ -63,9 +63,15 @@ bit_identical() {
   echo "$name: 2 x $n steps, kill -9 after the checkpoint of step $n, restart: $(wc -l <"$d/cut/history.csv") history lines, $(ls "$d/cut"/*.vtu | wc -l) VTU files"
 }
 
+# MDSPH_SANITIZER_PASS=1 (.ci/sanitize.sh): the instrumented binary is ~10x slower, so only the
+# hybrid nanoindentation case, on fewer steps, and the refusals run; the Release pass runs all.
+quick=${MDSPH_SANITIZER_PASS:-0}
 indent=(--set cells_x=6 --set cells_z=6 --set md_layers=6 --set sph_layers=8 --set radius=8
   --set gap=0.3 --set speed=5 --set relax=0.05 --set vtk_every=40 --set map_average=10
   --set history_every=10)
+if ((quick)); then
+  bit_identical nanoindent 60 scenes/nanoindent.lua "${indent[@]}"
+else
 bit_identical nanoindent 300 scenes/nanoindent.lua "${indent[@]}"
 # The graded slab with multiple time stepping, checkpointed between two element updates (step 290
 # is not a multiple of the strides 8 and 16).
@@ -132,6 +138,8 @@ PY
   >/dev/null 2>&1 || bad "SIGTERM: uninterrupted run failed"
 same "$tmp/term_whole/history.csv" "$d/history.csv" "SIGTERM: history after restart"
 same "$(last_vtu "$tmp/term_whole")" "$(last_vtu "$d")" "SIGTERM: last VTU after restart"
+
+fi  # quick
 
 # Refusals (exit 2, with the reason).
 ck=$tmp/nanoindent/first_checkpoint
