@@ -46,9 +46,41 @@ target_compile_definitions(mdsph_core PUBLIC MDSPH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(mdsph_core PUBLIC Eigen3::Eigen ${VTK_LIBRARIES} Boost::program_options
                       OpenMP::OpenMP_CXX PkgConfig::LUA)
 
+# The commit of the source tree, read when cmake configures (a later commit shows only after the
+# next configure: `cmake -S . -B build`); "unknown" outside a git checkout (a release tarball).
+# Only engine/app/build_info.cpp gets it, so a new commit recompiles that file alone.
+set(MDSPH_COMMIT unknown)
+find_package(Git QUIET)
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} -C ${CMAKE_SOURCE_DIR} rev-parse --short HEAD
+                  OUTPUT_VARIABLE git_head OUTPUT_STRIP_TRAILING_WHITESPACE
+                  RESULT_VARIABLE git_failed ERROR_QUIET)
+  if(NOT git_failed AND git_head)
+    set(MDSPH_COMMIT ${git_head})
+    execute_process(COMMAND ${GIT_EXECUTABLE} -C ${CMAKE_SOURCE_DIR} diff --quiet HEAD
+                    RESULT_VARIABLE git_dirty ERROR_QUIET)
+    if(git_dirty)
+      string(APPEND MDSPH_COMMIT "-dirty")
+    endif()
+  endif()
+endif()
+set_source_files_properties(
+  ${CMAKE_SOURCE_DIR}/engine/app/build_info.cpp
+  PROPERTIES COMPILE_DEFINITIONS
+             "MDSPH_COMMIT=\"${MDSPH_COMMIT}\";MDSPH_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\";MDSPH_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
+
 add_executable(mdsph engine/app/main.cpp)
 target_link_libraries(mdsph PRIVATE mdsph_core)
 set_target_properties(mdsph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# cmake --install build --prefix P: P/bin/mdsph, P/share/mdsph/scenes, P/share/mdsph/viz,
+# P/share/doc/mdsph. The Lua prelude is compiled into the binary.
+include(GNUInstallDirs)
+install(TARGETS mdsph RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/mdsph/scenes)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/viz/ DESTINATION ${CMAKE_INSTALL_DATADIR}/mdsph/viz
+        PATTERN "__pycache__" EXCLUDE)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 enable_testing()
 add_subdirectory(tests)

@@ -6,6 +6,7 @@
 
 #include <boost/program_options.hpp>
 
+#include "engine/app/build_info.hpp"
 #include "engine/app/commands.hpp"
 #include "engine/app/scene_options.hpp"
 #include "engine/core/errors.hpp"
@@ -21,28 +22,36 @@ const char* const kUsage =
     "       mdsph calibrate HISTORY.csv [--mode uniaxial_strain|uniaxial_stress]\n"
     "                 [--hardening swift|ludwik|linear] [--convention paper|consistent]\n"
     "                 [--max-strain X] [--material FILE.lua]\n"
-    "       mdsph engines [--markdown] | --help | --version\n";
+    "       mdsph scenes | engines [--markdown] | --help | --version\n";
+
+ExitReport describe_failure(const std::exception_ptr& e) {
+  try {
+    std::rethrow_exception(e);
+  } catch (const ConfigError& c) {
+    return {kExitBadInput, c.message()};
+  } catch (const NumericalError& n) {
+    return {kExitNumerical, std::string("numerical failure: ") + n.what()};
+  } catch (const IOError& i) {
+    return {kExitIO, std::string("I/O error: ") + i.what()};
+  } catch (const std::exception& x) {
+    return {kExitBadInput, std::string("error: ") + x.what()};
+  } catch (...) {
+    return {kExitBadInput, "error: unknown exception"};
+  }
+}
 
 namespace {
 
-// Runs a command; bad input (ConfigError, or any other error) is exit status 2, a numerical
-// failure (NumericalError) 3, each with its message on `err`.
+// Runs a command; a thrown error becomes its message on `err` and its exit status
+// (describe_failure).
 template <class Command>
 int guarded(std::ostream& err, Command&& command) {
   try {
     return command();
-  } catch (const ConfigError& e) {
-    err << "mdsph: " << e.message() << "\n";
-    return kExitBadInput;
-  } catch (const NumericalError& e) {
-    err << "mdsph: numerical failure: " << e.what() << "\n";
-    return kExitNumerical;
-  } catch (const IOError& e) {
-    err << "mdsph: I/O error: " << e.what() << "\n";
-    return kExitIO;
-  } catch (const std::exception& e) {
-    err << "mdsph: error: " << e.what() << "\n";
-    return kExitBadInput;
+  } catch (...) {
+    const ExitReport r = describe_failure(std::current_exception());
+    err << "mdsph: " << r.message << "\n";
+    return r.status;
   }
 }
 
@@ -83,10 +92,11 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     return kExitOk;
   }
   if (vm.count("version")) {
-    out << "mdsph " << MDSPH_VERSION << "\n";
+    out << mdsph_version_line() << "\n";
     return kExitOk;
   }
   const std::string command = vm.count("command") ? vm["command"].as<std::string>() : "";
+  if (command == "scenes") return guarded(err, [&] { return scenes_command(out); });
   if (command == "engines")
     return guarded(err, [&] { return engines_command(vm.count("markdown") > 0, out); });
   if (command != "run" && command != "plan") {
@@ -101,7 +111,9 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   }
   const std::string scene_path = vm["scene"].as<std::string>();
   return guarded(err, [&] {
-    const SceneArgs a = scene_args(scene_path, vm);
+    SceneArgs a = scene_args(scene_path, vm);
+    a.command_line.push_back("mdsph");
+    a.command_line.insert(a.command_line.end(), args.begin(), args.end());
     return command == "plan" ? plan_command(a, out) : run_command(a, out, err);
   });
 }

@@ -14,6 +14,7 @@
 
 #include "engine/app/commands.hpp"
 #include "engine/app/progress.hpp"
+#include "engine/app/run_record.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/core/pipeline.hpp"
 #include "engine/io/checkpoint.hpp"
@@ -78,7 +79,7 @@ void prepare_output_folder(const SceneArgs& args, std::ostream& err) {
           << "\n";
     return;
   }
-  const auto earlier = earlier_outputs(dir);
+  const auto earlier = earlier_run_files(dir);
   if (earlier.empty()) return;
   if (!args.overwrite) {
     std::string names;
@@ -96,14 +97,11 @@ void prepare_output_folder(const SceneArgs& args, std::ostream& err) {
       throw IOError("--overwrite: cannot remove " + p.string() + ": " + ec.message());
 }
 
-}  // namespace
-
-int run_command(const SceneArgs& args, std::ostream& out, std::ostream& err) {
-  LoadedScene loaded = load_scene(args);
+// The run of a loaded scene; run_command writes its record.
+int run_loaded(const SceneArgs& args, LoadedScene& loaded, Pipeline& pipeline,
+               const RunIdentity& id, RunRecord& record, std::ostream& out, std::ostream& err) {
   Scene& scene = *loaded.scene;
-  Pipeline pipeline(std::move(loaded.engines));
   const std::filesystem::path& out_dir = args.out_dir;
-  const RunIdentity id = identity(args, loaded);
 
   std::optional<Checkpoint> checkpoint;
   if (args.restart) {
@@ -118,6 +116,7 @@ int run_command(const SceneArgs& args, std::ostream& out, std::ostream& err) {
   scene.restarting = checkpoint.has_value();
   pipeline.setup(scene);  // writes no file: a scene refused here leaves the folder untouched
   prepare_output_folder(args, err);
+  record.folder_accepted();
   err << "mdsph: " << args.scene_path << ": " << scene.particles.size() << " particles, "
       << loaded.steps << " steps of " << scene.dt << " ps, " << omp_get_max_threads()
       << " threads (" << (args.threads > 0 ? "--threads" : "default: all cores")
@@ -136,6 +135,7 @@ int run_command(const SceneArgs& args, std::ostream& out, std::ostream& err) {
     pipeline.initialize(scene);
   }
   const long first = scene.step;
+  record.started_at(first);
   const long steps = std::max(0L, loaded.steps - first);
   const auto t1 = clock::now();
 
@@ -182,6 +182,8 @@ int run_command(const SceneArgs& args, std::ostream& out, std::ostream& err) {
         << checkpoint_seconds / double(checkpoints) << " s each, in the loop time)\n"
         << std::defaultfloat;
   if (stopped_by) {
+    record.set_message(std::string("stopped by ") + (stopped_by == SIGINT ? "SIGINT" : "SIGTERM") +
+                       " after step " + std::to_string(scene.step) + " of " + std::to_string(last));
     err << "mdsph: stopped by " << (stopped_by == SIGINT ? "SIGINT" : "SIGTERM") << " after step "
         << scene.step << " of " << last << " (t = " << scene.time << " ps); the output files are "
         << "complete up to it; "
@@ -193,6 +195,25 @@ int run_command(const SceneArgs& args, std::ostream& out, std::ostream& err) {
     return stopped_by == SIGINT ? kExitInterrupted : kExitTerminated;
   }
   return kExitOk;
+}
+
+}  // namespace
+
+int run_command(const SceneArgs& args, std::ostream& out, std::ostream& err) {
+  RunRecord record(args);  // the start time and CPU time count from here
+  LoadedScene loaded = load_scene(args);
+  Pipeline pipeline(std::move(loaded.engines));
+  const RunIdentity id = identity(args, loaded);
+  record.loaded(loaded, id, *loaded.scene, pipeline);
+  int status = 0;
+  try {
+    status = run_loaded(args, loaded, pipeline, id, record, out, err);
+  } catch (...) {
+    record.write_failure(std::current_exception(), err);
+    throw;
+  }
+  record.write(status);
+  return status;
 }
 
 }  // namespace mdsph

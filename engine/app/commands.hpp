@@ -4,6 +4,7 @@
 // turns them into the exit status and the message.
 #pragma once
 
+#include <exception>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -18,6 +19,18 @@ extern const char* const kUsage;
 // `mdsph run SCENE.lua`: set up, run the steps with a progress line on `err`, print the engines'
 // timing table and the loop time.
 int run_command(const SceneArgs& args, std::ostream& out, std::ostream& err);
+
+// `mdsph scenes`: the shipped scenes (build_info.hpp: shipped_scene_dirs), each with the first
+// line of its leading comment.
+int scenes_command(std::ostream& out);
+
+// The exit status and message (without the "mdsph: " prefix) of a run ended by the exception
+// `e`: ConfigError 2, NumericalError 3, IOError 4, anything else 2. run_cli prints them so.
+struct ExitReport {
+  int status = 0;
+  std::string message;
+};
+ExitReport describe_failure(const std::exception_ptr& e);
 
 // `mdsph plan SCENE.lua`: the scene's parameters, box, particles and engine plan, checked as a
 // run would check them, without running a step or opening an output file.

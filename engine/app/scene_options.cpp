@@ -7,6 +7,7 @@
 #include <omp.h>
 #include <boost/program_options.hpp>
 
+#include "engine/app/build_info.hpp"
 #include "engine/core/errors.hpp"
 
 namespace po = boost::program_options;
@@ -34,9 +35,32 @@ void add_run_options(po::options_description& opts) {
       "step)")("overwrite", "run: remove an earlier run's files from the output folder first");
 }
 
+std::string resolve_scene_path(const std::string& given) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> tried;
+  auto exists = [&tried](const fs::path& p) {
+    tried.push_back(p);
+    std::error_code ec;
+    return fs::exists(p, ec);
+  };
+  const fs::path path(given);
+  const bool add_lua = path.extension() != ".lua";
+  if (exists(path)) return given;
+  if (add_lua && exists(fs::path(given + ".lua"))) return given + ".lua";
+  if (!path.has_parent_path() && !given.empty())
+    for (const auto& dir : scene_search_dirs()) {
+      if (exists(dir / path)) return (dir / path).string();
+      if (add_lua && exists(dir / (given + ".lua"))) return (dir / (given + ".lua")).string();
+    }
+  std::string where;
+  for (const auto& p : tried) where += (where.empty() ? "" : ", ") + p.string();
+  throw ConfigError("cannot open scene file '" + given + "': not found (looked for " + where +
+                    "; `mdsph scenes` lists the shipped scenes)");
+}
+
 SceneArgs scene_args(const std::string& scene_path, const po::variables_map& vm) {
   SceneArgs a;
-  a.scene_path = scene_path;
+  a.scene_path = resolve_scene_path(scene_path);
   if (vm.count("set"))
     for (const auto& kv : vm["set"].as<std::vector<std::string>>()) {
       const auto eq = kv.find('=');

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "lua/scene_script.hpp"
 
@@ -17,10 +18,11 @@ class variables_map;
 namespace mdsph {
 
 struct SceneArgs {
-  std::string scene_path;
-  SceneOptions options;           // --set NAME=VALUE..., --steps N
-  std::filesystem::path out_dir;  // --out DIR, default out/<scene file name without .lua>
-  int threads = 0;                // --threads N; 0: OpenMP's default (all cores)
+  std::string scene_path;                 // as found by resolve_scene_path
+  std::vector<std::string> command_line;  // "mdsph" and its arguments, for run.json
+  SceneOptions options;                   // --set NAME=VALUE..., --steps N
+  std::filesystem::path out_dir;          // --out DIR, default out/<scene file name without .lua>
+  int threads = 0;                        // --threads N; 0: OpenMP's default (all cores)
   // `mdsph run` only:
   long checkpoint_every = 0;                     // --checkpoint-every N (steps; 0 = off)
   std::optional<std::filesystem::path> restart;  // --restart CHECKPOINT
@@ -38,8 +40,14 @@ int max_threads();
 // Adds --out, --steps, --set and --threads to `opts` (in that order: --help lists them so).
 void add_scene_options(boost::program_options::options_description& opts);
 
-// The options above as given in `vm`, for the scene file `scene_path`. ConfigError on a --set
-// without NAME=VALUE or --threads outside 1..max_threads().
+// The scene file a command names: `given` when that file exists (or, without an extension,
+// `given`.lua); otherwise, for a bare name such as `nanoindent` or `nanoindent.lua`, the shipped
+// scene of that name (build_info.hpp: shipped_scene_dirs). ConfigError listing every place
+// looked at when none exists.
+std::string resolve_scene_path(const std::string& given);
+
+// The options above as given in `vm`, for the scene file `scene_path` (resolved). ConfigError on a
+// --set without NAME=VALUE or --threads outside 1..max_threads().
 SceneArgs scene_args(const std::string& scene_path,
                      const boost::program_options::variables_map& vm);
 

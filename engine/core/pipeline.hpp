@@ -44,6 +44,7 @@ class Pipeline {
 
   const std::vector<std::unique_ptr<Engine>>& engines() const { return engines_; }
   double seconds(std::size_t engine) const { return timing_[engine].ns * 1e-9; }
+  long calls(std::size_t engine) const { return timing_[engine].calls; }  // step() calls timed
 
  private:
   struct Timing {

@@ -66,7 +66,8 @@ for c in "${cases[@]}"; do
     verdict="DIFFERENT (exit $rc_old vs $rc_new)"
   else
     for f in $(cd "$out/old/$name" && ls); do
-      [[ $f == *.pvd ]] && continue  # lists file names only
+      [[ $f == *.pvd ]] && continue       # lists file names only
+      [[ $f == run.json ]] && continue    # times, commit and command line differ by design
       if ! cmp -s "$out/old/$name/$f" "$out/new/$name/$f"; then verdict="DIFFERENT ($f)"; break; fi
     done
     if [[ $verdict == DIFFERENT* && -n ${TOL:-} ]]; then
@@ -77,7 +78,7 @@ for c in "${cases[@]}"; do
         verdict="DIFFERENT: $report"
       fi
     fi
-    n_old=$(ls "$out/old/$name" | wc -l) n_new=$(ls "$out/new/$name" | wc -l)
+    n_old=$(ls "$out/old/$name" | grep -vcx run.json) n_new=$(ls "$out/new/$name" | grep -vcx run.json)
     [[ $verdict == same && $n_old != "$n_new" ]] && verdict="DIFFERENT (files: $n_old vs $n_new)"
   fi
   [[ $verdict == same || $verdict == close* ]] || status=1
