@@ -52,10 +52,17 @@ target_link_libraries(mdsph_core PUBLIC Eigen3::Eigen ${VTK_LIBRARIES} Boost::pr
 set(MDSPH_COMMIT unknown)
 find_package(Git QUIET)
 if(GIT_FOUND)
+  # The source tree must be the checkout's top (not a tarball unpacked inside another checkout).
+  execute_process(COMMAND ${GIT_EXECUTABLE} -C ${CMAKE_SOURCE_DIR} rev-parse --show-toplevel
+                  OUTPUT_VARIABLE git_top OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
   execute_process(COMMAND ${GIT_EXECUTABLE} -C ${CMAKE_SOURCE_DIR} rev-parse --short HEAD
                   OUTPUT_VARIABLE git_head OUTPUT_STRIP_TRAILING_WHITESPACE
                   RESULT_VARIABLE git_failed ERROR_QUIET)
-  if(NOT git_failed AND git_head)
+  file(REAL_PATH "${CMAKE_SOURCE_DIR}" source_real)
+  if(git_top)
+    file(REAL_PATH "${git_top}" git_top)
+  endif()
+  if(NOT git_failed AND git_head AND git_top STREQUAL source_real)
     set(MDSPH_COMMIT ${git_head})
     execute_process(COMMAND ${GIT_EXECUTABLE} -C ${CMAKE_SOURCE_DIR} diff --quiet HEAD
                     RESULT_VARIABLE git_dirty ERROR_QUIET)

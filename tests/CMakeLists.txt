@@ -49,9 +49,10 @@ add_test(NAME cli_exit_codes
 set_tests_properties(cli_exit_codes PROPERTIES TIMEOUT 300)
 
 # run.json (every outcome of a run), the scene lookup by name and --version.
-add_test(NAME run_record COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_record.sh $<TARGET_FILE:mdsph>
-                                 ${CMAKE_SOURCE_DIR})
-set_tests_properties(run_record PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_WAIT_POLICY=passive)
+# (tests/run_record.sh; the doctest entry run_record checks the pieces: test_run_record.cpp)
+add_test(NAME run_json COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_record.sh $<TARGET_FILE:mdsph>
+                               ${CMAKE_SOURCE_DIR})
+set_tests_properties(run_json PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_WAIT_POLICY=passive)
 # cmake --install of this build into a temporary prefix, and the installed binary run from
 # another folder (it finds the shipped scene in PREFIX/share/mdsph/scenes).
 add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${CMAKE_BINARY_DIR})

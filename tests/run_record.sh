@@ -122,7 +122,15 @@ check sigterm term/run.json 'r["status"] == 143' \
   're.fullmatch(r"stopped by SIGTERM after step [0-9]+ of 100000000", r["message"])' \
   'r["last_step"] == int(r["message"].split()[-3])'
 
-# 6. Escaping: the output folder's name has a quote, a backslash, a tab and UTF-8.
+# 6. A restart: its record replaces the first run's, with the checkpoint and the steps from it.
+"$mdsph" run lj_crystal --set cells=2 --steps 3 --checkpoint-every 3 --out rs >rs.log 2>&1 &&
+  "$mdsph" run lj_crystal --set cells=2 --steps 7 --restart rs/checkpoint.mdsph >>rs.log 2>&1
+rc=$?
+[[ $rc -eq 0 ]] && ok || bad "restart: status $rc: $(tail -3 rs.log)"
+check restart rs/run.json 'r["status"] == 0 and r["restart"] == "rs/checkpoint.mdsph"' \
+  'r["first_step"] == 3 and r["last_step"] == 7 and r["steps_run"] == 4'
+
+# 7. Escaping: the output folder's name has a quote, a backslash, a tab and UTF-8.
 weird=$'we"ird\\ \t d\xc3\xa9j\xc3\xa0'
 "$mdsph" run lj_crystal --set cells=2 --steps 1 --out "$weird" >weird.log 2>&1
 rc=$?
@@ -132,7 +140,7 @@ check escaping "$weird/run.json" \
   "r[\"command_line\"][-1] == r[\"output_folder\"]"
 grep -q $'\t' "$weird/run.json" && bad "a raw tab in run.json" || ok
 
-# 7. A scene that is nowhere: the message lists where mdsph looked.
+# 8. A scene that is nowhere: the message lists where mdsph looked.
 "$mdsph" run no_such_scene >missing.log 2>&1
 rc=$?
 [[ $rc -eq 2 ]] && grep -q "cannot open scene file 'no_such_scene': not found (looked for no_such_scene, no_such_scene.lua, .*$src/scenes/no_such_scene.lua" missing.log && ok ||

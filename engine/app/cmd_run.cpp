@@ -114,7 +114,9 @@ int run_loaded(const SceneArgs& args, LoadedScene& loaded, Pipeline& pipeline,
     throw ConfigError("cannot create output folder " + out_dir.string() + ": " + ec.message());
   scene.output_dir = out_dir;
   scene.restarting = checkpoint.has_value();
-  pipeline.setup(scene);  // writes no file: a scene refused here leaves the folder untouched
+  // Writes no file: a scene refused here leaves an earlier run's files untouched (its run.json
+  // goes only into a folder without them: RunRecord::write_failure).
+  pipeline.setup(scene);
   prepare_output_folder(args, err);
   record.folder_accepted();
   err << "mdsph: " << args.scene_path << ": " << scene.particles.size() << " particles, "
