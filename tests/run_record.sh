@@ -104,6 +104,14 @@ check setup setup/run.json 'r["status"] == 2 and "order.lua:4" in r["message"]' 
 rc=$?
 [[ $rc -eq 0 ]] && ok || bad "run after a setup failure: status $rc: $(tail -2 setup2.log)"
 check after_setup setup/run.json 'r["status"] == 0 and r["last_step"] == 2'
+# ... but not into a folder that holds other files, nor into a restart's folder.
+mkdir other && echo notes >other/notes.txt
+"$mdsph" run order.lua --out other >other.log 2>&1
+rc=$?
+[[ $rc -eq 2 && ! -e other/run.json ]] && ok || bad "setup failure into a folder of other files: status $rc, $(ls other)"
+"$mdsph" run lj_crystal --restart other/notes.txt >other2.log 2>&1
+rc=$?
+[[ $rc -eq 2 && ! -e other/run.json ]] && ok || bad "failed restart: status $rc, $(ls other): $(tail -2 other2.log)"
 
 # 5. SIGTERM: status 143 and the step it stopped after.
 "$mdsph" run lj_crystal --set cells=2 --steps 100000000 --set vtk_every=0 --out term \

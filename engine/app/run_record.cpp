@@ -67,6 +67,14 @@ std::vector<std::filesystem::path> earlier_run_files(const std::filesystem::path
   return files;
 }
 
+bool holds_nothing_but_a_record(const std::filesystem::path& dir) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) return false;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec))
+    if (entry.path().filename() != kRunRecordFile) return false;
+  return !ec;
+}
+
 std::string json_string(std::string_view text) {
   std::string r = "\"";
   for (const char c : text) {
@@ -187,14 +195,8 @@ void RunRecord::write(int status) {
 void RunRecord::write_failure(const std::exception_ptr& e, std::ostream& err) noexcept {
   try {
     if (!loaded_) return;  // the scene did not load: no record
-    if (!writable_) {
-      // Failed before the folder was accepted: write only into a folder without an earlier
-      // run's files (the one this run created, or an empty one).
-      std::error_code ec;
-      if (!std::filesystem::is_directory(args_.out_dir, ec) ||
-          !earlier_run_files(args_.out_dir).empty())
-        return;
-    }
+    // Before the folder was accepted: only into a folder of nothing else, never a restart's.
+    if (!writable_ && (args_.restart || !holds_nothing_but_a_record(args_.out_dir))) return;
     const ExitReport r = describe_failure(e);
     message_ = r.message;
     write(r.status);

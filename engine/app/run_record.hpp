@@ -6,8 +6,10 @@
 // run_command creates one before loading the scene; the record is written on success and, when
 // the run fails after its scene loaded, with the failure's status and message. It is written
 // only into a folder the run may write: one the run accepted (prepare_output_folder), or, for a
-// failure before that, a folder that holds no earlier run's files (earlier_run_files), so an
-// earlier run's run.json is never replaced by the record of a run that refused its folder.
+// failure before that, a folder that holds nothing but a run.json (the empty folder the run
+// created, or the record of an earlier run that failed the same way) and that is not a restart's
+// folder. So the record of a run that refused its folder never replaces an earlier run's, and a
+// failure never puts run.json into a folder of other files (a mistyped --out or --restart).
 #pragma once
 
 #include <chrono>
@@ -34,6 +36,8 @@ inline constexpr const char* kRunRecordFile = "run.json";
 // output_files.hpp), except a lone run.json: the record of a run that wrote no other file (it
 // failed at setup) is replaced by the next run's.
 std::vector<std::filesystem::path> earlier_run_files(const std::filesystem::path& dir);
+// True when `dir` is a folder with no entry other than run.json.
+bool holds_nothing_but_a_record(const std::filesystem::path& dir);
 
 // `text` as a JSON string literal, quotes included: ", \ and control characters escaped, other
 // bytes (UTF-8) passed through.

@@ -49,6 +49,21 @@ if small_disk hist 64; then
   expect 4 "I/O error: cannot write .*history.csv: No space left on device" \
     "${crystal[@]}" --out "$tmp/hist/run" --set steps=3000 --set vtk_every=0 --set history_every=1
   no_tmp "$tmp/hist/run"
+  # The run record: written with status 4 if it still fits, else said on stderr; either way the
+  # exit status and the first message stay those of the history's error.
+  rm -rf "$tmp/hist/run"
+  out=$("${crystal[@]}" --out "$tmp/hist/run" --set steps=3000 --set vtk_every=0 \
+    --set history_every=1 2>&1)
+  rc=$?
+  first=$(grep -m1 '^mdsph: I/O error' <<<"$out")
+  if [[ $rc -eq 4 && $first == *history.csv* ]] &&
+    { grep -q '"status": 4' "$tmp/hist/run/run.json" 2>/dev/null ||
+      grep -q "run record run.json could not be written either: .*No space left" <<<"$out"; }; then
+    ok
+  else
+    bad "run record on a full disk: status $rc: $(tail -3 <<<"$out")"
+  fi
+  no_tmp "$tmp/hist/run"
 fi
 # A VTU file does not fit (VTK's own file writer crashes here; mdsph writes the file itself).
 if small_disk vtu 48; then
