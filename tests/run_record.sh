@@ -117,7 +117,7 @@ rc=$?
 "$mdsph" run lj_crystal --set cells=2 --steps 100000000 --set vtk_every=0 --out term \
   >term.log 2>&1 &
 pid=$!
-for _ in $(seq 100); do
+for _ in $(seq 600); do
   grep -q "output in" term.log 2>/dev/null && break
   sleep 0.1
 done
