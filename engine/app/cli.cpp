@@ -19,6 +19,8 @@ const char* const kUsage =
     "usage: mdsph run SCENE.lua [--out DIR] [--steps N] [--set NAME=VALUE]... [--threads N]\n"
     "                 [--checkpoint-every N] [--restart CHECKPOINT] [--overwrite]\n"
     "       mdsph plan SCENE.lua [--set NAME=VALUE]...\n"
+    "       mdsph batch SCENE.lua --table FILE [--jobs N] [--out DIR] [--collect COL,...]\n"
+    "                 [--set NAME=VALUE]... [--steps N] [--threads N] [--overwrite]\n"
     "       mdsph calibrate HISTORY.csv [--mode uniaxial_strain|uniaxial_stress]\n"
     "                 [--hardening swift|ludwik|linear] [--convention paper|consistent]\n"
     "                 [--max-strain X] [--material FILE.lua]\n"
@@ -61,6 +63,8 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   // calibrate has options of its own.
   if (!args.empty() && args[0] == "calibrate")
     return guarded(err, [&] { return calibrate_command(args, out, err); });
+  if (!args.empty() && args[0] == "batch")
+    return guarded(err, [&] { return batch_command(args, out, err); });
 
   // The options of run, plan and engines (one list: --help shows them together).
   po::options_description opts("options");
@@ -87,7 +91,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   if (vm.count("help")) {
     out << kUsage << "\n"
         << opts
-        << "\nExit status: 0 ok, 2 bad input, 3 numerical failure, 4 I/O error, 130 SIGINT, 143 "
+        << "\nExit status: 0 ok, 1 a batch row failed, 2 bad input, 3 numerical failure, 4 I/O error, 130 SIGINT, 143 "
            "SIGTERM.\n";
     return kExitOk;
   }

@@ -44,4 +44,9 @@ int engines_command(bool markdown, std::ostream& out);
 // (engine/app/calibration.hpp). Takes the whole command line; parses its own options.
 int calibrate_command(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
+// `mdsph batch SCENE --table FILE [options]`: a parameter sweep, one run per table row in its
+// own process and folder, a summary CSV, resume (engine/app/cmd_batch.cpp). Takes the whole
+// command line; parses its own options.
+int batch_command(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
 }  // namespace mdsph

@@ -8,6 +8,7 @@
 namespace mdsph {
 
 inline constexpr int kExitOk = 0;
+inline constexpr int kExitSomeRowsFailed = 1;  // mdsph batch: a row's run failed (summary.csv)
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitNumerical = 3;
 inline constexpr int kExitIO = 4;             // a write or read of an output/checkpoint failed
