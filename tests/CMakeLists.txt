@@ -54,9 +54,9 @@ add_test(NAME run_json COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_record.sh $<
                                ${CMAKE_SOURCE_DIR})
 set_tests_properties(run_json PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_WAIT_POLICY=passive)
 # mdsph batch: a sweep with a bad row, resume, refusals, SIGTERM (tests/batch.sh).
-add_test(NAME batch COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch.sh $<TARGET_FILE:mdsph>
+add_test(NAME batch_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch.sh $<TARGET_FILE:mdsph>
                             ${CMAKE_SOURCE_DIR})
-set_tests_properties(batch PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_WAIT_POLICY=passive)
+set_tests_properties(batch_sweep PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_WAIT_POLICY=passive)
 # cmake --install of this build into a temporary prefix, and the installed binary run from
 # another folder (it finds the shipped scene in PREFIX/share/mdsph/scenes).
 add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${CMAKE_BINARY_DIR})
