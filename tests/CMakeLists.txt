@@ -57,6 +57,10 @@ set_tests_properties(run_json PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_WAIT_POLICY
 add_test(NAME batch_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch.sh $<TARGET_FILE:mdsph>
                             ${CMAKE_SOURCE_DIR})
 set_tests_properties(batch_sweep PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_WAIT_POLICY=passive)
+# docs/tutorial.md: every command of its sh blocks runs, then its outputs are checked (~3 min).
+add_test(NAME tutorial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tutorial.sh $<TARGET_FILE:mdsph>
+                               ${CMAKE_SOURCE_DIR})
+set_tests_properties(tutorial PROPERTIES TIMEOUT 900 ENVIRONMENT OMP_WAIT_POLICY=passive)
 # cmake --install of this build into a temporary prefix, and the installed binary run from
 # another folder (it finds the shipped scene in PREFIX/share/mdsph/scenes).
 add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${CMAKE_BINARY_DIR})
