@@ -1,13 +1,15 @@
 // The scene-building functions of the Lua binding: box, simulation, fcc, sph, block,
-// set_velocity, select, velocities, read_xyz, shuffle. Each checks its table and calls
-// engine/build.
+// set_velocity, select, velocities, read_xyz, read_lammps_data, shuffle. Each checks its table and
+// calls engine/build.
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iostream>
 #include <optional>
 #include <sstream>
 
 #include "engine/build/builders.hpp"
+#include "engine/build/lammps_data.hpp"
 #include "engine/build/setup_checks.hpp"
 #include "lua/binding.hpp"
 
@@ -237,6 +239,23 @@ SceneFunction fn_read_xyz() {
           {p_string("file", {}, "the file (relative to the working directory)"),
            p_choice("kind", "md", {"md", "sph"}, "MD atoms or SPH particles"),
            p_lua("masses", "", "{ species = mass in amu, ... } for species without a built-in mass",
+                 true)}};
+}
+
+SceneFunction fn_read_lammps_data() {
+  return {"read_lammps_data",
+          "Read atoms from a LAMMPS data file (atom_style atomic, orthorhombic box; Masses, "
+          "Atoms with or without image flags, optional Velocities in Å/ps); the box from its "
+          "header, periodic along the axes `boundary` marks p. Returns the number read. Do not "
+          "call box{} as well.",
+          {p_string("file", {}, "the file (relative to the working directory)"),
+           p_choice("kind", "md", {"md", "sph"}, "MD atoms or SPH particles"),
+           p_string("boundary", std::string("ppp"),
+                    "LAMMPS boundary letters for x y z: p periodic; f fixed (atoms must lie in "
+                    "the box); s, m non-periodic, the box grows to hold the atoms"),
+           p_lua("masses", "",
+                 "{m1, m2, ...}: one mass per atom type, in amu, replacing the file's Masses "
+                 "section",
                  true)}};
 }
 
@@ -625,22 +644,66 @@ int l_read_xyz(lua_State* L) {
   });
 }
 
+int l_read_lammps_data(lua_State* L) {
+  return guarded(L, [&] {
+    Loader& ld = loader(L);
+    Args a = args_of(L, fn_read_lammps_data);
+    LammpsDataOptions opt;
+    const std::string file = a.string("file");
+    opt.kind = kind_of(a.string("kind"));
+    opt.boundary = parse_lammps_boundary(a.string("boundary"), "read_lammps_data: boundary");
+    if (const LValue* m = a.lua("masses")) {
+      if (m->type != LValue::Table || !m->fields.empty() || m->array.empty())
+        throw ConfigError(
+            "read_lammps_data: masses must be a list of masses (amu), one per atom type, e.g. "
+            "{26.9815}");
+      for (std::size_t t = 0; t < m->array.size(); ++t) {
+        const LValue& v = m->array[t];
+        if (!v.is_number() || !(v.number() > 0) || !std::isfinite(v.number()))
+          throw ConfigError("read_lammps_data: the mass of type " + std::to_string(t + 1) +
+                            " must be a positive number (amu)");
+        opt.masses.push_back(v.number());
+      }
+    }
+    if (ld.box_set)
+      throw ConfigError(
+          "read_lammps_data sets the box from the file, but the box was already set at " +
+          ld.box_at + "; do not call box{} (or read_xyz{}, read_lammps_data{}) as well");
+    const std::size_t first = ld.out->scene->particles.size();
+    const LammpsDataResult r = read_lammps_data(*ld.out->scene, file, opt);
+    for (const auto& w : r.warnings) std::cerr << "mdsph: warning: " << w << "\n";
+    ld.box_set = true;
+    ld.box_at = scene_location(L);
+    record_built(L, first, "read_lammps_data{}");
+    lua_pushinteger(L, lua_Integer(r.atoms));
+    return 1;
+  });
+}
+
 }  // namespace
 
 const std::vector<SceneFunction>& all_scene_functions() {
   static const std::vector<SceneFunction> all = {
-      spec_of(fn_box),    spec_of(fn_simulation),   spec_of(fn_fcc),        spec_of(fn_block),
-      spec_of(fn_select), spec_of(fn_set_velocity), spec_of(fn_velocities), spec_of(fn_read_xyz),
-      spec_of(fn_sph),    spec_of(fn_shuffle)};
+      spec_of(fn_box),        spec_of(fn_simulation), spec_of(fn_fcc),
+      spec_of(fn_block),      spec_of(fn_select),     spec_of(fn_set_velocity),
+      spec_of(fn_velocities), spec_of(fn_read_xyz),   spec_of(fn_read_lammps_data),
+      spec_of(fn_sph),        spec_of(fn_shuffle)};
   return all;
 }
 
 void register_builders(lua_State* L) {
   const std::pair<const char*, lua_CFunction> functions[] = {
-      {"box", l_box},         {"simulation", l_simulation}, {"fcc", l_fcc},
-      {"select", l_select},   {"velocities", l_velocities}, {"read_xyz", l_read_xyz},
-      {"sph", l_sph},         {"block", l_block},           {"set_velocity", l_set_velocity},
+      {"box", l_box},
+      {"simulation", l_simulation},
+      {"fcc", l_fcc},
+      {"select", l_select},
+      {"velocities", l_velocities},
+      {"read_xyz", l_read_xyz},
+      {"sph", l_sph},
+      {"block", l_block},
+      {"set_velocity", l_set_velocity},
       {"shuffle", l_shuffle},
+      {"read_lammps_data", l_read_lammps_data},
   };
   for (const auto& [name, fn] : functions) {
     lua_pushcfunction(L, fn);

@@ -193,7 +193,8 @@ LoadedScene load_scene(const std::string& path, const SceneOptions& options) {
     throw ConfigError("the scene never calls simulation{ dt = ..., steps = ... }", path);
   if (!ld.engines_set) throw ConfigError("the scene never calls engines{ ... }", path);
   if (!ld.box_set)
-    throw ConfigError("the scene defines no box: call box{...} or read_xyz{...}", path);
+    throw ConfigError(
+        "the scene defines no box: call box{...}, read_xyz{...} or read_lammps_data{...}", path);
   for (std::size_t k = 0; k < ld.created.size(); ++k)
     if (ld.created[k])
       throw ConfigError(ld.created[k]->name() + " is created but not listed in engines{...}",

@@ -44,6 +44,14 @@ const std::vector<FieldInfo>& field_catalogue() {
        "SPH smoothing length h of the particle (graded resolution: set by fcc{h}, block{h} and "
        "sph_block{}; 0 where not given, which TLSPH replaces by the sph{} h at setup)",
        kInitial},
+      {"lammps_id", FieldType::Int, "",
+       "the atom's id in the LAMMPS data file it was read from (read_lammps_data{}; 0 for "
+       "particles built otherwise); LAMMPSDataWriter writes it back",
+       kInitial},
+      {"atom_type", FieldType::Int, "",
+       "the atom's type in the LAMMPS data file it was read from (read_lammps_data{}, 1..M; 0 "
+       "for particles built otherwise); LAMMPSDataWriter writes it back",
+       kInitial},
       {"time_stride", FieldType::Int, "",
        "TLSPH multiple time stepping: the particle's stress and its pair forces are evaluated "
        "every time_stride steps, as impulses of time_stride dt (1 without multiple time "

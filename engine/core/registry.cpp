@@ -9,6 +9,7 @@
 #include "engine/drive/integrator.hpp"
 #include "engine/drive/rigid_driver.hpp"
 #include "engine/io/history.hpp"
+#include "engine/io/lammps_data_writer.hpp"
 #include "engine/io/probe.hpp"
 #include "engine/io/vtk_writer.hpp"
 #include "engine/md/lj_force.hpp"
@@ -39,6 +40,7 @@ const Registry& Registry::instance() {
     r.add<RigidDriver>("RigidDriver");
     r.add<VTKWriter>("VTKWriter");
     r.add<History>("History");
+    r.add<LAMMPSDataWriter>("LAMMPSDataWriter");
     r.add<Probe>("Probe");
     r.add<Watchdog>("Watchdog");
     return r;

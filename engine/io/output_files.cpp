@@ -129,6 +129,8 @@ std::vector<std::filesystem::path> earlier_outputs(const std::filesystem::path& 
         ends_with(name, ".tmp") || name.rfind("checkpoint", 0) == 0 ||
         name.rfind("watchdog_", 0) == 0 || name == "run.json")
       found.push_back(entry.path());
+    else if (ends_with(name, ".data"))  // LAMMPSDataWriter
+      found.push_back(entry.path());
   }
   std::sort(found.begin(), found.end());
   return found;

@@ -46,7 +46,7 @@ class AppendFile {
 
 // The files of an earlier run in an output folder: VTU/PVD series, CSV histories, checkpoints,
 // run records and leftover temporary files (names ending in .vtu .pvd .csv .tmp, or starting
-// with "checkpoint" or "watchdog_", or run.json). Sorted by name.
+// with "checkpoint" or "watchdog_", or run.json), LAMMPS data files (.data). Sorted by name.
 std::vector<std::filesystem::path> earlier_outputs(const std::filesystem::path& dir);
 // Remove the temporary files (NAME.tmp) a killed run left in `dir`. Returns how many.
 std::size_t remove_temporary_files(const std::filesystem::path& dir);
