@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <iostream>
 #include <optional>
 #include <sstream>
 
@@ -671,7 +670,7 @@ int l_read_lammps_data(lua_State* L) {
           ld.box_at + "; do not call box{} (or read_xyz{}, read_lammps_data{}) as well");
     const std::size_t first = ld.out->scene->particles.size();
     const LammpsDataResult r = read_lammps_data(*ld.out->scene, file, opt);
-    for (const auto& w : r.warnings) std::cerr << "mdsph: warning: " << w << "\n";
+    for (const auto& w : r.warnings) ld.out->warnings.push_back(w);
     ld.box_set = true;
     ld.box_at = scene_location(L);
     record_built(L, first, "read_lammps_data{}");

@@ -41,6 +41,9 @@ struct LoadedScene {
   std::vector<std::unique_ptr<Engine>> engines;
   long steps = 0;
   std::vector<DeclaredParam> params;
+  // Warnings of the builder calls ("path:line: skipped the Pair Coeffs section ..."), which the
+  // commands print (run: on stderr, plan: in its listing).
+  std::vector<std::string> warnings;
 };
 
 LoadedScene load_scene(const std::string& path, const SceneOptions& options);

@@ -14,6 +14,7 @@ int plan_command(const SceneArgs& args, std::ostream& out) {
   Pipeline pipeline(std::move(loaded.engines));
 
   out << "scene " << args.scene_path << "\n";
+  for (const auto& w : loaded.warnings) out << "warning: " << w << "\n";
   out << "parameters (--set NAME=VALUE):\n";
   // The values the run uses, and where each came from (default, --set, a preset, the scene).
   for (const auto& p : loaded.params) {

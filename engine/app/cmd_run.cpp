@@ -204,6 +204,7 @@ int run_loaded(const SceneArgs& args, LoadedScene& loaded, Pipeline& pipeline,
 int run_command(const SceneArgs& args, std::ostream& out, std::ostream& err) {
   RunRecord record(args);  // the start time and CPU time count from here
   LoadedScene loaded = load_scene(args);
+  for (const auto& w : loaded.warnings) err << "mdsph: warning: " << w << "\n";
   Pipeline pipeline(std::move(loaded.engines));
   const RunIdentity id = identity(args, loaded);
   record.loaded(loaded, id, *loaded.scene, pipeline);

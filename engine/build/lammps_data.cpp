@@ -550,7 +550,9 @@ std::string format_lammps_data(const Scene& scene, unsigned kinds, const std::st
   for (std::size_t t = 0; t < type_mass.size(); ++t) put("%zu %.17g\n", t + 1, type_mass[t]);
   out += "\nAtoms # atomic\n\n";
   for (std::size_t i : rows) {
-    const Vec3& x = ps.x()[i];
+    // Wrapped into the box along periodic axes (between neighbour-list builds a position may
+    // lie outside it), so that image flags 0 are right for LAMMPS.
+    const Vec3 x = scene.box.wrap(ps.x()[i]);
     put("%lld %d %.17g %.17g %.17g 0 0 0\n", ids[i], types[i], x[0], x[1], x[2]);
   }
   out += "\nVelocities\n\n";

@@ -49,6 +49,7 @@ LammpsDataResult read_lammps_data(Scene& scene, std::istream& in, const std::str
 
 // The particles of `kinds` (bit k = Kind k: 1 = MD only, 3 = MD and SPH) as a LAMMPS data file,
 // atom_style atomic with image flags 0, Masses and Velocities; numbers printed with %.17g.
+// Positions are wrapped into the box along periodic axes (Box::wrap; a no-op inside the box).
 // Ids: `lammps_id` where every written particle has one (> 0, read from a data file), else
 // mdsph id + 1. Types: `atom_type` where every written particle has one, else one type per
 // distinct mass (ascending). ConfigError when a type would have two masses.

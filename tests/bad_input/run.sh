@@ -116,6 +116,14 @@ __CASES__
 2 ;; lj_crystal.lua:[0-9]+: velocities: parameter 'temperature' = -5 K is below its minimum ;; plan $SRC/scenes/lj_crystal.lua --set temperature=-5
 2 ;; nanoindent.lua:[0-9]+: levels > 1 and mts need formulation = total ;; plan $SRC/scenes/nanoindent.lua --set levels=2 --set scheme=paper
 2 ;; md_from_xyz.lua:[0-9]+: give the input file ;; plan $SRC/scenes/md_from_xyz.lua
+2 ;; md_from_lammps_data.lua:[0-9]+: give the input file ;; plan $SRC/scenes/md_from_lammps_data.lua
+2 ;; md_from_lammps_data.lua:[0-9]+: read_lammps_data: boundary must be three LAMMPS boundary letters.*got "xyz" ;; plan $SRC/scenes/md_from_lammps_data.lua --set input=$SRC/tests/data/lammps/lj_ppp.data --set boundary=xyz
+2 ;; lmp_triclinic\.data:9: triclinic boxes \('xy xz yz' tilt factors\) are not supported ;; plan $SRC/scenes/md_from_lammps_data.lua --set input=$D/lmp_triclinic.data
+2 ;; lmp_full_style\.data:14: the Atoms section is of style 'full'; only atom_style atomic is supported ;; plan $SRC/scenes/md_from_lammps_data.lua --set input=$D/lmp_full_style.data
+2 ;; lmp_bonds\.data:19: the Bonds section belongs to another atom style ;; plan $SRC/scenes/md_from_lammps_data.lua --set input=$D/lmp_bonds.data
+2 ;; lmp_nan\.data:17: y \(Å\) must be finite, got 'nan' ;; plan $SRC/scenes/md_from_lammps_data.lua --set input=$D/lmp_nan.data
+2 ;; lmp_duplicate_id\.data:13: atom id 1 appears twice \(first at line 12\) ;; plan $SRC/scenes/md_from_lammps_data.lua --set input=$D/lmp_duplicate_id.data
+2 ;; cannot open LAMMPS data file 'nope\.data' ;; plan $SRC/scenes/md_from_lammps_data.lua --set input=nope.data
 # ---- Lua syntax and run-time errors ----------------------------------------------------------
 2 ;; inline\.lua:[0-9]+: '\}' expected \(to close '\{' at line 1\) ;; plan $L ;; box { lo = { 0, 0, 0 }
 2 ;; inline\.lua:2: .*(unexpected symbol|expected) ;; plan $L ;; local x = 1\nlocal y = = 2
