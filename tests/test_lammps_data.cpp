@@ -408,3 +408,65 @@ TEST_CASE("LAMMPSDataWriter every N steps: PREFIX_NNNNNN.data files and the fina
   CHECK(ta.find("32 atoms\n1 atom types\n") != std::string::npos);
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("LAMMPSDataWriter restart: files after the checkpoint are removed, the rest identical") {
+  const auto dir = test::temp_dir("lammps_data_restart");
+  const auto scene = dir / "s.lua";
+  std::ofstream(scene) << "box { lo = { 0, 0, 0 }, hi = { 8.11992, 8.11992, 8.11992 } }\n"
+                          "fcc { a = 4.05996, cells = 2, mass = 26.9815 }\n"
+                          "velocities { temperature = 300, seed = 3 }\n"
+                          "simulation { dt = 0.001, steps = 6 }\n"
+                          "engines { ForceReset {}, CellBinner { sort_every = 1 }, LJForce {},\n"
+                          "  Integrator {}, LAMMPSDataWriter { every = 2, prefix = \"md\" } }\n";
+  auto run = [&](std::vector<std::string> args) {
+    std::ostringstream out, err;
+    args.insert(args.begin(), {"run", scene.string()});
+    const int rc = run_cli(args, out, err);
+    REQUIRE_MESSAGE(rc == 0, err.str());
+  };
+  auto text = [](const std::filesystem::path& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  const auto full = dir / "full", part = dir / "part";
+  run({"--out", full.string(), "--steps", "5"});
+  run({"--out", part.string(), "--steps", "4", "--checkpoint-every", "4"});
+  // What a run killed after the checkpoint may leave: a later step file and a final file.
+  std::ofstream(part / "md_000006.data") << "stale\n";
+  std::ofstream(part / "md_final.data") << "stale\n";
+  run({"--restart", (part / "checkpoint.mdsph").string(), "--steps", "5"});
+  CHECK_FALSE(std::filesystem::exists(part / "md_000006.data"));
+  for (const char* f : {"md_000000.data", "md_000002.data", "md_000004.data", "md_final.data"})
+    CHECK_MESSAGE(text(part / f) == text(full / f), f);
+  CHECK(text(part / "md_final.data").find("step 5,") != std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("read_lammps_data: several atom types keep their masses and types through the writer") {
+  const std::string text =
+      "two species\n\n3 atoms\n2 atom types\n\n-5 5 xlo xhi\n-5 5 ylo yhi\n0 10 zlo zhi\n\n"
+      "Masses\n\n2 63.546 # Cu\n1 26.9815 # Al\n\nAtoms # atomic\n\n7 2 0 0 1\n3 1 2 0 1\n"
+      "5 2 0 2 1\n";
+  Scene a;
+  std::istringstream in(text);
+  const auto r = read_lammps_data(a, in, "two.data", with_boundary("ppp"));
+  CHECK(r.types == 2);
+  CHECK_FALSE(r.velocities);
+  REQUIRE(a.particles.size() == 3);
+  // mdsph ids by LAMMPS id: 3 -> 0, 5 -> 1, 7 -> 2.
+  const std::vector<int> lid = a.particles.get<int>("lammps_id");
+  CHECK(lid == std::vector<int>{3, 5, 7});
+  CHECK(a.particles.get<int>("atom_type") == std::vector<int>{1, 2, 2});
+  CHECK(a.particles.m() == std::vector<double>{26.9815, 63.546, 63.546});
+  CHECK(a.particles.v()[0] == Vec3::Zero());
+  CHECK(a.box.lo == Vec3(-5, -5, 0));
+  Scene b;
+  std::istringstream again(format_lammps_data(a, 1u, "again"));
+  read_lammps_data(b, again, "again.data", with_boundary("ppp"));
+  CHECK(b.particles.get<int>("lammps_id") == lid);
+  CHECK(b.particles.get<int>("atom_type") == std::vector<int>{1, 2, 2});
+  CHECK(b.particles.m() == a.particles.m());
+  CHECK(b.particles.x() == a.particles.x());
+}

@@ -485,23 +485,22 @@ LammpsDataResult read_lammps_data(Scene& scene, std::istream& in, const std::str
   return result;
 }
 
-std::string format_lammps_data(const Scene& scene, unsigned kinds, const std::string& title) {
-  const auto& ps = scene.particles;
+namespace {
+
+// The particles of `kinds`, in memory order.
+std::vector<std::size_t> rows_of(const ParticleStore& ps, unsigned kinds) {
   std::vector<std::size_t> rows;
   for (std::size_t i = 0; i < ps.size(); ++i)
     if (kinds & (1u << unsigned(ps.kind()[i]))) rows.push_back(i);
-  // Ids: the LAMMPS ids read, when every written particle has one; else mdsph id + 1.
-  const std::vector<int>* lid = ps.has("lammps_id") ? &ps.get<int>("lammps_id") : nullptr;
-  const bool keep_ids =
-      lid && std::all_of(rows.begin(), rows.end(), [&](std::size_t i) { return (*lid)[i] > 0; });
-  std::vector<long long> ids(ps.size(), 0);
-  for (std::size_t i : rows) ids[i] = keep_ids ? (*lid)[i] : ps.id()[i] + 1;
-  std::sort(rows.begin(), rows.end(),
-            [&](std::size_t a, std::size_t b) { return ids[a] < ids[b]; });
+  return rows;
+}
+
+void assign_types(const ParticleStore& ps, const std::vector<std::size_t>& rows,
+                  std::vector<int>& types, std::vector<double>& type_mass) {
   // Types: the atom types read, when every written particle has one and the types written are
   // 1..M without gaps; else one type per distinct mass, in ascending order of mass.
-  std::vector<int> types(ps.size(), 0);
-  std::vector<double> type_mass;  // index type - 1
+  types.assign(ps.size(), 0);
+  type_mass.clear();
   const std::vector<int>* at = ps.has("atom_type") ? &ps.get<int>("atom_type") : nullptr;
   bool keep_types =
       at && std::all_of(rows.begin(), rows.end(), [&](std::size_t i) { return (*at)[i] > 0; });
@@ -533,6 +532,30 @@ std::string format_lammps_data(const Scene& scene, unsigned kinds, const std::st
       types[i] =
           int(std::lower_bound(distinct.begin(), distinct.end(), ps.m()[i]) - distinct.begin()) + 1;
   }
+}
+
+}  // namespace
+
+void check_lammps_types(const Scene& scene, unsigned kinds) {
+  std::vector<int> types;
+  std::vector<double> type_mass;
+  assign_types(scene.particles, rows_of(scene.particles, kinds), types, type_mass);
+}
+
+std::string format_lammps_data(const Scene& scene, unsigned kinds, const std::string& title) {
+  const auto& ps = scene.particles;
+  std::vector<std::size_t> rows = rows_of(ps, kinds);
+  // Ids: the LAMMPS ids read, when every written particle has one; else mdsph id + 1.
+  const std::vector<int>* lid = ps.has("lammps_id") ? &ps.get<int>("lammps_id") : nullptr;
+  const bool keep_ids =
+      lid && std::all_of(rows.begin(), rows.end(), [&](std::size_t i) { return (*lid)[i] > 0; });
+  std::vector<long long> ids(ps.size(), 0);
+  for (std::size_t i : rows) ids[i] = keep_ids ? (*lid)[i] : ps.id()[i] + 1;
+  std::sort(rows.begin(), rows.end(),
+            [&](std::size_t a, std::size_t b) { return ids[a] < ids[b]; });
+  std::vector<int> types;
+  std::vector<double> type_mass;  // index type - 1
+  assign_types(ps, rows, types, type_mass);
   std::string out;
   out.reserve(200 + rows.size() * 200);
   char buf[320];

@@ -54,5 +54,7 @@ LammpsDataResult read_lammps_data(Scene& scene, std::istream& in, const std::str
 // mdsph id + 1. Types: `atom_type` where every written particle has one, else one type per
 // distinct mass (ascending). ConfigError when a type would have two masses.
 std::string format_lammps_data(const Scene& scene, unsigned kinds, const std::string& title);
+// The type check of format_lammps_data alone (ConfigError when a type would have two masses).
+void check_lammps_types(const Scene& scene, unsigned kinds);
 
 }  // namespace mdsph

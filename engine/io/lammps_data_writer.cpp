@@ -53,7 +53,7 @@ void LAMMPSDataWriter::setup(Scene& scene) {
             " to write",
         origin());
   // Masses do not change during a run: a type with two masses is refused now, not at the end.
-  format_lammps_data(scene, kinds_, "check");
+  check_lammps_types(scene, kinds_);
 }
 
 void LAMMPSDataWriter::write(const Scene& scene, const std::string& file) const {
