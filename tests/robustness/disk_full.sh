@@ -98,6 +98,11 @@ no_tmp "$tmp/limit"
 expect 4 "I/O error: cannot write .*particles_000000.vtu.tmp: File too large" \
   bash -c "ulimit -f 20; exec \"\$@\"" _ "${crystal[@]}" --out "$tmp/limit2" --set steps=10 --set vtk_every=10
 no_tmp "$tmp/limit2"
+# A LAMMPS data file (LAMMPSDataWriter, 33 kB) does not fit.
+expect 4 "I/O error: cannot write .*atoms_final.data.tmp: File too large" \
+  bash -c "ulimit -f 20; exec \"\$@\"" _ "$mdsph" run "$src/scenes/md_from_lammps_data.lua" \
+  --set input="$src/tests/data/lammps/lj_ppp.data" --set vtk_every=0 --steps 0 --out "$tmp/limit3"
+no_tmp "$tmp/limit3"
 # Standard output that cannot be written (the timing table, a plan, the engine reference).
 expect 4 "cannot write standard output" bash -c "\"\$@\" >/dev/full" _ "${crystal[@]}" \
   --out "$tmp/stdout" --set steps=5
