@@ -10,6 +10,7 @@
 #include "engine/app/run_record.hpp"
 #include "engine/app/scene_options.hpp"
 #include "engine/core/errors.hpp"
+#include "engine/io/output_files.hpp"
 #include "test_util.hpp"
 
 using namespace mdsph;
@@ -64,4 +65,23 @@ TEST_CASE("resolve_scene_path: a path as given, with .lua added, or a shipped sc
     CHECK(m.find(test::source_path("scenes/no_such_scene.lua")) != std::string::npos);
   }
   std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("is_series_file: a writer's numbered and final files, never a plain input file") {
+  CHECK(is_series_file("atoms_000020.data", ".data"));
+  CHECK(is_series_file("atoms_1234567.data", ".data"));
+  CHECK(is_series_file("atoms_final.data", ".data"));
+  CHECK(is_series_file("particles_000000.xyz", ".xyz"));
+  CHECK_FALSE(is_series_file("atoms.data", ".data"));
+  CHECK_FALSE(is_series_file("atoms_12345.data", ".data"));  // five digits
+  CHECK_FALSE(is_series_file("_000020.data", ".data"));
+  CHECK_FALSE(is_series_file("_final.data", ".data"));
+  CHECK_FALSE(is_series_file("atoms_000020.data.bak", ".data"));
+  CHECK_FALSE(is_series_file("atoms_000020.xyz", ".data"));
+  const auto dir = test::temp_dir("record_series");
+  std::ofstream(dir / "input.data") << "x\n";
+  std::ofstream(dir / "atoms_final.data") << "x\n";
+  const auto files = earlier_run_files(dir);
+  REQUIRE(files.size() == 1);
+  CHECK(files[0].filename() == "atoms_final.data");
 }

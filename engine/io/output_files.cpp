@@ -1,4 +1,5 @@
 #include "engine/io/output_files.hpp"
+#include <cctype>
 
 #include <algorithm>
 #include <cerrno>
@@ -119,6 +120,17 @@ void AppendFile::close() {
   if (std::fclose(f) != 0) fail("write");
 }
 
+bool is_series_file(const std::string& name, const std::string& ext) {
+  if (!ends_with(name, ext)) return false;
+  const std::string stem = name.substr(0, name.size() - ext.size());
+  if (ends_with(stem, "_final")) return stem.size() > 6;
+  std::size_t digits = 0;
+  while (digits < stem.size() &&
+         std::isdigit(static_cast<unsigned char>(stem[stem.size() - 1 - digits])))
+    ++digits;
+  return digits >= 6 && digits + 1 < stem.size() && stem[stem.size() - 1 - digits] == '_';
+}
+
 std::vector<std::filesystem::path> earlier_outputs(const std::filesystem::path& dir) {
   std::vector<std::filesystem::path> found;
   std::error_code ec;
@@ -129,7 +141,7 @@ std::vector<std::filesystem::path> earlier_outputs(const std::filesystem::path& 
         ends_with(name, ".tmp") || name.rfind("checkpoint", 0) == 0 ||
         name.rfind("watchdog_", 0) == 0 || name == "run.json")
       found.push_back(entry.path());
-    else if (ends_with(name, ".data"))  // LAMMPSDataWriter
+    else if (is_series_file(name, ".data"))  // LAMMPSDataWriter
       found.push_back(entry.path());
   }
   std::sort(found.begin(), found.end());

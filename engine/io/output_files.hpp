@@ -46,8 +46,13 @@ class AppendFile {
 
 // The files of an earlier run in an output folder: VTU/PVD series, CSV histories, checkpoints,
 // run records and leftover temporary files (names ending in .vtu .pvd .csv .tmp, or starting
-// with "checkpoint" or "watchdog_", or run.json), LAMMPS data files (.data). Sorted by name.
+// with "checkpoint" or "watchdog_", or run.json), and the data files LAMMPSDataWriter writes
+// (is_series_file: PREFIX_NNNNNN.data, PREFIX_final.data; not any .data, which may be the
+// run's input). Sorted by name.
 std::vector<std::filesystem::path> earlier_outputs(const std::filesystem::path& dir);
+// True for PREFIX_NNNNNN<ext> (six or more digits) and PREFIX_final<ext>, PREFIX not empty: the
+// names of the series files a writer engine numbers by step.
+bool is_series_file(const std::string& name, const std::string& ext);
 // Remove the temporary files (NAME.tmp) a killed run left in `dir`. Returns how many.
 std::size_t remove_temporary_files(const std::filesystem::path& dir);
 
