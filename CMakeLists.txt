@@ -89,5 +89,20 @@ install(DIRECTORY ${CMAKE_SOURCE_DIR}/viz/ DESTINATION ${CMAKE_INSTALL_DATADIR}/
         PATTERN "__pycache__" EXCLUDE)
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
+# A Debian package of the same files: `cd build && cpack -G DEB` writes mdsph_VERSION_ARCH.deb
+# (installs under /usr; the run-time library dependencies are found by dpkg-shlibdeps).
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME mdsph)
+set(CPACK_PACKAGE_VENDOR "mdsph developers")
+set(CPACK_PACKAGE_CONTACT "mdsph developers")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+    "MD-SPH particle simulator for solids (Lennard-Jones atoms coupled to an elastic-plastic SPH continuum)")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3-vtk9, python3-numpy, python3-matplotlib")
+include(CPack)
+
 enable_testing()
 add_subdirectory(tests)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `cmake --install` of the build folder into a temporary prefix P, then, from another folder,
 # the installed binary: --version, `mdsph scenes`, and a run of a shipped scene by name, which
-# must come from P/share/mdsph/scenes (run.json's scene path), with the viz scripts beside it.
+# must come from P/share/mdsph/scenes (run.json's scene path), with the viz scripts beside it;
+# then the Debian package of the build (cpack -G DEB), unpacked and run the same way.
 # usage: install.sh BUILD_DIR
 set -uo pipefail
 build=$1
@@ -45,6 +46,27 @@ r = json.load(open("o/run.json"))
 assert r["status"] == 0 and r["last_step"] == 3, r
 assert r["scene"] == sys.argv[1] + "/share/mdsph/scenes/lj_crystal.lua", r["scene"]' "$P" ||
   bad "run.json of the installed run"
+
+# The Debian package (CPack) of the same build: unpacked (no root needed), its binary finds the
+# scenes under its own usr/share/mdsph.
+if (cd "$build" && cpack -G DEB -B "$tmp/pkg") >"$tmp/cpack.log" 2>&1; then
+  deb=$(ls "$tmp"/pkg/mdsph_*.deb 2>/dev/null | head -1)
+  if [[ -z $deb ]]; then
+    bad "cpack wrote no .deb: $(tail -3 "$tmp/cpack.log")"
+  else
+    dpkg-deb -f "$deb" Depends | grep -q liblua5.4 || bad "the package does not depend on liblua5.4"
+    dpkg-deb -x "$deb" "$tmp/unpacked"
+    "$tmp/unpacked/usr/bin/mdsph" run lj_crystal --set cells=2 --steps 3 --out deb >deb.log 2>&1 ||
+      bad "run of the packaged binary: $(tail -3 deb.log)"
+    "$py" -c 'import json, sys
+r = json.load(open("deb/run.json"))
+assert r["status"] == 0 and r["scene"] == sys.argv[1] + "/usr/share/mdsph/scenes/lj_crystal.lua", r' \
+      "$tmp/unpacked" || bad "run.json of the packaged run"
+    [[ -f $tmp/unpacked/usr/share/doc/mdsph/tutorial.md ]] || bad "the package has no docs"
+  fi
+else
+  bad "cpack -G DEB: $(tail -5 "$tmp/cpack.log")"
+fi
 
 [[ $fail -eq 0 ]] && echo "install: all checks passed"
 [[ $fail -eq 0 ]]
