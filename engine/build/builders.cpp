@@ -98,12 +98,17 @@ void assign_velocities(Scene& scene, double temperature, std::uint64_t seed,
   for (std::size_t i : sel) ps.v()[i] *= scale;
 }
 
-double standard_mass(const std::string& s) {
+const std::map<std::string, double>& standard_masses() {
   static const std::map<std::string, double> kMass = {
       {"H", 1.008},    {"C", 12.011},  {"N", 14.007},  {"O", 15.999},   {"Al", 26.9815},
       {"Si", 28.0855}, {"Ar", 39.948}, {"Fe", 55.845}, {"Ni", 58.6934}, {"Cu", 63.546}};
-  auto it = kMass.find(s);
-  return it == kMass.end() ? 0.0 : it->second;
+  return kMass;
+}
+
+double standard_mass(const std::string& s) {
+  const auto& table = standard_masses();
+  auto it = table.find(s);
+  return it == table.end() ? 0.0 : it->second;
 }
 
 namespace {

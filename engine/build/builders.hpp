@@ -53,5 +53,7 @@ std::size_t read_extended_xyz(Scene& scene, std::istream& in, const std::string&
                               const std::map<std::string, double>& masses);
 
 double standard_mass(const std::string& species);  // amu, 0 if unknown
+// The built-in table of standard_mass (species -> amu), which read_extended_xyz falls back on.
+const std::map<std::string, double>& standard_masses();
 
 }  // namespace mdsph

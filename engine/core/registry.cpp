@@ -12,6 +12,7 @@
 #include "engine/io/lammps_data_writer.hpp"
 #include "engine/io/probe.hpp"
 #include "engine/io/vtk_writer.hpp"
+#include "engine/io/xyz_writer.hpp"
 #include "engine/md/lj_force.hpp"
 #include "engine/neighbor/cell_binner.hpp"
 #include "engine/sph/sph_density.hpp"
@@ -39,6 +40,7 @@ const Registry& Registry::instance() {
     r.add<Integrator>("Integrator");
     r.add<RigidDriver>("RigidDriver");
     r.add<VTKWriter>("VTKWriter");
+    r.add<XYZWriter>("XYZWriter");
     r.add<History>("History");
     r.add<LAMMPSDataWriter>("LAMMPSDataWriter");
     r.add<Probe>("Probe");

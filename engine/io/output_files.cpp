@@ -131,6 +131,15 @@ bool is_series_file(const std::string& name, const std::string& ext) {
   return digits >= 6 && digits + 1 < stem.size() && stem[stem.size() - 1 - digits] == '_';
 }
 
+namespace {
+
+// PREFIX_NNNNNN.xyz (6 or more digits): an XYZWriter frame. XYZWriter writes no _final file.
+bool numbered_xyz(const std::string& name) {
+  return is_series_file(name, ".xyz") && !ends_with(name, "_final.xyz");
+}
+
+}  // namespace
+
 std::vector<std::filesystem::path> earlier_outputs(const std::filesystem::path& dir) {
   std::vector<std::filesystem::path> found;
   std::error_code ec;
@@ -138,7 +147,7 @@ std::vector<std::filesystem::path> earlier_outputs(const std::filesystem::path& 
     if (!entry.is_regular_file(ec) && !entry.is_symlink(ec)) continue;
     const std::string name = entry.path().filename().string();
     if (ends_with(name, ".vtu") || ends_with(name, ".pvd") || ends_with(name, ".csv") ||
-        ends_with(name, ".tmp") || name.rfind("checkpoint", 0) == 0 ||
+        ends_with(name, ".tmp") || numbered_xyz(name) || name.rfind("checkpoint", 0) == 0 ||
         name.rfind("watchdog_", 0) == 0 || name == "run.json")
       found.push_back(entry.path());
     else if (is_series_file(name, ".data"))  // LAMMPSDataWriter

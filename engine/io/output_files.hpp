@@ -44,11 +44,12 @@ class AppendFile {
   std::uint64_t bytes_ = 0;
 };
 
-// The files of an earlier run in an output folder: VTU/PVD series, CSV histories, checkpoints,
-// run records and leftover temporary files (names ending in .vtu .pvd .csv .tmp, or starting
-// with "checkpoint" or "watchdog_", or run.json), and the data files LAMMPSDataWriter writes
-// (is_series_file: PREFIX_NNNNNN.data, PREFIX_final.data; not any .data, which may be the
-// run's input). Sorted by name.
+// The files of an earlier run in an output folder: VTU/PVD series, XYZ frames, CSV histories,
+// checkpoints, run records and leftover temporary files (names ending in .vtu .pvd .csv .tmp,
+// or starting with "checkpoint" or "watchdog_", or run.json), the frames XYZWriter writes
+// (PREFIX_NNNNNN.xyz only: not any .xyz, which may be the run's input) and the data files
+// LAMMPSDataWriter writes (is_series_file: PREFIX_NNNNNN.data, PREFIX_final.data; not any
+// .data). Sorted by name.
 std::vector<std::filesystem::path> earlier_outputs(const std::filesystem::path& dir);
 // True for PREFIX_NNNNNN<ext> (six or more digits) and PREFIX_final<ext>, PREFIX not empty: the
 // names of the series files a writer engine numbers by step.

@@ -179,30 +179,13 @@ void VTKWriter::setup(Scene& scene) {
 
 // The stress window sum is per particle: it follows the particles.
 void VTKWriter::reordered(Scene&, const std::vector<std::int32_t>& new_index_of_old) {
-  if (sum_.size() != new_index_of_old.size()) return;  // no window open
-  std::vector<Sym6> moved(sum_.size());
-  for (std::size_t i = 0; i < sum_.size(); ++i) moved[std::size_t(new_index_of_old[i])] = sum_[i];
-  std::copy(moved.begin(), moved.end(), sum_.begin());
+  window_.reordered(new_index_of_old);
 }
 
 void VTKWriter::step(Scene& scene) {
-  const auto& ps = scene.particles;
-  const std::size_t n = ps.size();
   // Time average of the stress over the window ending at this file (or the instantaneous one).
-  const std::vector<Sym6>* stress = ps.has("stress") ? &ps.get<Sym6>("stress") : nullptr;
-  if (trigger_.window > 1 && stress) {
-    if (sum_.size() != n) sum_.assign(n, Sym6::Zero()), samples_ = 0;
-    for (std::size_t i = 0; i < n; ++i) sum_[i] += (*stress)[i];
-    ++samples_;
-    if (!trigger_.reports(scene.step)) return;
-    for (auto& x : sum_) x /= double(samples_);
-    mean_.swap(sum_);
-    sum_.assign(n, Sym6::Zero());
-    samples_ = 0;
-    stress = &mean_;
-  } else if (!trigger_.reports(scene.step)) {
-    return;
-  }
+  if (!window_.sample(scene.particles, trigger_, scene.step)) return;
+  const std::vector<Sym6>* stress = window_.stress();
   char name[64];
   std::snprintf(name, sizeof name, "_%06ld.vtu", scene.step);
   const std::string file = prefix_ + name;
@@ -227,8 +210,7 @@ void VTKWriter::write_collection(const Scene& scene) const {
 // removed (the restarted run writes them again), and the collection lists the kept ones.
 void VTKWriter::persist(Scene& scene, StateIO& io) {
   io("written", written_);
-  io("stress_sum", sum_);
-  io("samples", samples_);
+  window_.persist(io);  // "stress_sum", "samples"
   if (!io.loading() || scene.dry_run) return;
   std::error_code ec;
   for (const auto& entry : std::filesystem::directory_iterator(scene.output_dir, ec)) {

@@ -11,6 +11,7 @@
 #include "engine/core/engine.hpp"
 #include "engine/core/tensor.hpp"
 #include "engine/io/output_fields.hpp"
+#include "engine/io/stress_window.hpp"
 
 namespace mdsph {
 
@@ -51,8 +52,7 @@ class VTKWriter : public Engine {
   std::vector<std::string> requested_;                   // empty = everything available
   std::vector<io::OutputField> arrays_;                  // resolved at setup
   std::vector<std::pair<double, std::string>> written_;  // (time, file name)
-  std::vector<Sym6> sum_, mean_;                         // stress window sum and mean
-  long samples_ = 0;
+  io::StressWindow window_;                              // stress window sum and mean
 
   void write_collection(const Scene& scene) const;  // PREFIX.pvd listing written_
 };
