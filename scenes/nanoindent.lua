@@ -63,6 +63,7 @@ local p = params {
   cv_window = { unset, type = "integer", doc = "steps of the MD stress time average (unset: history_every)" },
   vtk_every = { unset, type = "integer", doc = "steps between VTU files, 0 = none (run: demo 2000, paper 20000)" },
   map_average = { unset, type = "integer", doc = "steps of the stress time average in each VTU file (run: demo 200, paper 1000)" },
+  xyz_every = { 0, type = "integer", doc = "steps between extended-XYZ files particles_NNNNNN.xyz for OVITO (id, kind, group, velocity, force, stress and von_mises averaged as the VTU files), 0 = none" },
   history_every = { unset, type = "integer", doc = "steps between history rows (run: demo 100, paper 1000)" },
   presets = {
     run = {
@@ -82,6 +83,7 @@ local p = params {
   },
 }
 p.cv_window = p.cv_window or p.history_every
+if p.xyz_every < 0 then error("xyz_every must be >= 0 steps (0 = no XYZ files), got " .. p.xyz_every) end
 if p.relax * p.speed >= p.gap then
   error(string.format("relax = %g ps must end before contact (gap / speed = %g ps)", p.relax, p.gap / p.speed))
 end
@@ -202,5 +204,7 @@ engines {
   Probe { name = "cv_sph", group = "cv_sph", field = "stress", every = every },
   Probe { name = "cv_sph_vm", group = "cv_sph", field = "von_mises", every = every },
   VTKWriter { every = p.vtk_every, average = math.min(p.map_average, math.max(p.vtk_every, 1)) },
+  p.xyz_every > 0 and XYZWriter { every = p.xyz_every, average = math.min(p.map_average, p.xyz_every),
+                                  fields = { "velocity", "force", "stress", "von_mises" } } or {},
   History { every = every },
 }
