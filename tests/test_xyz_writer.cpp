@@ -190,8 +190,11 @@ TEST_CASE("XYZWriter field columns equal the store: force, stress in GPa, von_mi
 
   // A particle's kind code in its row (an SPH particle written as 1).
   s.particles.kind()[at.at(5)] = int(Kind::SPH);
-  const auto& w = test::engine<XYZWriter>(*p, "XYZWriter");
-  std::istringstream text(w.frame(s));
+  const XYZWriter* w = nullptr;
+  for (const auto& e : p->engines())
+    if (e->name() == "XYZWriter") w = static_cast<const XYZWriter*>(e.get());
+  REQUIRE(w != nullptr);
+  std::istringstream text(w->frame(s));
   std::string line;
   for (int l = 0; l < 2 + 5 + 1; ++l) std::getline(text, line);  // count, header, ids 0..5
   std::istringstream is(line);

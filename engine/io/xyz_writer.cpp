@@ -134,7 +134,14 @@ void XYZWriter::declare(FieldAccess& access) const {
       if (f.default_output()) access.reads_if_available(f.name);
     return;
   }
-  for (const auto& a : requested_) access.reads(io::output_field(a, "XYZWriter").source->name);
+  std::vector<std::string> read;  // once each (von_mises and stress both read stress)
+  for (const auto& a : requested_) {
+    const std::string& f = io::output_field(a, "XYZWriter").source->name;
+    if (f == "position" || f == "mass" || std::find(read.begin(), read.end(), f) != read.end())
+      continue;
+    read.push_back(f);
+    access.reads(f);
+  }
 }
 
 void XYZWriter::setup(Scene& scene) {
