@@ -212,6 +212,9 @@ __CASES__
 2 ;; inline\.lua:4: History: parameter 'every' = -1 steps is below its minimum ;; plan $L ;; $MD\nengines { ForceReset {}, History { every = -1 } }
 2 ;; inline\.lua:4: VTKWriter: prefix must be a non-empty file name ;; plan $L ;; $MD\nengines { ForceReset {}, VTKWriter { prefix = "" } }
 2 ;; inline\.lua:4: .*nonsense.*valid ;; plan $L ;; $MD\nengines { ForceReset {}, VTKWriter { fields = { "nonsense" } } }
+2 ;; inline\.lua:4: XYZWriter: species entry 'Al' must be "Name=mass" ;; plan $L ;; $MD\nengines { ForceReset {}, XYZWriter { species = { "Al" } } }
+2 ;; inline\.lua:4: XYZWriter: fields: unknown field 'nonsense'; valid fields: id, ;; plan $L ;; $MD\nengines { ForceReset {}, XYZWriter { fields = { "nonsense" } } }
+2 ;; XYZWriter: group name 'top layer' cannot be listed in the Groups key ;; plan $L ;; $MD\nselect { region = { lo = { 0, 0, 0 }, hi = { 5, 5, 5 } }, group = "top layer" }\nengines { ForceReset {}, XYZWriter {} }
 2 ;; inline\.lua:4: .*nope.*valid ;; plan $L ;; $MD\nengines { ForceReset {}, Probe { name = "p", field = "nope" } }
 2 ;; inline\.lua:4: Probe: parameter 'name' \(string\) is required ;; plan $L ;; $MD\nengines { ForceReset {}, Probe { field = "velocity" } }
 2 ;; integrator_unknown_group\.lua:8: Integrator: unknown group 'nope'; defined groups: all ;; plan $S/integrator_unknown_group.lua
