@@ -56,6 +56,13 @@ bit_identical() {
   done
   same "$(last_vtu "$d/whole")" "$(last_vtu "$d/cut")" "$name: last VTU after kill -9 and restart"
   [[ $(ls "$d/whole"/*.vtu | wc -l) -eq $(ls "$d/cut"/*.vtu | wc -l) ]] && ok || bad "$name: VTU counts differ"
+  # XYZWriter's frames (nanoindent.lua xyz_every): the same files, none left from after the kill.
+  local xyz
+  for xyz in "$d/whole"/*.xyz; do
+    [[ -e $xyz ]] || continue
+    same "$xyz" "$d/cut/${xyz##*/}" "$name: ${xyz##*/} after kill -9 and restart"
+  done
+  [[ $(ls "$d/whole" | grep -c '\.xyz$') -eq $(ls "$d/cut" | grep -c '\.xyz$') ]] && ok || bad "$name: XYZ counts differ"
   ls "$d/cut"/*.tmp >/dev/null 2>&1 && bad "$name: temporary files left behind" || ok
   # Checkpointing itself changes nothing.
   same "$d/whole/history.csv" "$d/plain/history.csv" "$name: history with and without checkpoints"
@@ -68,7 +75,7 @@ bit_identical() {
 quick=${MDSPH_SANITIZER_PASS:-0}
 indent=(--set cells_x=6 --set cells_z=6 --set md_layers=6 --set sph_layers=8 --set radius=8
   --set gap=0.3 --set speed=5 --set relax=0.05 --set vtk_every=40 --set map_average=10
-  --set history_every=10)
+  --set history_every=10 --set xyz_every=40)
 if ((quick)); then
   bit_identical nanoindent 60 scenes/nanoindent.lua "${indent[@]}"
 else
