@@ -39,4 +39,7 @@ export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export MDSPH_SANITIZER_PASS=1  # tests/robustness/restart.sh runs its short version
 export ASAN_SYMBOLIZER_PATH=${ASAN_SYMBOLIZER_PATH:-$(command -v llvm-symbolizer || true)}
-ctest --test-dir build-asan --output-on-failure -j2
+# Two entries that only replay physics runs other entries check under the sanitizers: the
+# tutorial (four nanoindentation runs; its commands, mdsph batch and XYZWriter, are covered by
+# batch_sweep and xyz_writer) and the quick accuracy-cost report (the same scenes' runs).
+ctest --test-dir build-asan --output-on-failure -j2 -E "^(tutorial|accuracy_cost_quick)$"
