@@ -101,3 +101,14 @@ option(MDSPH_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 if(MDSPH_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# What accuracy costs in time (issue 17): the quick mode of tests/validation/accuracy_cost.sh
+# runs every study of viz/accuracy_cost/ at small sizes and asserts their points and orderings.
+if(SYSTEM_PYTHON3)
+  add_test(NAME accuracy_cost_quick
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/validation/accuracy_cost.sh --quick
+                   --build ${CMAKE_BINARY_DIR} --out ${CMAKE_BINARY_DIR}/accuracy-cost-quick
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(accuracy_cost_quick PROPERTIES TIMEOUT 900
+                       ENVIRONMENT OMP_WAIT_POLICY=passive)
+endif()
