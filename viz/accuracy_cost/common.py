@@ -34,7 +34,10 @@ A study module defines one object `STUDY = Study(...)`. Its fields:
                   orderings. The driver adds "every row produced a point" itself.
     default       dict NAME -> value: the shipped scene default of the knob(s) the study varies
                   (e.g. {"dt": 0.001, "shift": True}); the point whose params contain all of
-                  these items (floats compared to 1e-9 relative) is "the default".
+                  these items (floats compared to 1e-9 relative) is "the default". The
+                  driver checks that such a point exists (so the tables of both modes must
+                  hold the default setting); {} means the knob has no shipped default (say
+                  why in default_note).
     tolerance     float: the error the recommendation must meet (in error_unit); the study's
                   docstring or `tolerance_note` says why this value.
 

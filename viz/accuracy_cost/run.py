@@ -36,6 +36,7 @@ import matplotlib  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib import ticker  # noqa: E402
 
 
 # ----------------------------------------------------------------------------------------------
@@ -167,9 +168,11 @@ def draw(st, points, path, default_pt, rec_pt):
         sp = [p for p in good if p.series == s]
         ax.scatter([p.x(st.cost_key) for p in sp], [p.error for p in sp],
                    marker=markers[k % len(markers)], s=42, zorder=3, label=s)
-        for p in sp:
+        for p in sp:  # even series: label up-right of the point, odd: up-left
+            right = k % 2 == 0
             ax.annotate(p.label, (p.x(st.cost_key), p.error), textcoords="offset points",
-                        xytext=(5, 4 if k % 2 == 0 else -11), fontsize=7.5)
+                        xytext=(5 if right else -6, 4), ha="left" if right else "right",
+                        fontsize=7.5)
     front = sorted([p for p in good if p.on_front], key=lambda p: p.x(st.cost_key))
     if front:
         ax.plot([p.x(st.cost_key) for p in front], [p.error for p in front], "-", color="0.3",
@@ -184,6 +187,12 @@ def draw(st, points, path, default_pt, rec_pt):
         ax.scatter([rec_pt.x(st.cost_key)], [rec_pt.error], s=300, marker="s",
                    facecolors="none", edgecolors="tab:red", linewidths=1.2, zorder=4,
                    label="recommended")
+    for axis, vals in ((ax.xaxis, xs), (ax.yaxis, ys)):
+        # A log axis spanning less than two decades gets labels at 1, 2 and 5 of each decade.
+        if axis.get_scale() == "log" and max(vals) / min(vals) < 100:
+            axis.set_major_locator(ticker.LogLocator(subs=(1.0, 2.0, 5.0)))
+            axis.set_major_formatter(ticker.FuncFormatter(lambda v, _: f"{v:g}"))
+            axis.set_minor_formatter(ticker.NullFormatter())
     ax.set_xlabel(st.cost_label)
     ax.set_ylabel(f"{st.error_name} [{st.error_unit}]")
     ax.set_title(st.title, fontsize=10)
@@ -199,6 +208,8 @@ def draw(st, points, path, default_pt, rec_pt):
 
 
 def find_default(st, points):
+    if not st.default:
+        return None
     hits = [p for p in points if common.matches(p.params, st.default)]
     return hits[0] if hits else None
 
@@ -207,6 +218,8 @@ def default_status(st, points, dpt, rec):
     """(text for the recommendations table, on_front or None, note or "")."""
     setting = ", ".join(f"{k}={common.fmt_value(v)}" for k, v in st.default.items())
     note = st.default_note or ""
+    if not st.default:
+        return "no shipped default for this knob" + (" (note below)" if note else ""), None, note
     if dpt is None:
         return f"{setting}: not among the points", None, note
     cost = f"{fmt_num(dpt.error)} {st.error_unit} at {fmt_num(dpt.x(st.cost_key))} {st.cost_unit}"
@@ -398,7 +411,8 @@ def main(argv=None):
                            False))
         dpt = find_default(st, points)
         rec = common.recommendation(points, st.tolerance, st.cost_key)
-        checks.append((f"the shipped default ({', '.join(f'{k}={common.fmt_value(v)}' for k, v in st.default.items())}) is among the points", dpt is not None))
+        if st.default:
+            checks.append((f"the shipped default ({', '.join(f'{k}={common.fmt_value(v)}' for k, v in st.default.items())}) is among the points", dpt is not None))
         dtxt, on_front, dnote = default_status(st, points, dpt, rec)
         if dnote:
             notes.append(f"- {st.title}: the default {dtxt.split(' (')[0]}: {dnote}")
