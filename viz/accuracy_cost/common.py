@@ -56,6 +56,8 @@ Optional fields:
     tolerance_note  str: why this tolerance (report text).
     default_note  str: why the shipped default is what it is where it is off the front or is
                   not the recommendation; printed beside it, never left out.
+    recommend_series  list of series names the recommendation is taken from (default None:
+                  all), with `recommend_note` saying why the others are left out.
     assert_default  bool: quick mode asserts that the recommendation is the shipped default.
     threads       int: OpenMP threads per run (default 1; run.py --threads overrides).
     quick_seconds float: rough expected wall time of the quick mode (documentation only).
@@ -118,6 +120,8 @@ class Study:
     describe: Optional[Callable[[list, "Study"], str]] = None
     tolerance_note: str = ""
     default_note: str = ""
+    recommend_series: Optional[list] = None
+    recommend_note: str = ""
     assert_default: bool = False
     threads: int = 1
     quick_seconds: float = 60.0
@@ -350,8 +354,18 @@ def pareto(points: list, cost_key: str) -> None:
             and q.error < p.error for q in points)
 
 
-def recommendation(points: list, tolerance: float, cost_key: str):
-    """The cheapest point on the front whose error meets the tolerance, or None."""
+def recommendation(points: list, tolerance: float, cost_key: str, series=None):
+    """The cheapest point on the front whose error meets the tolerance, or None; with `series`,
+    the front of those series' points only."""
+    if series is not None:
+        sub = [p for p in points if p.series in series]
+        keep = {id(p): p.on_front for p in points}
+        pareto(sub, cost_key)
+        front = {id(p) for p in sub if p.on_front}
+        for p in points:
+            p.on_front = keep[id(p)]
+        ok = [p for p in sub if id(p) in front and p.error <= tolerance]
+        return min(ok, key=lambda p: p.x(cost_key)) if ok else None
     ok = [p for p in points if p.on_front and p.error <= tolerance]
     return min(ok, key=lambda p: p.x(cost_key)) if ok else None
 

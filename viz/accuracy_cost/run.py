@@ -168,10 +168,10 @@ def draw(st, points, path, default_pt, rec_pt):
         sp = [p for p in good if p.series == s]
         ax.scatter([p.x(st.cost_key) for p in sp], [p.error for p in sp],
                    marker=markers[k % len(markers)], s=42, zorder=3, label=s)
-        for p in sp:  # even series: label up-right of the point, odd: up-left
+        for p in sp:  # even series: label below right of the point, odd: above left
             right = k % 2 == 0
             ax.annotate(p.label, (p.x(st.cost_key), p.error), textcoords="offset points",
-                        xytext=(5 if right else -6, 4), ha="left" if right else "right",
+                        xytext=(7, -11) if right else (-7, 5), ha="left" if right else "right",
                         fontsize=7.5)
     front = sorted([p for p in good if p.on_front], key=lambda p: p.x(st.cost_key))
     if front:
@@ -251,6 +251,9 @@ def generic_summary(st, points, dpt, rec):
          f"({hi.series}, {hi.label}); the cost from {fmt_num(cheap.x(st.cost_key))} "
          f"({cheap.series}, {cheap.label}) to {fmt_num(dear.x(st.cost_key))} "
          f"({dear.series}, {dear.label}) {st.cost_unit}. ")
+    if st.recommend_series is not None:
+        s += (f"The recommendation is taken from the series {', '.join(st.recommend_series)} "
+              f"only: {st.recommend_note} ")
     if rec is not None:
         s += (f"The cheapest setting within the tolerance {fmt_num(st.tolerance)} "
               f"{st.error_unit} is {rec.series}, {rec.label} ({fmt_num(rec.error)} at "
@@ -410,7 +413,7 @@ def main(argv=None):
             checks.append((f"the study's checks ran (they raised {type(e).__name__}: {e})",
                            False))
         dpt = find_default(st, points)
-        rec = common.recommendation(points, st.tolerance, st.cost_key)
+        rec = common.recommendation(points, st.tolerance, st.cost_key, st.recommend_series)
         if st.default:
             checks.append((f"the shipped default ({', '.join(f'{k}={common.fmt_value(v)}' for k, v in st.default.items())}) is among the points", dpt is not None))
         dtxt, on_front, dnote = default_status(st, points, dpt, rec)

@@ -88,6 +88,10 @@ def _at(points, series, dt_fs):
     return None
 
 
+def _kinetic(row_dir):
+    return read_history(row_dir)["kinetic"]
+
+
 def checks(points):
     out = []
     sh, un = _series(points, "shifted"), _series(points, "unshifted")
@@ -108,6 +112,10 @@ def checks(points):
     out.append(("at dt = 1 fs the unshifted energy fluctuates more than the shifted one "
                 f"({b.error:.3g} against {a.error:.3g} eV/atom)" if a and b else
                 "at dt = 1 fs both series have a point", bool(a and b and b.error > a.error)))
+    pairs = [(a, b) for a in sh for b in un if math.isclose(a.params["dt"], b.params["dt"])]
+    out.append(("shifted and unshifted runs follow the same trajectory (kinetic energy equal to "
+                f"the bit at every step, {len(pairs)} dt values): the shift changes the energy only",
+                bool(pairs) and all(_kinetic(a.row_dir) == _kinetic(b.row_dir) for a, b in pairs)))
     if sh:
         lo, hi = sh[0], sh[-1]
         out.append((f"shifted: the largest dt ({hi.label}) costs less per simulated ps than the "
@@ -127,15 +135,28 @@ def describe(points, study):
         s.append("Shifted series: each doubling of dt multiplies the fluctuation by "
                  + ", ".join(f"{r:.2f}" for r, _ in ratios)
                  + f" (order {min(orders):.2f} to {max(orders):.2f} in dt; velocity Verlet: 2).")
-    if sh and un:
-        pairs = [(a, b) for a in sh for b in un if math.isclose(a.params["dt"], b.params["dt"])]
-        if pairs:
-            s.append("Without the shift the fluctuation is "
-                     + ", ".join(f"{b.error / a.error:.3g}×" for a, b in pairs)
-                     + " that of the shifted energy at the same dt ("
-                     + ", ".join(a.label for a, _ in pairs)
-                     + "): the jumps as pairs cross the cutoff add to the integration error, "
-                     "and they dominate where the ratio is large.")
+    pairs = [(a, b) for a in sh for b in un if math.isclose(a.params["dt"], b.params["dt"])]
+    if pairs:
+        same = all(_kinetic(a.row_dir) == _kinetic(b.row_dir) for a, b in pairs)
+        s.append("Without the shift the fluctuation is "
+                 + ", ".join(f"{b.error / a.error:.3g}×" for a, b in pairs)
+                 + " that of the shifted energy at the same dt ("
+                 + ", ".join(a.label for a, _ in pairs) + ").")
+        s.append(("The dynamics are the same: the kinetic energy of the two series agrees to the "
+                  "bit at every dt (the shift changes the energy, not the forces). "
+                  if same else "The kinetic energies of the two series differ (they should "
+                  "not: the shift changes the energy only). ")
+                 + "The unshifted total is not the energy these truncated forces conserve: it "
+                 "jumps by the pair energy at the cutoff each time a pair crosses it, a floor "
+                 "that does not shrink with dt and hides the integration error where the ratio "
+                 "is large. Plain truncation saves no time and changes no trajectory; it only makes the "
+                 "energy a worse measure of the integration error.")
+        diffs = [abs(a.cost["wall_s_per_ps"] / b.cost["wall_s_per_ps"] - 1) for a, b in pairs]
+        s.append("Since the two series do the same work, their wall times at equal dt differ by "
+                 "the timing noise alone: "
+                 + ", ".join(f"{100 * d:.0f} %" for d in diffs)
+                 + f" ({', '.join(a.label for a, _ in pairs)}) in this invocation; a cost "
+                 "difference of that size between two points decides nothing.")
     if sh:
         d = max(sh, key=lambda p: abs(p.extras["drift"]))
         s.append(f"The largest drift of the shifted series is {d.extras['drift']:.2g} eV/atom/ps "
@@ -180,6 +201,10 @@ STUDY = Study(
     checks=checks,
     describe=describe,
     default={"dt": 1.0e-3, "shift": True},
+    recommend_series=["shifted"],
+    recommend_note=("the unshifted runs follow the same trajectory at the same cost (only the "
+                    "energy is counted differently); an unshifted point on the front is there "
+                    "by timing noise."),
     tolerance=1.0e-4,
     tolerance_note=("1e-4 eV/atom is the bound tests/test_nve.cpp asserts, about 0.1 % of "
                     "the thermal energy 3 k_B T per atom at 300 K (0.078 eV). The fluctuation "
@@ -187,8 +212,8 @@ STUDY = Study(
                     "contributions: about 1/sqrt(N)), so the tolerance is met more easily by a "
                     "larger crystal than the one measured here."),
     default_note=("1 fs is kept as the scene default: it is the usual MD step for metals "
-                  "(LAMMPS metal units) and the step the coupled scenes and the NVE test "
-                  "use, and it keeps the energy error more than an order of magnitude inside "
+                  "(LAMMPS metal units) and the step of the NVE test and of the MD parts of "
+                  "nanoindent.lua and tension_md.lua, and it keeps the energy error more than an order of magnitude inside "
                   "the tolerance, so that hotter crystals stay within it too (at 600 K the "
                   "hard cases blow up at 12 fs and drift at 10 fs, docs/results.md). A run "
                   "that only needs the tolerance can take the recommended step: "
