@@ -62,6 +62,13 @@ Optional fields:
     threads       int: OpenMP threads per run (default 1; run.py --threads overrides).
     quick_seconds float: rough expected wall time of the quick mode (documentation only).
 
+Helpers for `error` and `cost`: run_record(row_dir) (run.json as a dict), param_value(row_dir,
+NAME) (a parameter's final value), read_history(row_dir) (history.csv columns by heading and by
+bare name), vtu_series(row_dir) and read_vtu(path) (the VTU files and their arrays, rows sorted
+by particle id), stddev, slope, monotone.
+
+Table values must not contain white space (mdsph batch splits its table on it).
+
 A Point (one finished run) has: study, series, params (dict), label, row_dir, error, extras,
 cost (dict), threads, load1_before / load1_after (the 1-minute load average before and after
 its batch), command (the `mdsph run` that reproduces it, output folder as OUT_DIR), on_front.
@@ -289,6 +296,35 @@ def read_history(row_dir: Path) -> dict:
         cols[key] = vals
         cols.setdefault(key.split("[")[0].strip(), vals)
     return cols
+
+
+def vtu_series(row_dir: Path, pvd: str = "particles.pvd") -> list:
+    """[(time_ps, path)] of the row's VTU files, from its PVD collection, in time order."""
+    import xml.etree.ElementTree as ET
+    root = ET.parse(Path(row_dir) / pvd).getroot()
+    out = [(float(d.get("timestep")), Path(row_dir) / d.get("file"))
+           for d in root.find("Collection").findall("DataSet")]
+    return sorted(out, key=lambda x: x[0])
+
+
+def read_vtu(path: Path) -> dict:
+    """A VTU file's point arrays as numpy arrays (python3-vtk9), by name, plus "points" (N x 3,
+    Å), rows sorted by the `id` array when there is one (so two files' rows match)."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+    reader = vtkXMLUnstructuredGridReader()
+    reader.SetFileName(str(path))
+    reader.Update()
+    grid = reader.GetOutput()
+    out = {"points": vtk_to_numpy(grid.GetPoints().GetData()).copy()}
+    pd = grid.GetPointData()
+    for k in range(pd.GetNumberOfArrays()):
+        out[pd.GetArrayName(k)] = vtk_to_numpy(pd.GetArray(k)).copy()
+    if "id" in out:
+        order = np.argsort(out["id"], kind="stable")
+        out = {k: v[order] for k, v in out.items()}
+    return out
 
 
 def reproducing_command(row_dir: Path, mdsph_shown: str = "build/mdsph") -> str:
