@@ -148,7 +148,7 @@ def cost(row_dir):
 
 
 def label(params):
-    return f"R={params['radius']:g}"
+    return f"R={params['radius']:g} Å"
 
 
 def _pts(points, series):
@@ -250,9 +250,11 @@ def describe(points, study):
                      "conserving.")
         fx = [at[n] for n in ("T1", "T2") if n in at]
         if fx and c:
-            s.append("T1/T2 remove the drift to round-off at "
+            s.append("T1/T2 bring the drift to "
+                     + ", ".join(f"{_fmt(p.extras['lz_drift_vtu'])}" for p in fx)
+                     + " (full precision) at "
                      + ", ".join(f"{p.wall_s / c.wall_s:.2f}x" for p in fx)
-                     + " the wall time of corrected, but keep "
+                     + " the wall time of corrected, with "
                      + ", ".join(f"{p.extras['vm_end'] / p.extras['vm_centrifugal']:.1f}x" for p in fx)
                      + " the centrifugal stress (corrected: "
                      f"{c.extras['vm_end'] / c.extras['vm_centrifugal']:.2f}x).")
@@ -264,12 +266,22 @@ def describe(points, study):
                      f"stress and spin at the end {t.extras['spin_end']:.5g} "
                      f"(corrected {c.extras['spin_end']:.5g}: the updated-Lagrangian body "
                      "contracts slowly at constant L_z).")
+    cons = [p for p in points if p.series in CONSERVING]
+    if cons:
+        cw = min(cons, key=lambda p: p.wall_s)
+        cc = min(cons, key=lambda p: p.extras["cpu_s"])
+        s.append("The four L_z-conserving schemes share the plotted error (the history "
+                 "precision), so among them the front is decided by the cost alone: the "
+                 f"cheapest is {cw.series} {cw.label} by wall time and {cc.series} {cc.label} by "
+                 "CPU time.")
     w = sum(p.wall_s for p in points)
     cpu = sum(p.extras["cpu_s"] for p in points)
-    s.append(f"The runs took {w:.3g} s of wall time for {cpu:.3g} s of CPU time "
-             f"({w / cpu:.1f}x: the machine was shared; the load average of each batch is in "
-             "points.csv), so wall-time differences of a few tens of per cent between one-point "
-             "series are within the noise; the cpu_s column is the steadier cost measure.")
+    if cpu > 0:
+        s.append(f"The runs took {w:.3g} s of wall time for {cpu:.3g} s of CPU time ({w / cpu:.1f}x"
+                 + (": the machine was shared, the load average of each batch is in points.csv"
+                    "), so wall-time differences of a few tens of per cent between one-point "
+                    "series are within the noise; the cpu_s column is the steadier cost measure."
+                    if w / cpu > 1.5 else ")."))
     return " ".join(s)
 
 
@@ -304,7 +316,7 @@ STUDY = Study(
     recommend_note=("T1 and T2 conserve L_z as exactly as corrected and total, but their stress "
                     "grows to many times the centrifugal one in longer runs of larger cylinders "
                     "(asserted in the full mode at R = 32 Å after 123 ps; docs/results.md: 25x "
-                    "at R = 50 Å; the quick runs, 31 ps at R = 16 Å, are too short to show it), "
+                    "at R = 50 Å; at R = 16 Å it stays at the centrifugal level for 61 ps, so the quick runs do not show it), "
                     "and plain and std neither conserve L_z nor keep the stress: a tolerance on "
                     "L_z alone cannot tell them apart, so the recommendation is taken from the "
                     "two schemes that get both."),
@@ -312,12 +324,17 @@ STUDY = Study(
     tolerance_note=("1e-8 is the bound tests/test_rotation.cpp asserts for the schemes that "
                     "conserve L_z by construction (they reach round-off, ~1e-15); any "
                     "discretisation drift is orders of magnitude above it."),
-    default_note=("corrected (formulation = updated, correction = full, torque = none) is the "
-                  "scene default because it conserves L_z to round-off and keeps the physical "
-                  "stress level (docs/physics.md §6.3). Where T1/T2 or TLSPH are cheaper in "
-                  "this invocation the difference is within the timing noise of one-point "
-                  "series; T1/T2 carry a spurious stress and TLSPH is the other scheme that "
-                  "gets both."),
+    default_note=("the scene default, corrected (formulation = updated, correction = full, "
+                  "torque = none), conserves L_z to round-off and keeps the centrifugal stress "
+                  "level; TLSPH (formulation = total) does both as well, so their plotted errors "
+                  "tie at the history precision and the cheaper of the two is recommended. "
+                  "TLSPH is one engine that evaluates its kernels once, over a pair list fixed "
+                  "at setup (docs/physics.md §2.7), where corrected runs SPHDensity, SPHStress "
+                  "and SPHForce every step. corrected stays the default because that fixed pair "
+                  "list suits only solids that stay coherent (§2.7), and the scene's driven mode "
+                  "and the paper's comparison (plain SPH against its fixes) are updated-"
+                  "Lagrangian; for a free elastic spin like this one, --set formulation=total "
+                  "is the cheaper choice at the same accuracy."),
     assert_default=False,
     threads=1,
     quick_seconds=50.0,
