@@ -13,12 +13,12 @@ exactly. Six schemes, as tests/validation/free_cylinder_drift.sh runs them (and 
     total      formulation=total                       torque=none   (TLSPH)
 
 The error is the script's: max over the history rows (200 per revolution) of
-|L_z(t) - L_z(0)| / |L_z(0)|. history.csv writes L_z with 10 significant digits, so a drift
-below one unit of its last digit is not resolved there: such a run's error is plotted at that
-resolution (an upper bound: 1e-4/L_z(0) = 3.5e-10 for the R = 16 Å cylinder) and the drift at full precision, from the VTU
-frames (float64 positions, velocities and masses, L_z = sum m (x v_y - y v_x), 16 frames per
-revolution), is the column lz_drift_vtu (round-off, ~1e-15, for the schemes that conserve L_z
-by construction).
+|L_z(t) - L_z(0)| / |L_z(0)|. history.csv writes L_z with 10 significant digits, which resolve a
+relative change of 1e-10 to 1e-9 depending on L_z(0)'s leading digits; a drift below 1e-9 is
+plotted at 1e-9 (FLOOR, an upper bound, the same for every size so that the sizes compare)
+and the drift at full precision, from the VTU frames (float64 positions, velocities and masses,
+L_z = sum m (x v_y - y v_x), 16 frames per revolution), is the column lz_drift_vtu (round-off,
+~1e-15, for the schemes that conserve L_zby construction).
 
 Extras: vm_end, the mean von Mises stress of the last VTU frame (GPa; at the end of the run up
 to less than 1/16 revolution); vm_centrifugal, the mean von Mises stress of the exact elastic
@@ -36,8 +36,17 @@ particles, same rim speed: period 61.6 ps) for two revolutions. The table of doc
 on one core of this machine: too long for the full mode's ~15 minutes.
 
 The recommendation is taken from corrected and total only: T1 and T2 conserve L_z as exactly,
-but carry a spurious stress many times the centrifugal one (a check asserts it), so an L_z
-tolerance alone would recommend a scheme with the wrong stress.
+but the paper's pair force they correct carries more stress than corrected (checked at every
+size), and T1's grows to many times the centrifugal level in the full mode (checked: R = 32 Å,
+0.33 GPa at 123 ps against 0.028 GPa for corrected, measured 2026-12-16). T2 and std were
+expected to grow as well (docs/results.md: 0.68 and 0.63 GPa at R = 50 Å after 641 ps), but
+at R = 32 Å they have only begun to rise at 123 ps (1.09x corrected): that ordering does not
+hold in runs this short and is not asserted (their ratios are reported).
+
+Measured 2026-12-16, full mode (one core, load 8-11 on two cores): every scheme's L_z check
+holds; plain drifts 1.73 (R = 16 Å) and 1.83 (R = 32 Å), the spin reversing; std 2.4e-5 and
+2.2e-5; T1, T2, corrected, total 4e-16 to 1.6e-15 at full precision. TLSPH is the cheapest
+of the conserving schemes (0.55-0.6x the CPU time of corrected).
 """
 import math
 
@@ -58,7 +67,8 @@ COMMON = dict(mode="free", spacing=4.0, dt=0.01, rim_ratio=0.05, elastic=True)
 GPA_PER_AMU_A_PS2 = 1.0364269e-4 * 160.21766  # amu/(Å ps²) -> eV/Å³ -> GPa
 NU = {"saitoh2010": 0.361, "lj_consistent": 0.363}  # engine/material/presets.hpp
 TOL = 1e-8  # the bound tests/test_rotation.cpp asserts
-LATE_PS = 100.0  # the spurious stress of std/T1/T2 shows from here on (checks)
+LATE_PS = 100.0  # T1's spurious stress shows from here on at R = 32 Å (checks)
+FLOOR = 1e-9  # the history's 10 digits resolve 1e-10 to 1e-9 relative (error)
 
 
 def tables(quick):
@@ -89,8 +99,7 @@ def drift_csv(row_dir):
 
 
 def error(row_dir, params):
-    _, lz = _lz(row_dir)
-    return max(drift_csv(row_dir), csv_resolution(lz[0]))
+    return max(drift_csv(row_dir), FLOOR)
 
 
 def _frame_lz(v):
@@ -159,6 +168,11 @@ def _fmt(x):
     return f"{x:.2g}"
 
 
+def _same(series_pts, p):
+    """The point of series_pts at p's radius, or None."""
+    return next((q for q in series_pts if q.params["radius"] == p.params["radius"]), None)
+
+
 def checks(points):
     out = []
     cons = [p for p in points if p.series in CONSERVING]
@@ -194,19 +208,31 @@ def checks(points):
                             f"{_fmt(p.extras['vm_centrifugal'])} GPa" for p in phys) + ")",
                 bool(phys) and all(p.extras["vm_end"] < 3 * p.extras["vm_centrifugal"]
                                    for p in phys)))
-    # The spurious stress of the schemes with the paper's pair force (std, T1, T2) grows late
-    # and at the larger size only (measured 2026-12-16, R = 32 Å: flat at the centrifugal level
-    # up to ~60 ps, then ~5 MPa/ps; R = 16 Å: flat for 61 ps): asserted on the largest cylinder
-    # of the table when its run reaches LATE_PS, reported only otherwise (quick mode).
+    # The schemes with the paper's pair force (std, T1, T2) carry more stress than corrected at
+    # every size and time measured (2026-12-16: 1.09x to 1.13x where it has not grown).
+    pf = [p for n in ("std", "T1", "T2") for p in _pts(points, n)]
+    out.append(("std, T1 and T2 (the paper's pair force) end with a higher mean von Mises than "
+                "corrected at the same size ("
+                + ", ".join(f"{p.series} {p.label}: "
+                            f"{p.extras['vm_end'] / _same(co, p).extras['vm_end']:.3g}x"
+                            for p in pf if _same(co, p)) + ")",
+                bool(pf) and all(_same(co, p) is not None and
+                                 p.extras["vm_end"] > _same(co, p).extras["vm_end"] for p in pf)))
+    # T1's spurious stress grows late and at the larger size only (measured 2026-12-16, R = 32
+    # Å: flat at the centrifugal level up to ~60 ps, then ~5 MPa/ps to 0.33 GPa at 123 ps;
+    # R = 16 Å: flat for 61 ps): asserted on the largest cylinder of the table when its run
+    # reaches LATE_PS (full mode), not in quick mode. T2 and std were expected to grow as well
+    # (docs/results.md, R = 50 Å after 641 ps: 0.68 and 0.63 GPa, 25x the centrifugal stress),
+    # but at R = 32 Å they have only begun to rise at 123 ps (1.09x corrected): not asserted,
+    # their ratio is in the check above and in the text.
     big = max((p.params["radius"] for p in points), default=None)
-    fx = [p for p in _pts(points, "T1") + _pts(points, "T2") if p.params["radius"] == big]
+    t1 = [p for p in _pts(points, "T1") if p.params["radius"] == big]
     cb = [c for c in co if c.params["radius"] == big]
-    if fx and cb and all(p.extras["t_end"] >= LATE_PS for p in fx):
-        out.append((f"T1 and T2 conserve L_z but not the stress: at R = {big:g} Å after "
-                    f"{fx[0].extras['t_end']:.3g} ps their mean von Mises is more than 3x that of "
-                    f"corrected ({cb[0].extras['vm_end']:.2g} GPa): "
-                    + ", ".join(f"{p.series} {p.extras['vm_end']:.2g} GPa" for p in fx),
-                    all(p.extras["vm_end"] > 3 * cb[0].extras["vm_end"] for p in fx)))
+    if t1 and cb and t1[0].extras["t_end"] >= LATE_PS:
+        out.append((f"T1 conserves L_z but not the stress: at R = {big:g} Å after "
+                    f"{t1[0].extras['t_end']:.3g} ps its mean von Mises ({t1[0].extras['vm_end']:.2g} "
+                    f"GPa) is more than 3x that of corrected ({cb[0].extras['vm_end']:.2g} GPa)",
+                    t1[0].extras["vm_end"] > 3 * cb[0].extras["vm_end"]))
     return out
 
 
@@ -225,8 +251,9 @@ def describe(points, study):
             if p is None:
                 continue
             d = p.extras["lz_drift_csv"]
-            dtxt = (f"{_fmt(d)}" if d > csv_resolution(_lz(p.row_dir)[1][0])
-                    else f"< csv precision ({_fmt(p.extras['lz_drift_vtu'])} at full precision)")
+            dtxt = (f"{_fmt(d)}" if d > FLOOR
+                    else f"< {FLOOR:g} in the history ({_fmt(p.extras['lz_drift_vtu'])} at full "
+                         "precision)")
             parts.append(f"{name} {dtxt}, {_fmt(p.extras['vm_end'])} GPa, "
                          f"{p.wall_s:.3g} s")
         s.append(f"At R = {r:g} Å ({int(run_record(any_p.row_dir)['particles'])} particles, "
@@ -270,7 +297,7 @@ def describe(points, study):
     if cons:
         cw = min(cons, key=lambda p: p.wall_s)
         cc = min(cons, key=lambda p: p.extras["cpu_s"])
-        s.append("The four L_z-conserving schemes share the plotted error (the history "
+        s.append("The four L_z-conserving schemes share the plotted error (the 1e-9 floor of the history "
                  "precision), so among them the front is decided by the cost alone: the "
                  f"cheapest is {cw.series} {cw.label} by wall time and {cc.series} {cc.label} by "
                  "CPU time.")
@@ -293,9 +320,9 @@ STUDY = Study(
     error_unit="1",
     reference=("exact answer 0: nothing acts on the free cylinder, so L_z is constant. The error "
                "is max over the history rows (200 per revolution) of |L_z(t) - L_z(0)|/|L_z(0)| "
-               "from history.csv, as tests/validation/free_cylinder_drift.sh measures it; a drift "
-               "below the history's 10-digit precision is plotted at that precision (an upper "
-               "bound: 3.5e-10 at R = 16 Å) and lz_drift_vtu gives it at full precision from the VTU "
+               "from history.csv, as tests/validation/free_cylinder_drift.sh measures it; its "
+               "10 digits resolve 1e-10 to 1e-9 relative, so a drift below 1e-9 is plotted at "
+               "1e-9 (an upper bound) and lz_drift_vtu gives it at full precision from the VTU "
                "frames. The physical stress level vm_centrifugal is the mean von Mises of the "
                "exact plane-strain elastic field of a rotating solid cylinder (Timoshenko & "
                "Goodier §32) at the particles of the last frame. Elastic saitoh2010 Al, spacing "
@@ -313,13 +340,14 @@ STUDY = Study(
     describe=describe,
     default={"formulation": "updated", "correction": "full", "torque": "none"},
     recommend_series=["corrected", "total"],
-    recommend_note=("T1 and T2 conserve L_z as exactly as corrected and total, but their stress "
-                    "grows to many times the centrifugal one in longer runs of larger cylinders "
-                    "(asserted in the full mode at R = 32 Å after 123 ps; docs/results.md: 25x "
-                    "at R = 50 Å; at R = 16 Å it stays at the centrifugal level for 61 ps, so the quick runs do not show it), "
-                    "and plain and std neither conserve L_z nor keep the stress: a tolerance on "
-                    "L_z alone cannot tell them apart, so the recommendation is taken from the "
-                    "two schemes that get both."),
+    recommend_note=("T1 and T2 conserve L_z as exactly as corrected and total, but they keep "
+                    "the paper's pair force, whose stress is above corrected's (checked) and, for "
+                    "T1, grows to many times the centrifugal level in the full mode (checked at "
+                    "R = 32 Å after 123 ps; at R = 16 Å it stays flat for 61 ps, so quick mode "
+                    "does not show it; T2 and std grow later: docs/results.md, 25x at R = 50 Å "
+                    "after 641 ps); plain and std do not conserve L_z. A tolerance on L_z alone "
+                    "cannot tell those apart, so the recommendation is taken from the two "
+                    "schemes that get both."),
     tolerance=TOL,
     tolerance_note=("1e-8 is the bound tests/test_rotation.cpp asserts for the schemes that "
                     "conserve L_z by construction (they reach round-off, ~1e-15); any "
