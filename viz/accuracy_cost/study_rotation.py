@@ -24,16 +24,20 @@ Extras: vm_end, the mean von Mises stress of the last VTU frame (GPa; at the end
 to less than 1/16 revolution); vm_centrifugal, the mean von Mises stress of the exact elastic
 equilibrium of a rotating solid cylinder in plane strain at the same particles (the physical
 level: sigma_r = (3-2nu)/(8(1-nu)) rho w^2 (R^2 - r^2), sigma_t = rho w^2/(8(1-nu))
-((3-2nu) R^2 - (1+2nu) r^2), sigma_z = nu (sigma_r + sigma_t); Timoshenko & Goodier §32; the
-run starts stress-free, so the stress oscillates about that level); spin_end, L_z/I at the end
+((3-2nu) R^2 - (1+2nu) r^2), sigma_z = nu (sigma_r + sigma_t), the long rotating cylinder of
+Timoshenko & Goodier, Theory of Elasticity (rotating disks); it satisfies d sigma_r/dr +
+(sigma_r - sigma_t)/r + rho w^2 r = 0 and sigma_r(R) = 0; the run starts stress-free, so the
+stress oscillates about that level, damped by the artificial viscosity); spin_end, L_z/I at the end
 over its start (a body that contracts at constant L_z spins up, docs/results.md).
 
 Sizes: quick, the coarse cylinder of tests/test_rotation.cpp and free_cylinder_drift.sh (R =
 16 Å, spacing 4 Å, omega R = 0.05 c_s, dt = 0.01 ps, 104 particles) for one revolution (30.8
-ps; the plain run still finishes); full, that cylinder and one of R = 32 Å (R/dx = 8, 404
+ps; the plain run still finishes); full, that cylinder and one of R = 32 Å (R/dx = 8, 416
 particles, same rim speed: period 61.6 ps) for two revolutions. The table of docs/results.md
-(R = 50 Å, omega R = 0.015 c_s, two revolutions of 321 ps) would take ~25 minutes per scheme
-on one core of this machine: too long for the full mode's ~15 minutes.
+(R = 50 Å, 982 particles, omega R = 0.015 c_s, two revolutions of 321 ps, 64 k steps) would
+take ~3 minutes of CPU time per scheme (2.8 us per particle-step, measured for corrected at
+R = 32 Å) and ~6x that in wall time at this machine's load: too long for the full mode's
+~15 minutes.
 
 The recommendation is taken from corrected and total only: T1 and T2 conserve L_z as exactly,
 but the paper's pair force they correct carries more stress than corrected (checked at every
@@ -324,8 +328,8 @@ STUDY = Study(
                "10 digits resolve 1e-10 to 1e-9 relative, so a drift below 1e-9 is plotted at "
                "1e-9 (an upper bound) and lz_drift_vtu gives it at full precision from the VTU "
                "frames. The physical stress level vm_centrifugal is the mean von Mises of the "
-               "exact plane-strain elastic field of a rotating solid cylinder (Timoshenko & "
-               "Goodier §32) at the particles of the last frame. Elastic saitoh2010 Al, spacing "
+               "exact plane-strain elastic field of a long rotating solid cylinder (Timoshenko & "
+               "Goodier, Theory of Elasticity) at the particles of the last frame. Elastic saitoh2010 Al, spacing "
                "4 Å, omega R = 0.05 c_s, dt = 0.01 ps; quick: R = 16 Å, 1 revolution; full: R = "
                "16 and 32 Å, 2 revolutions."),
     tables=tables,
