@@ -114,11 +114,11 @@ def _frame_lz(v):
     return lz, inertia
 
 
-def _centrifugal_vm(v, omega, radius, nu):
-    """Mean von Mises (GPa) of the exact plane-strain centrifugal field at the frame's particles."""
+def _centrifugal_vm(v, rho, omega, radius, nu):
+    """Mean von Mises (GPa) of the exact plane-strain centrifugal field at the frame's particles
+    (rho: the initial density, amu/Å³; omega: the initial spin, rad/ps)."""
     import numpy as np
     x = v["points"]
-    rho = float(np.mean(v["density"]))
     r2 = x[:, 0] ** 2 + x[:, 1] ** 2
     k = rho * omega ** 2 * GPA_PER_AMU_A_PS2
     R2 = radius ** 2
@@ -147,7 +147,7 @@ def extras(row_dir, params):
         "lz_drift_vtu": worst,
         "lz_drift_csv": drift_csv(row_dir),
         "vm_end": float(last["von_mises"].mean()),
-        "vm_centrifugal": _centrifugal_vm(last, omega0, float(params["radius"]), nu),
+        "vm_centrifugal": _centrifugal_vm(last, float(first["density"].mean()), omega0, float(params["radius"]), nu),
         "spin_end": (lz1 / i1) / omega0,
         "lz_min": min(h["Lz"]) / h["Lz"][0],
         "t_last_vtu": t_last,
