@@ -13,7 +13,11 @@ Series:
                 resolutions (t/Δx = 4, 5, 7, 10 particles across; dt = 0.0025 Δx ps, the time
                 steps of plate_convergence.sh, near the limit 0.3 h/c_L)
   updated_full  updated Lagrangian with the kernel correction in the velocity gradient and the
-                force (formulation=updated correction=full), the same resolutions
+                force (formulation=updated correction=full), the same resolutions. Its error
+                falls from 4 to 10 across here too; docs/results.md finds it rising again at 14
+                across (+11.2 %, alpha = 1: the tensile instability of Eulerian kernels), a
+                resolution too dear for this study (500 s of CPU), so the study asserts only
+                that TLSPH is the more accurate at every common resolution.
   wendland      TLSPH with the Wendland C2 kernel (h = 1.3Δx)
   h_factor      TLSPH, cubic spline, h = 1.2 and 1.5Δx (h = 1.3Δx is the total series' point)
 
@@ -115,10 +119,18 @@ def checks(points):
         out.append((f"at the finest resolution both formulations ran ({b.label}) TLSPH beats the "
                     f"corrected updated Lagrangian: {100 * b.error:.2f} % against "
                     f"{100 * a.error:.2f} %", b.error < a.error))
-    if len(up) >= 3:
-        out.append(("updated_full does not converge: its error does not fall strictly with "
-                    "resolution (" + _list(up) + "; docs/results.md, Plate convergence)",
-                    not all(x.error > y.error for x, y in zip(up, up[1:]))))
+    if len(common) >= 2:
+        out.append(("TLSPH has the smaller error at every resolution both formulations ran ("
+                    + ", ".join(f"{b.label}: {100 * b.error:.2f} % against {100 * a.error:.2f} %"
+                                for a, b in common) + ")",
+                    all(b.error < a.error for a, b in common)))
+    if common:
+        out.append(("the updated Lagrangian costs more CPU than TLSPH at the same resolution "
+                    "(TLSPH keeps its reference pairs; the updated form rebuilds a neighbour list: "
+                    + ", ".join(
+                        f"{b.label}: {a.cost['cpu_s']:.1f} against {b.cost['cpu_s']:.1f} s"
+                        for a, b in common) + ")",
+                    all(a.cost["cpu_s"] > b.cost["cpu_s"] for a, b in common)))
     if len(tot) >= 2:
         out.append(("total: the cost grows with the resolution (" + ", ".join(
             f"{p.label}: {p.cost['cpu_s']:.1f} s" for p in tot) + " CPU)",
@@ -137,23 +149,33 @@ def describe(points, study):
     up = _series(points, "updated_full")
     if up:
         s.append("Updated Lagrangian, corrected: " + _list(up) + ".")
-    for name, what in (("wendland", "Wendland C2 instead of the cubic spline"),):
-        for p in _series(points, name):
-            q = _at(points, "total", p.params["spacing"])
-            if q:
-                s.append(f"{what} at {p.label}: {100 * p.extras['signed']:+.2f} % against "
-                         f"{100 * q.extras['signed']:+.2f} %, at {p.cost['cpu_s'] / q.cost['cpu_s']:.2f}× "
-                         "the CPU time.")
+    for name, ps in (("TLSPH", tot), ("the corrected updated Lagrangian", up)):
+        if len(ps) >= 2 and ps[-2].error > 0:
+            s.append(f"From {ps[-2].label} to {ps[-1].label} the error of {name} falls by "
+                     f"{100 * (1 - ps[-1].error / ps[-2].error):.0f} %.")
+    wl = [(p, _at(points, "total", p.params["spacing"])) for p in _series(points, "wendland")]
+    wl = [(p, q) for p, q in wl if q]
+    if wl:
+        s.append("Wendland C2 instead of the cubic spline: " + ", ".join(
+            f"{p.label} {100 * p.extras['signed']:+.2f} % against {100 * q.extras['signed']:+.2f} % "
+            f"at {p.cost['cpu_s'] / q.cost['cpu_s']:.2f}× the CPU time" for p, q in wl) + ".")
     for p in _series(points, "h_factor"):
         q = _at(points, "total", p.params["spacing"])
         if q:
             s.append(f"h = {p.params['h_factor']:g}Δx at {across(p.params)} across: "
                      f"{100 * p.extras['signed']:+.2f} % against {100 * q.extras['signed']:+.2f} % "
                      f"at h = 1.3Δx, {p.cost['cpu_s'] / q.cost['cpu_s']:.2f}× the CPU time.")
-    dec = [p.extras["decay"] for p in points if math.isfinite(p.extras["decay"])]
+    dec = [p.extras["decay"] for p in points
+           if p.series != "updated_full" and math.isfinite(p.extras["decay"])]
     if dec:
         s.append(f"The amplitude lost per period (alpha = 0.2) is {100 * min(dec):.2g} to "
-                 f"{100 * max(dec):.2g} % over all points (study_sph_viscosity varies alpha).")
+                 f"{100 * max(dec):.2g} % for TLSPH (study_sph_viscosity varies alpha)")
+        if up:
+            s[-1] += ("; for the updated Lagrangian " + ", ".join(
+                f"{p.label}: {100 * p.extras['decay']:.2g} %" for p in up)
+                + " (docs/results.md: at 14 across the updated form's mode loses its energy "
+                "into a particle-scale mode, the tensile instability of Eulerian kernels)")
+        s[-1] += "."
     return " ".join(s)
 
 
@@ -188,10 +210,19 @@ STUDY = Study(
                     "docs/results.md's target is 3 % (reached at 14 across, +2.36 %, 169 s on 2 "
                     "threads, too dear for this study); 5 % is what a plate of 7-10 particles "
                     "across gives."),
-    default_note=("the scene default (5 particles across, +8.7 %) is the cheap setting for "
-                  "looking at the plate move, not for its period: it does not meet the 5 % "
-                  "tolerance. For a period within 5 % use the recommendation (`--set spacing=... "
-                  "--set dt=...`, dt = 0.0025 spacing); the error falls about as 1/N."),
+    default_note=("the scene default (5 particles across, cubic spline, h = 1.3Δx, TLSPH; "
+                  "+8.7 %) is the cheap setting for watching the plate move, not for its period: "
+                  "it is outside the 5 % tolerance, and the error falls about as 1/N (N × error "
+                  "in the text). For the period use the recommended resolution (`--set "
+                  "spacing=... --set dt=...`, dt = 0.0025 spacing). Where the default is off the "
+                  "front it is beaten at the same resolution by Wendland C2 or h = 1.2Δx, by "
+                  "a few tenths of a percent, against an error of 8.7 %; their CPU times "
+                  "differ from the cubic spline's by the load (docs/results.md, SPH block "
+                  "benchmark: the two kernels cost the same per particle-step). The cubic spline "
+                  "at 1.3Δx stays the default of all the SPH scenes: in study_sph_wave Wendland "
+                  "C2 has the larger front-speed error, and for the updated-Lagrangian scenes "
+                  "h = 1.2Δx puts the nearest neighbour at q = 0.83, further past the Swegle "
+                  "limit 2/3 than 1.3Δx (q = 0.77; docs/results.md, tensile instability)."),
     assert_default=False,
     threads=1,
     quick_seconds=40.0,
