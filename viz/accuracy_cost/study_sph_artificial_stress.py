@@ -16,6 +16,14 @@ peak of the middle-third sigma_yy when that stress later falls below half its pe
 has failed: tensile instability), else the final applied strain (no failure within the run);
 failed = 1 or 0.
 
+Measured 2026-12-16 (quick and full mode are the same table): h = 1.5Δx without artificial
+stress peaks at 4.2 % applied strain, where the gauge strain is 5.5 % (docs/results.md's "stable
+up to about 5.5 %" is that gauge strain; the gauge strains faster than the grips once the block
+starts to neck). At h = 1.3Δx without it the gauge stops following the grips near 1.6 % (the
+block necks outside the gauge: docs/results.md's "fails near 1 %") and the stress peaks at 3.3 %
+applied. With artificial stress neither block fails up to 7 %; docs/results.md reports failure
+near 2.8 % for h = 1.3Δx with artificial stress, which these runs do not reproduce.
+
 Cost: CPU seconds (run.json cpu_seconds, one thread). The block has 192 particles: the runs
 take about a second each, and the artificial stress is one more pair term.
 """

@@ -18,7 +18,7 @@ Cost: CPU seconds (run.json cpu_seconds, one thread): see study_sph_plate.py.
 """
 import math
 
-from common import Study, default_cost, read_history, run_record
+from common import Study, default_cost, monotone, read_history, run_record
 from sph_reference import C_L, SPACING
 
 QUICK = [2.0, 1.0]
@@ -100,8 +100,15 @@ def checks(points):
     for name in ("cubic_spline", "wendland_c2"):
         ps = _series(points, name)
         if len(ps) >= 2:
-            out.append((f"{name}: the finest Δx has a smaller error than the coarsest ("
-                        + _list(ps) + ")", ps[-1].error < ps[0].error))
+            out.append((f"{name}: the error falls strictly as Δx falls (" + _list(ps) + ")",
+                        monotone([p.error for p in ps], strict=True, increasing=False)))
+    wl = [(p, q) for p in _series(points, "wendland_c2") for q in cs
+          if math.isclose(p.params["spacing"], q.params["spacing"])]
+    if wl:
+        out.append(("the cubic spline's front is the more accurate at every Δx both kernels ran ("
+                    + ", ".join(f"{q.label}: {100 * q.error:.2f} % against {100 * p.error:.2f} %"
+                                for p, q in wl) + " Wendland C2)",
+                    all(q.error < p.error for p, q in wl)))
     if len(cs) >= 2:
         out.append(("cubic_spline: the cost grows as Δx falls (" + ", ".join(
             f"{p.label}: {p.cost['cpu_s']:.2f} s" for p in cs) + " CPU)",
@@ -148,9 +155,10 @@ STUDY = Study(
     tolerance=0.02,
     tolerance_note=("2 %: inside the 3 % that tests/test_sph.cpp asserts, with room for the "
                     "timing of a front that is smeared over a few particles."),
-    default_note=("the default spacing is the atomic one, Ω0^(1/3) = 2.5576 Å, so that an SPH "
-                  "particle has an atom's volume (the MD–SPH coupling needs it); the wave scene "
-                  "is a check of the solid, not a production setting."),
+    default_note=("the default spacing is the atomic one, Ω0^(1/3) = 2.5576 Å (an SPH particle "
+                  "has the volume of an atom, as the MD–SPH scenes set it up); the wave scene is a "
+                  "check of the solid against c_L, not a production setting, and a coarser column "
+                  "that still meets the tolerance is cheaper."),
     assert_default=False,
     threads=1,
     quick_seconds=10.0,
