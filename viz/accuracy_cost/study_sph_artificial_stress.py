@@ -19,9 +19,10 @@ failed = 1 or 0.
 Measured 2026-12-16 (quick and full mode are the same table): h = 1.5Δx without artificial
 stress peaks at 4.2 % applied strain, where the gauge strain is 5.5 % (docs/results.md's "stable
 up to about 5.5 %" is that gauge strain; the gauge strains faster than the grips once the block
-starts to neck). At h = 1.3Δx without it the gauge stops following the grips near 1.6 % (the
-block necks outside the gauge: docs/results.md's "fails near 1 %") and the stress peaks at 3.3 %
-applied. With artificial stress neither block fails up to 7 %; docs/results.md reports failure
+starts to neck). At h = 1.3Δx without it the gauge falls behind the grips from 1.8 % applied
+strain (gauge 1.4 %; the block deforms outside the gauge: docs/results.md's "fails near 1 %"),
+its gauge strain peaks at 1.7 % and the stress at 3.3 % applied; its slope at "1 %" is then no
+elastic modulus (+13 %). With artificial stress neither block fails up to 7 %; docs/results.md reports failure
 near 2.8 % for h = 1.3Δx with artificial stress, which these runs do not reproduce.
 
 Cost: CPU seconds (run.json cpu_seconds, one thread). The block has 192 particles: the runs
