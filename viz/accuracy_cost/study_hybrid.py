@@ -1,0 +1,199 @@
+"""The hybrid's own knobs: SPH resolution levels (1, 2, 3), multiple time stepping (mts) and the
+depth of the MD region (md_layers), on the nanoindentation, against full MD of the same slab.
+
+scenes/nanoindent.lua with the recommended scheme (bridge B, ghost current, formulation total,
+lj_consistent), the slab given by `thickness` so that every model is the same physical slab
+(as tests/validation/hybrid_payoff.sh). The reference is mdsph's full MD of that slab
+(`full_md = true`, series full_md, listed first). The error is |C / C_md - 1|, C of
+P = C d^1.5 fitted over 0.5 <= d <= 2.5 Å (indentation.py, as viz/indent_elastic_fit.py);
+extra columns: the signed dC, the point-by-point mean |F - F_md| / F_md over the same depths, and
+the first load drop (force and depth at the running maximum before the force falls 5 % below
+it, viz/hybrid_payoff.py) where the run reaches one (— where it does not). Cost: wall seconds
+(one thread).
+
+Series: full_md; one_step (levels 1, 2, 3, every SPH particle on dt); mts (graded levels with
+each level on its own multiple of dt); md_layers (levels = the deepest grading of the mode, mts,
+with the MD region 6 or 12 layers deep; its 8-layer point is the mts series' point).
+
+Sizes. Quick: 4 x 4 cells, 60 Å thick (30 layers), R = 8 Å, 1 Å gap, 1 ps relaxation, 7.5 ps
+(d = 2.75 Å at the end): full MD, levels = 1 and levels = 2 with mts. Full: 8 x 8 cells (the
+coarsest level of levels = 3 needs multiples of 4), 94 Å thick (46 layers: thin, but with a 4x
+level below the scene's mid_depth = 40 Å for md_layers = 12 too; 86 Å has none there), R = 15 Å, the same 7.5 ps. The sizes of
+tests/validation/hybrid_payoff.sh (20 x 20 cells, 150 Å, 22 ps) take about 35 minutes on 2
+cores with the uniform hybrid alone at 11 ps (docs/hybrid-payoff.md), far over this report's
+~15 min, so the full mode is smaller and shorter: it measures the elastic branch, and the first
+load drop is not reached at either size (the column stays —). On a slab this thin the MD region
+is a large share of the particles, so the graded hybrid saves less against full MD than on the
+150 Å slab of docs/hybrid-payoff.md (0.65 of full MD's time) or at scale (0.35).
+"""
+import math
+
+import indentation as ind
+from common import Study
+
+COMMON = {"bridge": "B", "ghost": "current", "formulation": "total", "material": "lj_consistent",
+          "vtk_every": 0, "history_every": 50, "speed": 0.5, "K": 10.0}
+QUICK = dict(cells_x=4, cells_z=4, thickness=60.0, radius=8.0, gap=1.0, relax=1.0, duration=7.5)
+FULL = dict(cells_x=8, cells_z=8, thickness=94.0, radius=15.0, gap=1.0, relax=1.0, duration=7.5)
+MD_LAYERS = 8  # the scene default
+
+
+def tables(quick):
+    fixed = dict(COMMON)
+    fixed.update(QUICK if quick else FULL)
+    out = [("full_md", dict(fixed), ["full_md"], [[True]])]
+    f = dict(fixed, md_layers=MD_LAYERS)
+    if quick:
+        out.append(("one_step", dict(f, mts=False), ["levels"], [[1]]))
+        out.append(("mts", dict(f, mts=True), ["levels"], [[2]]))
+    else:
+        out.append(("one_step", dict(f, mts=False), ["levels"], [[1], [2], [3]]))
+        out.append(("mts", dict(f, mts=True), ["levels"], [[2], [3]]))
+        out.append(("md_layers", dict(fixed, levels=3, mts=True), ["md_layers"], [[6], [12]]))
+    return out
+
+
+def _is_md(params):
+    return bool(params.get("full_md", False))
+
+
+def error(row_dir, params):
+    if _is_md(params):
+        return 0.0
+    return ind.relative_c_error(row_dir)[0]
+
+
+def extras(row_dir, params):
+    c = ind.hertz_c(row_dir)
+    if _is_md(params):
+        dc, dev = 0.0, 0.0
+    else:
+        _, dc, _ = ind.relative_c_error(row_dir)
+        dev = ind.mean_force_deviation(row_dir, ind.reference_dir(row_dir))
+    drop_p, drop_d = ind.first_drop(row_dir)
+    return {"C": c, "dC": dc, "mean_dF": dev, "drop_force": drop_p, "drop_depth": drop_d}
+
+
+def label(params):
+    if _is_md(params):
+        return "full MD"
+    s = f"L{params['levels']}" + (" mts" if params.get("mts") else "")
+    if params.get("md_layers", MD_LAYERS) != MD_LAYERS:
+        s += f" md{params['md_layers']}"
+    return s
+
+
+def _find(points, levels=None, mts=None, md_layers=MD_LAYERS, md=False):
+    for p in points:
+        if md:
+            if _is_md(p.params):
+                return p
+            continue
+        if _is_md(p.params):
+            continue
+        if p.params.get("levels") == levels and bool(p.params.get("mts")) == mts \
+                and p.params.get("md_layers", MD_LAYERS) == md_layers:
+            return p
+    return None
+
+
+def _pct(x):
+    return f"{100 * x:+.1f} %"
+
+
+def checks(points):
+    out = []
+    md = _find(points, md=True)
+    l1 = _find(points, 1, False)
+    graded_mts = [p for p in points if not _is_md(p.params) and p.params.get("mts")
+                  and p.params.get("levels", 1) > 1]
+    if md and l1:
+        out.append((f"the uniform hybrid (levels = 1, one SPH particle per atom) costs more than "
+                    f"full MD on the same slab ({l1.wall_s:.3g} against {md.wall_s:.3g} s; "
+                    "docs/results.md: 7-8.6x on the demo slab)", l1.wall_s > md.wall_s))
+    if l1 and graded_mts:
+        g = min(graded_mts, key=lambda p: p.wall_s)
+        out.append((f"grading with multiple time stepping costs less than the uniform hybrid "
+                    f"({g.label}: {g.wall_s:.3g} s against {l1.wall_s:.3g} s; docs/results.md: "
+                    "9.9x less on the 150 Å slab)", g.wall_s < l1.wall_s))
+    hyb = [p for p in points if not _is_md(p.params)]
+    if hyb:
+        worst = max(hyb, key=lambda p: p.error)
+        out.append((f"every hybrid follows full MD within the 5 % criterion in the elastic branch "
+                    f"(largest |dC|: {worst.label}, {_pct(worst.extras['dC'])})",
+                    all(p.error <= 0.05 for p in hyb)))
+    return out
+
+
+def describe(points, study):
+    md = _find(points, md=True)
+    s = []
+    if md:
+        s.append(f"Full MD: C = {md.extras['C']:.3f} eV/Å^2.5 in {md.wall_s:.3g} s.")
+    rows = []
+    for p in points:
+        if _is_md(p.params):
+            continue
+        r = f"{p.label} dC {_pct(p.extras['dC'])} (mean |dF|/F {100 * p.extras['mean_dF']:.1f} %"
+        if md:
+            r += f", {p.wall_s / md.wall_s:.2f}x full MD's time"
+        rows.append(r + ")")
+    if rows:
+        s.append("Hybrids: " + "; ".join(rows) + ".")
+    cheaper = [p for p in points if not _is_md(p.params) and md and p.wall_s < md.wall_s]
+    if md:
+        s.append(("Cheaper than full MD on this slab: " + ", ".join(p.label for p in cheaper) + "."
+                  ) if cheaper else
+                 "No hybrid is cheaper than full MD on this slab: the MD region and the coupling "
+                 "are too large a share of so thin a slab (docs/hybrid-payoff.md: the graded "
+                 "hybrid with its own time steps takes 0.65 of full MD's time at 150 Å, 0.35 at "
+                 "300 Å).")
+    drops = [p for p in points if ind.finite(p.extras.get("drop_depth", float("nan")))]
+    if drops:
+        s.append("First load drop: " + "; ".join(
+            f"{p.label} {p.extras['drop_force']:.3g} eV/Å at {p.extras['drop_depth']:.2f} Å"
+            for p in drops) + ".")
+    else:
+        s.append("No run reaches the first load drop (the runs end at the elastic branch).")
+    return " ".join(s)
+
+
+STUDY = Study(
+    name="hybrid",
+    title="The hybrid's knobs: SPH levels, multiple time stepping, MD region depth",
+    scene="scenes/nanoindent.lua",
+    error_name="elastic-branch deviation from full MD |C/C_md - 1|",
+    error_unit="1",
+    reference=("mdsph's full MD of the same physical slab (`full_md = true`, same thickness, "
+               "indenter and motion), run in this study (series full_md). C is the least-squares "
+               "fit of P = C d^1.5 over 0.5 <= d <= 2.5 Å, as viz/indent_elastic_fit.py; "
+               "mean_dF the mean |F - F_md(d)| / F_md(d) over the same rows; the first load "
+               "drop as viz/hybrid_payoff.py (5 % below the running maximum). Quick: 4 x 4 "
+               "cells, 60 Å thick, R = 8 Å, 7.5 ps; full: 8 x 8 cells, 94 Å thick, R = 15 Å, "
+               "7.5 ps (the hybrid_payoff.sh sizes do not fit the report's time: "
+               "study_hybrid.py). Scheme: bridge B, ghost current, TLSPH, lj_consistent."),
+    tables=tables,
+    error=error,
+    extras=extras,
+    extra_units={"C": "eV/Å^2.5", "dC": "1", "mean_dF": "1", "drop_force": "eV/Å",
+                 "drop_depth": "Å"},
+    label=label,
+    checks=checks,
+    describe=describe,
+    default={"levels": 1, "mts": False, "md_layers": MD_LAYERS},
+    recommend_series=["one_step", "mts", "md_layers"],
+    recommend_note=("full MD is the reference (error 0 by definition); the recommendation is "
+                    "taken among the hybrids."),
+    tolerance=0.05,
+    tolerance_note=("5 % is the criterion of the recommended scheme and of the pay-off goal "
+                    "(docs/results.md, docs/hybrid-payoff.md)."),
+    default_note=("levels = 1 (one SPH particle per atom) is the paper's hybrid and the scene "
+                  "default because it needs no grading choices and works with either SPH "
+                  "formulation (levels > 1 and mts need formulation = total); it is the most "
+                  "expensive hybrid, and the graded one with its own time steps is the one to "
+                  "use for speed (`--set levels=3 --set mts=true`, or levels = 2 on a slab too "
+                  "thin for a 4x level)."),
+    assert_default=False,
+    threads=1,
+    quick_seconds=45.0,
+)
