@@ -116,6 +116,23 @@ def checks(points):
         out.append((f"grading with multiple time stepping costs less than the uniform hybrid "
                     f"({g.label}: {g.wall_s:.3g} s against {l1.wall_s:.3g} s; docs/results.md: "
                     "9.9x less on the 150 Å slab)", g.wall_s < l1.wall_s))
+    # Multiple time stepping against the same grading on one step (full mode: levels 2 and 3).
+    # 2026-12-16, full mode: C within 0.11 percentage points, wall time about half; docs/results.md
+    # (150 Å slab): C within 0.1 %, TLSPH 13.5x cheaper.
+    pairs = [(a, b) for a in points for b in points
+             if not _is_md(a.params) and not _is_md(b.params) and not a.params.get("mts")
+             and b.params.get("mts") and a.params.get("levels") == b.params.get("levels")
+             and a.params.get("md_layers", MD_LAYERS) == b.params.get("md_layers", MD_LAYERS)]
+    if pairs:
+        out.append(("multiple time stepping changes C by less than 0.5 % against the same "
+                    "grading on one step ("
+                    + ", ".join(f"{a.label}: {_pct(b.extras['C'] / a.extras['C'] - 1)}"
+                                for a, b in pairs) + ")",
+                    all(abs(b.extras["C"] / a.extras["C"] - 1) < 0.005 for a, b in pairs)))
+        out.append(("multiple time stepping costs less than the same grading on one step ("
+                    + ", ".join(f"{a.label}: {b.wall_s:.3g} against {a.wall_s:.3g} s"
+                                for a, b in pairs) + ")",
+                    all(b.wall_s < a.wall_s for a, b in pairs)))
     hyb = [p for p in points if not _is_md(p.params)]
     if hyb:
         worst = max(hyb, key=lambda p: p.error)
@@ -142,8 +159,14 @@ def describe(points, study):
         s.append("Hybrids: " + "; ".join(rows) + ".")
     cheaper = [p for p in points if not _is_md(p.params) and md and p.wall_s < md.wall_s]
     if md:
-        s.append(("Cheaper than full MD on this slab: " + ", ".join(p.label for p in cheaper) + "."
-                  ) if cheaper else
+        s.append(("Cheaper than full MD on this slab: " + ", ".join(
+            f"{p.label} ({100 * (1 - p.wall_s / md.wall_s):.0f} % less)" for p in cheaper)
+            + (" — each by less than 30 %, within the timing noise of this shared machine "
+               "(docs/hybrid-payoff.md: the same pair of runs gave ratios 0.65-1.0), so the "
+               "saving on this thin slab is suggested, not established; it grows with the "
+               "slab's depth (0.65 of full MD at 150 Å, 0.35 at 300 Å, docs/hybrid-payoff.md)."
+               if all(p.wall_s > 0.7 * md.wall_s for p in cheaper) else "."))
+                  if cheaper else
                  "No hybrid is cheaper than full MD on this slab: the MD region and the coupling "
                  "are too large a share of so thin a slab (docs/hybrid-payoff.md: the graded "
                  "hybrid with its own time steps takes 0.65 of full MD's time at 150 Å, 0.35 at "
