@@ -168,10 +168,18 @@ def describe(points, study):
     if hyb:
         s.append(f"Closest to full MD: {hyb[0].label}; farthest: {hyb[-1].label}.")
         w = [p.wall_s for p in hyb]
+        loads = [x for p in hyb for x in (p.load1_before, p.load1_after)]
+        span = max(w) / min(w) - 1
         s.append(f"The hybrids' wall times span {min(w):.3g}-{max(w):.3g} s "
-                 f"({100 * (max(w) / min(w) - 1):.0f} %): the bridge and the ghost correction "
-                 "change the cost little next to the SPH side itself, so the choice among them "
-                 "is one of accuracy (and of the interface's patch test), not of cost.")
+                 f"({100 * span:.0f} %) while the machine's load went "
+                 f"{min(loads):.1f}-{max(loads):.1f}: "
+                 + ("the bridge and the ghost correction change the cost little next to the "
+                    "SPH side itself" if span < 0.3 else
+                    "a spread of that size on a shared machine whose load changed during the "
+                    "study is as much load as model (every hybrid does the same SPH work; the "
+                    "bridge passes differ only in which pair forces they sum)")
+                 + ", so the choice among them is one of accuracy (and of the interface's "
+                 "patch test), not of cost.")
     return " ".join(s)
 
 

@@ -162,7 +162,7 @@ def describe(points, study):
         s.append(("Cheaper than full MD on this slab: " + ", ".join(
             f"{p.label} ({100 * (1 - p.wall_s / md.wall_s):.0f} % less)" for p in cheaper)
             + (" — each by less than 30 %, within the timing noise of this shared machine "
-               "(docs/hybrid-payoff.md: the same pair of runs gave ratios 0.65-1.0), so the "
+               "(docs/hybrid-payoff.md: repeated runs of one pair gave ratios 0.65-1.0), so the "
                "saving on this thin slab is suggested, not established; it grows with the "
                "slab's depth (0.65 of full MD at 150 Å, 0.35 at 300 Å, docs/hybrid-payoff.md)."
                if all(p.wall_s > 0.7 * md.wall_s for p in cheaper) else "."))
