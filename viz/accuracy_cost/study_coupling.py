@@ -18,11 +18,12 @@ defines them); ghost_B (bridge B with the dead-load correction `initial` and the
 
 Sizes: quick, a 4 x 4-cell slab of 8 MD over 6 SPH layers under R = 8 Å (the short
 indentation of tests/test_bridge.cpp), 0.5 Å gap, 0.5 ps relaxation, 6 ps (contact at 1 ps,
-d = 2.5 Å at 6 ps); 2026-12-16 on the loaded 2-core machine: full MD 3.4 s, a hybrid 23 s. Full:
+d = 2.5 Å at 6 ps); 2026-12-16 on the 2-core machine: full MD 0.8 s, a hybrid 5-6 s at load
+1.3-1.8 (3.4 s and 23 s at load 10); the quick mode of this study 18 s. Full:
 the demo slab (10 x 10 cells, 8 MD over 18 SPH layers, R = 20 Å) with a 1 Å gap, 1 ps relaxation
 and 7.5 ps (contact at 2 ps, d = 2.75 Å at the end) instead of the demo's 2 Å, 3 ps and 22 ps:
-the elastic branch only, in about 13 minutes for the six runs (a hybrid run of the whole demo
-takes 330-370 s on one thread, docs/results.md).
+the elastic branch only: 766 s for the six runs at load 5.3-7.5 (2026-12-16; a hybrid run of
+the whole demo takes 330-370 s on one thread, docs/results.md).
 
 The patch-test imbalance of tests/test_bridge.cpp (r = |net force| / |one-sided force| on the
 transition layers, 0.5 % strain) is not rerun here: it needs the C++ test harness, not a scene.
@@ -221,5 +222,5 @@ STUDY = Study(
                   "keeps every hybrid off this study's front."),
     assert_default=False,
     threads=1,
-    quick_seconds=90.0,
+    quick_seconds=20.0,
 )

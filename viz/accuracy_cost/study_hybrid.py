@@ -25,6 +25,9 @@ cores with the uniform hybrid alone at 11 ps (docs/hybrid-payoff.md), far over t
 load drop is not reached at either size (the column stays —). On a slab this thin the MD region
 is a large share of the particles, so the graded hybrid saves less against full MD than on the
 150 Å slab of docs/hybrid-payoff.md (0.65 of full MD's time) or at scale (0.35).
+
+Timings 2026-12-16, 2-core machine: quick 20 s at load 1.8 (45 s at load 10); full 461 s at
+load 7.5-10 (the uniform hybrid 216 s of it).
 """
 import math
 
@@ -218,5 +221,5 @@ STUDY = Study(
                   "thin for a 4x level)."),
     assert_default=False,
     threads=1,
-    quick_seconds=45.0,
+    quick_seconds=20.0,
 )
