@@ -26,8 +26,8 @@ load drop is not reached at either size (the column stays —). On a slab this t
 is a large share of the particles, so the graded hybrid saves less against full MD than on the
 150 Å slab of docs/hybrid-payoff.md (0.65 of full MD's time) or at scale (0.35).
 
-Timings 2026-12-16, 2-core machine: quick 20 s at load 1.8 (45 s at load 10); full 461 s at
-load 7.5-10 (the uniform hybrid 216 s of it).
+Timings 2026-12-16, 2-core machine: quick 20 s at load 1.8 (45 s at load 10); full 241 s at
+load 1.2-3.3 (the uniform hybrid 99 s of it), 461 s at load 7.5-10 (216 s).
 """
 import math
 
