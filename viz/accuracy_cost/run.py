@@ -20,6 +20,7 @@ import importlib.util
 import math
 import os
 import platform
+import re
 import subprocess
 import sys
 import time
@@ -212,6 +213,33 @@ def find_default(st, points):
         return None
     hits = [p for p in points if common.matches(p.params, st.default)]
     return hits[0] if hits else None
+
+
+def scene_defaults(mdsph, scene, names):
+    """The values the scene itself gives the parameters `names` when nothing is --set: parsed
+    from `mdsph plan SCENE` ("  name = value unit   [source]   ..."), typed like the table
+    values (bool, int, float, str). None for a name plan does not list."""
+    plan = subprocess.run([mdsph, "plan", scene], capture_output=True, text=True)
+    found = {}
+    for line in plan.stdout.splitlines():
+        m = re.match(r"^  (\w+) = (.*?)   \[", line)
+        if not m or m.group(1) not in names:
+            continue
+        text = m.group(2).strip()
+        if text.startswith('"'):
+            found[m.group(1)] = text.strip('"')
+        elif text in ("true", "false"):
+            found[m.group(1)] = text == "true"
+        else:
+            num = text.split()[0]
+            try:
+                found[m.group(1)] = int(num)
+            except ValueError:
+                try:
+                    found[m.group(1)] = float(num)
+                except ValueError:
+                    found[m.group(1)] = num
+    return {n: found.get(n) for n in names}
 
 
 def default_status(st, points, dpt, rec):
@@ -416,6 +444,14 @@ def main(argv=None):
         rec = common.recommendation(points, st.tolerance, st.cost_key, st.recommend_series)
         if st.default:
             checks.append((f"the shipped default ({', '.join(f'{k}={common.fmt_value(v)}' for k, v in st.default.items())}) is among the points", dpt is not None))
+            # The study's idea of the default is the scene's own (mdsph plan), so that a changed
+            # scene default cannot leave the recommendations table comparing against a stale one.
+            declared = scene_defaults(args.mdsph, st.scene, list(st.default))
+            stale = [f"{k}: study {common.fmt_value(v)}, scene {declared[k]}"
+                     for k, v in st.default.items()
+                     if declared[k] is None or not common.same_value(declared[k], v)]
+            checks.append((f"the study's default is the scene's own (mdsph plan {st.scene})"
+                           + (f": differs: {'; '.join(stale)}" if stale else ""), not stale))
         dtxt, on_front, dnote = default_status(st, points, dpt, rec)
         if dnote:
             notes.append(f"- {st.title}: the default {dtxt.split(' (')[0]}: {dnote}")
