@@ -90,7 +90,11 @@ void check_equals_file(const Scene& s, const DataFile& d, bool velocities) {
   REQUIRE(index.size() == d.atom.size());
   const auto& type = s.particles.get<int>("atom_type");
   long rank = 0;
-  for (const auto& [id, ta] : d.atom) {  // ascending LAMMPS id
+  // (No structured bindings in these loops: clang 14 does not let doctest's INFO/CHECK
+  // lambdas capture them.)
+  for (const auto& entry : d.atom) {  // ascending LAMMPS id
+    const auto id = entry.first;
+    const auto& ta = entry.second;
     REQUIRE(index.count(id) == 1);
     const std::size_t i = index.at(id);
     CHECK(s.particles.id()[i] == rank++);  // mdsph id = rank of the LAMMPS id
@@ -142,8 +146,9 @@ const std::string kAtoms = "Atoms # atomic\n\n1 1 1 1 1\n2 1 3 3 3\n";
 }  // namespace
 
 TEST_CASE("read_lammps_data: files written by LAMMPS (write_data), periodic and p f p") {
-  for (const auto& [name, boundary] : std::vector<std::pair<std::string, std::string>>{
+  for (const auto& nb : std::vector<std::pair<std::string, std::string>>{
            {"lj_ppp", "ppp"}, {"lj_psp", "pfp"}, {"lj_psp", "psp"}}) {
+    const std::string name = nb.first, boundary = nb.second;
     INFO(name << " boundary " << boundary);
     const DataFile d = parse(data_path(name + ".data"));
     Scene s;
@@ -173,8 +178,9 @@ TEST_CASE("read_lammps_data: files written by LAMMPS (write_data), periodic and 
 }
 
 TEST_CASE("LJ forces on LAMMPS data files equal LAMMPS's run 0 forces to 1e-9 eV/Å") {
-  for (const auto& [name, boundary] :
+  for (const auto& nb :
        std::vector<std::pair<std::string, std::string>>{{"lj_ppp", "ppp"}, {"lj_psp", "pfp"}}) {
+    const std::string name = nb.first, boundary = nb.second;
     const auto ref = read_forces(data_path(name + ".forces"));
     Scene s;
     read_lammps_data(s, data_path(name + ".data"), with_boundary(boundary));
