@@ -215,6 +215,7 @@ std::string XYZWriter::frame(const Scene& scene, const std::vector<Sym6>* stress
       using T = typename std::decay_t<decltype(data)>::value_type;
       writers.emplace_back([&data, scale, nc, vm = f.von_mises](std::string& s, std::size_t i) {
         if constexpr (std::is_integral_v<T>) {
+          (void)scale, (void)nc, (void)vm;  // used by the real-valued columns only
           s += ' ';
           put_int(s, std::int64_t(data[i]));
         } else if constexpr (std::is_same_v<T, Sym6>) {
@@ -225,6 +226,7 @@ std::string XYZWriter::frame(const Scene& scene, const std::vector<Sym6>* stress
           }
           for (int c = 0; c < nc; ++c) s += ' ', put(s, io::component(data[i], c) * scale);
         } else {
+          (void)vm;
           for (int c = 0; c < nc; ++c) s += ' ', put(s, io::component(data[i], c) * scale);
         }
       });
