@@ -95,6 +95,20 @@ expect_in "mended table skips the rest" "skipped row\(s\) 1 3:" third.log
 summary_check "summary of the mended table" '[r["result"] for r in rows] == ["ok"] * 3' \
   'rows[1]["total[eV]"] == hist(2)["total[eV]"] and rows[1]["message"] == "completed"'
 
+# 3b. A row whose folder holds a failed run with other settings (a row that failed after its
+#     scene loaded, then mended in the table): it runs again, nothing is refused.
+"$py" -c 'import json, sys
+r = json.load(open(sys.argv[1]))
+r["status"] = 3
+r["message"] = "numerical failure: made up for the test"
+r["command_line"] = [a.replace("temperature=20", "temperature=99") for a in r["command_line"]]
+json.dump(r, open(sys.argv[1], "w"))' "$B/row_002/run.json"
+run_batch failed_other.log
+expect_status "failed row with other settings" 0 $? failed_other.log
+expect_in "failed row with other settings runs again" "row 2 \(cells=2 temperature=20\) started" failed_other.log
+summary_check "summary after the failed row ran again" '[r["result"] for r in rows] == ["ok"] * 3' \
+  '"temperature=20" in record(2)["command_line"] and record(2)["status"] == 0'
+
 # 4. A changed row with a finished run in its folder: refused before anything runs.
 printf 'cells temperature\n3 10\n2 20\n2 30\n' >table.txt
 run_batch changed.log

@@ -282,7 +282,9 @@ int batch_command(const std::vector<std::string>& args, std::ostream& out, std::
     if (!std::filesystem::exists(r.dir, ec)) continue;
     r.rerun = true;  // the folder holds an earlier try of this row (complete or not)
     const batch::Record rec = batch::read_record(r.dir);
-    if (!rec.present || o.overwrite) continue;
+    // Only a finished run is kept; a failed or interrupted one runs again (also when its row
+    // was mended in the table since).
+    if (!rec.present || o.overwrite || rec.status != kExitOk) continue;
     std::vector<std::string> mine = r.settings, theirs = rec.settings;
     std::sort(mine.begin(), mine.end());
     std::sort(theirs.begin(), theirs.end());
@@ -296,7 +298,7 @@ int batch_command(const std::vector<std::string>& args, std::ostream& out, std::
                         ": the table or the batch's --set changed since that batch. Give another "
                         "--out, or --overwrite to run every row again");
     }
-    if (rec.status == kExitOk && rec.scene_hash == hash) {
+    if (rec.scene_hash == hash) {
       r.skipped = true;
       r.result = Result::Ok;
       r.status = rec.status;
