@@ -15,6 +15,7 @@ local p = params {
   dt = { 1.0e-3, unit = "ps", doc = "time step" },
   material = { "saitoh2010", doc = "material preset (elastic: hardening none)" },
   alpha = { 0.5, doc = "artificial viscosity alpha" },
+  formulation = { "updated", choices = { "updated", "total" }, doc = "SPH form: updated (SPHDensity + SPHStress + SPHForce, no kernel correction) or total (TLSPH, total-Lagrangian)" },
   vtk_every = { 0, doc = "steps between VTU files (0 = none)" },
 }
 local dx = p.spacing
@@ -35,9 +36,11 @@ simulation { dt = p.dt, steps = math.floor(p.duration / p.dt + 0.5) }
 local m = load_material(p.material)
 engines {
   ForceReset {},
-  CellBinner { skin = 0.5 },
-  sph_solid { formulation = "updated", material = m, hardening = "none", correction = "none",
-              alpha = p.alpha, beta = 0.0 },
+  CellBinner { skin = 0.5, sph_pairs = p.formulation ~= "total" },
+  p.formulation == "total"
+    and sph_solid { formulation = "total", material = m, hardening = "none", alpha = p.alpha, beta = 0.0 }
+    or sph_solid { formulation = "updated", material = m, hardening = "none", correction = "none",
+                   alpha = p.alpha, beta = 0.0 },
   Integrator { moving = { "piston" } },
   Probe { name = "probe_lo", group = "probe_lo", field = "velocity" },
   Probe { name = "probe_hi", group = "probe_hi", field = "velocity" },

@@ -415,3 +415,16 @@ TEST_CASE("BridgeForce core: an overlapping atom-SPH pair gets F_LJ(r) - F_LJ(co
   CHECK((with[sph] - without[sph])[1] == test::rel(-expected, 1e-10));
   CHECK(std::abs((with[atom] - without[atom])[0]) < 1e-12);
 }
+
+TEST_CASE("bridge_patch scene: held grips, relaxed column, equal bulk stresses (TLSPH side)") {
+  // scenes/bridge_patch.lua defaults (B, ghost current, TLSPH, lj_consistent): the grips stretch
+  // the column to 0.5 % in 0.5 ps and hold it; by 2 ps the damped column is in equilibrium
+  // (measured: kinetic 1e-19 eV at 4 ps) and the two bulks carry one sigma_yy. Measured at 2 ps:
+  // MD 1.7676, SPH 1.7620 GPa (0.32 %); the uniaxial-strain C11 eps of lj_consistent is 1.7 GPa.
+  auto h = test::run_scene("scenes/bridge_patch.lua", {"duration=2.0"});
+  const double md = h.at("bulk_md_yy[GPa]").back(), sph = h.at("bulk_sph_yy[GPa]").back();
+  MESSAGE("bulk sigma_yy: MD " << md << " GPa, SPH " << sph << " GPa");
+  CHECK(sph == test::rel(1.76, 0.05));
+  CHECK(std::abs(md - sph) < 0.01 * std::abs(sph));
+  CHECK(h.at("kinetic[eV]").back() < 1e-6);
+}

@@ -89,3 +89,49 @@ TEST_CASE("Integrator damping: a free atom slows as exp(-gamma t) until damping_
   }
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("Integrator moving_until: a driven grip moves at its velocity, then is held") {
+  // Two distant atoms, no forces: the grip (group "grip", moving) goes at 2 Å/ps until
+  // moving_until = 0.3 ps and then stands at x0 + 0.6 Å with zero velocity; the free atom drifts on.
+  const auto dir = test::temp_dir("moving_until");
+  const auto scene = dir / "grip.lua";
+  std::ofstream(scene) << "box { lo = {0, 0, 0}, hi = {100, 100, 100}, periodic = {false, false, "
+                          "false} }\n"
+                          "block { lo = {20, 50, 50}, hi = {21, 51, 51}, spacing = 1, density = "
+                          "26.98 }\n"
+                          "block { lo = {70, 50, 50}, hi = {71, 51, 51}, spacing = 1, density = "
+                          "26.98 }\n"
+                          "select { region = { lo = {0, 0, 0}, hi = {40, 100, 100} }, group = "
+                          "\"grip\" }\n"
+                          "set_velocity { v = {2.0, 0, 0} }\n"
+                          "simulation { dt = 0.001, steps = 800 }\n"
+                          "engines { ForceReset {}, Integrator { moving = {\"grip\"}, "
+                          "moving_until = 0.3 },\n"
+                          "  Probe { name = \"grip\", group = \"grip\", field = \"position\" },\n"
+                          "  Probe { name = \"gv\", group = \"grip\", field = \"velocity\" },\n"
+                          "  History { every = 100 } }\n";
+  std::ostringstream out, err;
+  REQUIRE_MESSAGE(run_cli({"run", scene.string(), "--out", (dir / "o").string()}, out, err) == 0,
+                  err.str());
+  const auto h = test::read_csv(dir / "o" / "history.csv");
+  const auto& t = h.at("time[ps]");
+  const auto& x = h.at("grip_x[A]");
+  const auto& v = h.at("gv_x[A/ps]");
+  const auto& px = h.at("px[amu*A/ps]");
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    INFO("t = " << t[k]);
+    CHECK(x[k] == test::rel(x[0] + 2.0 * std::min(t[k], 0.3), 1e-12));
+    CHECK(v[k] == (t[k] < 0.3 + 1e-9 ? 2.0 : 0.0));  // still 2 at 0.3, stopped after
+    // Total momentum: both atoms at 2 Å/ps, then the free one alone.
+    CHECK(px[k] == test::rel(px[0] * (t[k] < 0.3 + 1e-9 ? 1.0 : 0.5), 1e-12));
+  }
+  // moving_until without moving groups is refused.
+  std::ofstream(scene) << "box { lo = {0, 0, 0}, hi = {10, 10, 10} }\n"
+                          "block { lo = {5, 5, 5}, hi = {6, 6, 6}, spacing = 1, density = 1 }\n"
+                          "simulation { dt = 0.001, steps = 1 }\n"
+                          "engines { Integrator { moving_until = 0.3 } }\n";
+  std::ostringstream out2, err2;
+  CHECK(run_cli({"run", scene.string(), "--out", (dir / "o2").string()}, out2, err2) == 2);
+  CHECK(err2.str().find("moving_until") != std::string::npos);
+  std::filesystem::remove_all(dir);
+}

@@ -17,14 +17,24 @@ ParamSchema Integrator::schema() {
           p_real("damping", 0.0, 0.0, {}, "1/ps",
                  "viscous damping gamma: free particles' velocities are scaled by exp(-gamma dt) "
                  "each step while time < damping_until (relaxing a structure before loading)"),
-          p_real("damping_until", 0.0, 0.0, {}, "ps", "time at which damping stops")};
+          p_real("damping_until", 0.0, 0.0, {}, "ps", "time at which damping stops"),
+          p_real("moving_until", 0.0, 0.0, {}, "ps",
+                 "time at which the `moving` groups stop and are then held where they are, "
+                 "as `fixed` groups (a grip that strains and then holds); 0 = they move for the "
+                 "whole run")};
 }
 
 Integrator::Integrator(const ParamTable& p)
-    : Engine(p), damping_(p.get_real("damping")), damping_until_(p.get_real("damping_until")) {
+    : Engine(p),
+      damping_(p.get_real("damping")),
+      damping_until_(p.get_real("damping_until")),
+      moving_until_(p.get_real("moving_until")) {
   if (damping_ > 0 && !(damping_until_ > 0))
     throw ConfigError(
         "Integrator: damping needs damping_until > 0 (ps), the end of the relaxation");
+  if (moving_until_ > 0 && p.get_list("moving").empty())
+    throw ConfigError("Integrator: moving_until = " + std::to_string(moving_until_) +
+                      " ps needs `moving` groups to stop");
 }
 
 void Integrator::declare(FieldAccess& access) const {
@@ -90,9 +100,16 @@ void Integrator::pre_step(Scene& scene) {
   const double half = 0.5 * scene.dt * units::kFtm2v;
   const double dt = scene.dt;
   const std::size_t n = x.size();
-  const std::uint32_t fixed = fixed_mask_, moving = moving_mask_;
+  // After moving_until the moving groups stop and are held (scene.time is already the end of
+  // this step: the step that ends at moving_until still moves them).
+  const bool stopped = moving_until_ > 0 && scene.time > moving_until_ + 0.5 * dt;
+  const std::uint32_t fixed = stopped ? fixed_mask_ | moving_mask_ : fixed_mask_;
+  const std::uint32_t moving = moving_mask_;
   parallel_for(n, [&](std::size_t i) {
-    if (g[i] & fixed) return;
+    if (g[i] & fixed) {
+      if (stopped && (g[i] & moving)) v[i] = Vec3::Zero();
+      return;
+    }
     if (!(g[i] & moving)) v[i] += (half / m[i]) * f[i];
     x[i] += dt * v[i];
   });

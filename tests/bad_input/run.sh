@@ -115,6 +115,11 @@ __CASES__
 2 ;; lj_crystal.lua:[0-9]+: fcc: cells = \{1000, 1000, 1000\} adds 4e\+09 particles, more than the limit of 5e\+07 particles ;; plan $SRC/scenes/lj_crystal.lua --set cells=1000
 2 ;; lj_crystal.lua:[0-9]+: velocities: parameter 'temperature' = -5 K is below its minimum ;; plan $SRC/scenes/lj_crystal.lua --set temperature=-5
 2 ;; nanoindent.lua:[0-9]+: levels > 1 and mts need formulation = total ;; plan $SRC/scenes/nanoindent.lua --set levels=2 --set scheme=paper
+2 ;; bridge_patch.lua:[0-9]+: md_layers and sph_layers must be even and >= 10 ;; plan $SRC/scenes/bridge_patch.lua --set md_layers=11
+2 ;; bridge_patch.lua:[0-9]+: strain_time must be in \(0, duration\) ;; plan $SRC/scenes/bridge_patch.lua --set strain_time=5
+2 ;; bridge_pulse.lua:[0-9]+: v0 >= 0 and half_width > 0 are needed ;; plan $SRC/scenes/bridge_pulse.lua --set v0=-1
+2 ;; bridge_pulse.lua:[0-9]+: md_layers \(even, >= 60\) ;; plan $SRC/scenes/bridge_pulse.lua --set md_layers=40
+2 ;; Integrator: moving_until = 0.3.* ps needs `moving` groups ;; run $L --out $O ;; $MD\nengines { Integrator { moving_until = 0.3 } }
 2 ;; md_from_xyz.lua:[0-9]+: give the input file ;; plan $SRC/scenes/md_from_xyz.lua
 2 ;; md_from_lammps_data.lua:[0-9]+: give the input file ;; plan $SRC/scenes/md_from_lammps_data.lua
 2 ;; md_from_lammps_data.lua:[0-9]+: read_lammps_data: boundary must be three LAMMPS boundary letters.*got "xyz" ;; plan $SRC/scenes/md_from_lammps_data.lua --set input=$SRC/tests/data/lammps/lj_ppp.data --set boundary=xyz

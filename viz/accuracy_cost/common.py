@@ -59,13 +59,19 @@ Optional fields:
     recommend_series  list of series names the recommendation is taken from (default None:
                   all), with `recommend_note` saying why the others are left out.
     assert_default  bool: quick mode asserts that the recommendation is the shipped default.
+    baseline      dict NAME -> value (default {}: none): every row also runs once more with these
+                  `--set`s (a companion run whose history the error subtracts, e.g. the same
+                  column without its pulse, {"v0": 0.0}); the companions' batch is
+                  OUT/<name>/<series>-baseline, and `baseline_dir(row_dir)` is a row's companion.
+                  The names must not be table columns. A point's cost is its own run's.
     threads       int: OpenMP threads per run (default 1; run.py --threads overrides).
     quick_seconds float: rough expected wall time of the quick mode (documentation only).
 
 Helpers for `error` and `cost`: run_record(row_dir) (run.json as a dict), param_value(row_dir,
 NAME) (a parameter's final value), read_history(row_dir) (history.csv columns by heading and by
 bare name), vtu_series(row_dir) and read_vtu(path) (the VTU files and their arrays, rows sorted
-by particle id), stddev, slope, monotone.
+by particle id), baseline_dir(row_dir) (a row's companion run, studies with `baseline`),
+stddev, slope, monotone.
 
 Table values must not contain white space (mdsph batch splits its table on it).
 
@@ -130,6 +136,7 @@ class Study:
     recommend_series: Optional[list] = None
     recommend_note: str = ""
     assert_default: bool = False
+    baseline: dict = field(default_factory=dict)
     threads: int = 1
     quick_seconds: float = 60.0
 
@@ -275,6 +282,12 @@ def run_record(row_dir: Path) -> dict:
         return json.load(f)
 
 
+def baseline_dir(row_dir: Path) -> Path:
+    """The companion run of a row of a study with `baseline` (OUT/STUDY/SERIES-baseline/row)."""
+    row_dir = Path(row_dir)
+    return row_dir.parent.with_name(row_dir.parent.name + "-baseline") / row_dir.name
+
+
 def param_value(row_dir: Path, name: str):
     """A parameter's final value from the row's run.json."""
     for p in run_record(row_dir)["params"]:
@@ -390,9 +403,26 @@ def pareto(points: list, cost_key: str) -> None:
             and q.error < p.error for q in points)
 
 
-def recommendation(points: list, tolerance: float, cost_key: str, series=None):
+# Timing noise of a shared machine: two costs within this fraction of each other are not told
+# apart by one run each (docs/results.md: loop times of one run repeated vary by ±20-50 %).
+COST_NOISE = 0.2
+
+
+def recommendation(points: list, tolerance: float, cost_key: str, series=None, prefer=None):
     """The cheapest point on the front whose error meets the tolerance, or None; with `series`,
-    the front of those series' points only."""
+    the front of those series' points only. With `prefer` (the shipped default's point): where
+    that point meets the tolerance too and costs at most (1 + COST_NOISE) times the cheapest, it
+    is the recommendation, since one run each cannot say which of the two is cheaper."""
+    rec = _cheapest_within(points, tolerance, cost_key, series)
+    if (rec is not None and prefer is not None and prefer is not rec
+            and (series is None or prefer.series in series)
+            and math.isfinite(prefer.error) and prefer.error <= tolerance
+            and prefer.x(cost_key) <= (1.0 + COST_NOISE) * rec.x(cost_key)):
+        return prefer
+    return rec
+
+
+def _cheapest_within(points: list, tolerance: float, cost_key: str, series=None):
     if series is not None:
         sub = [p for p in points if p.series in series]
         keep = {id(p): p.on_front for p in points}

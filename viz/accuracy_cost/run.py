@@ -94,6 +94,17 @@ def run_study(st, args, log):
         batches.append((series, res))
         log(f"  {st.name}/{series}: batch exit {res.status} in {res.seconds:.1f} s, "
             f"load {res.load_before[0]:.2f} -> {res.load_after[0]:.2f}")
+        if st.baseline:  # the companion runs (the same rows with the baseline's sets)
+            clash = sorted(set(st.baseline) & set(names))
+            if clash:
+                raise SystemExit(f"accuracy_cost: {st.name}: baseline sets {clash} are table "
+                                 "columns of series " + series)
+            bname = f"{series}-baseline"
+            bres = common.run_batch(args.mdsph, scene, table, out / bname,
+                                    dict(fixed, **st.baseline), threads,
+                                    out / f"{bname}.batch.log")
+            batches.append((bname, bres))
+            log(f"  {st.name}/{bname}: batch exit {bres.status} in {bres.seconds:.1f} s")
         by_row = {int(r["row"]): r for r in res.summary}
         for k, values in enumerate(rows, start=1):
             tparams = dict(zip(names, values))
@@ -282,17 +293,25 @@ def generic_summary(st, points, dpt, rec):
     if st.recommend_series is not None:
         s += (f"The recommendation is taken from the series {', '.join(st.recommend_series)} "
               f"only: {st.recommend_note} ")
-    if rec is not None:
+    cheapest = common.recommendation(points, st.tolerance, st.cost_key, st.recommend_series)
+    if cheapest is not None:
         s += (f"The cheapest setting within the tolerance {fmt_num(st.tolerance)} "
-              f"{st.error_unit} is {rec.series}, {rec.label} ({fmt_num(rec.error)} at "
-              f"{fmt_num(rec.x(st.cost_key))} {st.cost_unit}). ")
+              f"{st.error_unit} is {cheapest.series}, {cheapest.label} "
+              f"({fmt_num(cheapest.error)} at {fmt_num(cheapest.x(st.cost_key))} "
+              f"{st.cost_unit}). ")
+        if rec is not None and rec is not cheapest:
+            s += (f"The shipped default ({rec.series}, {rec.label}: {fmt_num(rec.error)} at "
+                  f"{fmt_num(rec.x(st.cost_key))} {st.cost_unit}) meets the tolerance too and "
+                  f"costs within {100 * common.COST_NOISE:.0f} % of it, the timing noise of "
+                  "one run: it is the recommendation. ")
     else:
         s += f"No point meets the tolerance {fmt_num(st.tolerance)} {st.error_unit}. "
     # Front points that beat a more accurate point only by a cost difference within the noise.
     narrow = []
     for p in front:
         for q in good:
-            if q is not p and q.error < p.error and q.x(st.cost_key) <= 1.2 * p.x(st.cost_key):
+            if q is not p and q.error < p.error and \
+                    q.x(st.cost_key) <= (1.0 + common.COST_NOISE) * p.x(st.cost_key):
                 narrow.append(f"{p.series}, {p.label} (cheaper than {q.series}, {q.label} by "
                               f"{100 * (1 - p.x(st.cost_key) / q.x(st.cost_key)):.0f} %)")
                 break
@@ -427,6 +446,7 @@ def main(argv=None):
     load_start = common.loadavg()
     t0 = time.monotonic()
     rec_lines, sections, all_ok, check_log, notes = [], [], True, [], []
+    tally = {"studies": 0, "default_is_rec": 0, "explained": 0}
     for st in studies:
         ts = time.monotonic()
         log(f"accuracy_cost: study {st.name} ({st.title})")
@@ -441,7 +461,8 @@ def main(argv=None):
             checks.append((f"the study's checks ran (they raised {type(e).__name__}: {e})",
                            False))
         dpt = find_default(st, points)
-        rec = common.recommendation(points, st.tolerance, st.cost_key, st.recommend_series)
+        rec = common.recommendation(points, st.tolerance, st.cost_key, st.recommend_series,
+                                    prefer=dpt)
         if st.default:
             checks.append((f"the shipped default ({', '.join(f'{k}={common.fmt_value(v)}' for k, v in st.default.items())}) is among the points", dpt is not None))
             # The study's idea of the default is the scene's own (mdsph plan), so that a changed
@@ -455,9 +476,10 @@ def main(argv=None):
         dtxt, on_front, dnote = default_status(st, points, dpt, rec)
         if dnote:
             notes.append(f"- {st.title}: the default {dtxt.split(' (')[0]}: {dnote}")
-        if dpt is not None and not on_front:
-            checks.append(("the default is off the front and the study explains why "
-                           "(default_note)", bool(st.default_note)))
+        if dpt is not None and (not on_front or dpt is not rec):
+            checks.append((("the default is off the front" if not on_front else
+                             "the default is not the recommendation")
+                           + " and the study explains why (default_note)", bool(st.default_note)))
         if st.assert_default and args.quick:
             checks.append(("the recommendation is the shipped default (assert_default)",
                            rec is not None and rec is dpt))
@@ -479,6 +501,16 @@ def main(argv=None):
         rec_lines.append(f"| [{st.title}](#{anchor(st.title)}) | {st.error_name} ≤ "
                          f"{fmt_num(st.tolerance)} {st.error_unit} | {rtxt} | "
                          f"{md_escape(dtxt)} |")
+        # The other end of the trade-off: the most accurate setting measured, and its price.
+        pool = [p for p in points if st.recommend_series is None or p.series in st.recommend_series]
+        best = min(pool, key=lambda p: (p.error, p.x(st.cost_key))) if pool else None
+        if best is not None and best is not rec:
+            rec_lines.append(f"| ″ | the smallest error measured | {best.series}, "
+                             f"{md_escape(best.label)} | {fmt_num(best.error)} | "
+                             f"{fmt_num(best.x(st.cost_key))} {st.cost_unit} | ″ |")
+        tally["studies"] += 1
+        tally["default_is_rec"] += int(dpt is not None and dpt is rec)
+        tally["explained"] += int(dpt is not None and dpt is not rec and bool(st.default_note))
         log(f"accuracy_cost: study {st.name}: {len(points)} points, "
             f"{'all checks pass' if ok else 'A CHECK FAILED'} ({time.monotonic() - ts:.0f} s)")
     t_total = time.monotonic() - t0
@@ -494,7 +526,17 @@ def main(argv=None):
     L.append("## Recommendations")
     L.append("")
     L.append("For each study: the cheapest setting on the Pareto front whose error meets the "
-             "tolerance, and the shipped scene default checked against the front.")
+             "tolerance (where the shipped default meets it too at a cost within "
+             f"{100 * common.COST_NOISE:.0f} % of that, the timing noise of one run on this "
+             "machine, the default), the most accurate setting measured (″: the same study) where it is "
+             "another, and the shipped scene default checked against the front. The default "
+             "column is read from the scene itself (`mdsph plan`), so it cannot go stale.")
+    L.append("")
+    L.append(f"Shipped defaults: {tally['default_is_rec']} of {tally['studies']} are the "
+             f"recommendation; {tally['explained']} differ from it and say why (the notes under "
+             "the table); "
+             f"{tally['studies'] - tally['default_is_rec'] - tally['explained']} differ without "
+             "a note.")
     L.append("")
     L.append("| study | for this accuracy | use | error | at this cost | shipped default |")
     L.append("|---|---|---|---|---|---|")

@@ -25,10 +25,10 @@ and 7.5 ps (contact at 2 ps, d = 2.75 Å at the end) instead of the demo's 2 Å,
 the elastic branch only: 766 s for the six runs at load 5.3-7.5 (2026-12-16; a hybrid run of
 the whole demo takes 330-370 s on one thread, docs/results.md).
 
-The patch-test imbalance of tests/test_bridge.cpp (r = |net force| / |one-sided force| on the
-transition layers, 0.5 % strain) is not rerun here: it needs the C++ test harness, not a scene.
-Its numbers (docs/results.md, "Bridging tests"): B atoms 124 %, SPH 1.6 %; A atoms 1e-10, SPH
-148x; C 62 % / 74x; B + initial 11.5 % / 1.6 %; B + current 3.2 % / 1.6 %.
+The interface's own tests are the studies coupling_patch (the bulk stresses of a uniformly
+strained column in equilibrium, scenes/bridge_patch.lua) and coupling_pulse (the transmission of
+a compressive pulse, scenes/bridge_pulse.lua); the per-particle force balance of the transition
+layers stays in tests/test_bridge.cpp (docs/results.md, "Bridging tests").
 """
 import math
 
@@ -216,8 +216,10 @@ STUDY = Study(
                     "'Nanoindentation: the default scheme, and why')."),
     default_note=("ghost = current is the default because it is the only bridge that passes "
                   "the interface patch test on both sides (tests/test_bridge.cpp: atoms 3.2 %, "
-                  "SPH 1.6 %; B alone leaves the atoms at 124 %) and transmits a pulse at the "
-                  "impedance ratio (+0.4 %); the elastic branch alone does not single it out, "
+                  "SPH 1.6 %; B alone leaves the atoms at 124 %; the bulk stresses of study "
+                  "coupling_patch) and transmits a pulse within 5 % of the impedance ratio with "
+                  "either SPH side (study coupling_pulse); the elastic branch alone does not "
+                  "single it out, "
                   "and the full-MD reference, exact and cheaper at one SPH particle per atom, "
                   "keeps every hybrid off this study's front."),
     assert_default=False,

@@ -16,18 +16,20 @@ each level on its own multiple of dt); md_layers (levels = the deepest grading o
 with the MD region 6 or 12 layers deep; its 8-layer point is the mts series' point).
 
 Sizes. Quick: 4 x 4 cells, 60 Å thick (30 layers), R = 8 Å, 1 Å gap, 1 ps relaxation, 7.5 ps
-(d = 2.75 Å at the end): full MD, levels = 1 and levels = 2 with mts. Full: 8 x 8 cells (the
-coarsest level of levels = 3 needs multiples of 4), 94 Å thick (46 layers: thin, but with a 4x
-level below the scene's mid_depth = 40 Å for md_layers = 12 too; 86 Å has none there), R = 15 Å, the same 7.5 ps. The sizes of
-tests/validation/hybrid_payoff.sh (20 x 20 cells, 150 Å, 22 ps) take about 35 minutes on 2
-cores with the uniform hybrid alone at 11 ps (docs/hybrid-payoff.md), far over this report's
-~15 min, so the full mode is smaller and shorter: it measures the elastic branch, and the first
-load drop is not reached at either size (the column stays —). On a slab this thin the MD region
-is a large share of the particles, so the graded hybrid saves less against full MD than on the
-150 Å slab of docs/hybrid-payoff.md (0.65 of full MD's time) or at scale (0.35).
+(d = 2.75 Å at the end, the elastic branch only): full MD, levels = 1 and levels = 2 with mts.
+Full: 8 x 8 cells (the coarsest level of levels = 3 needs multiples of 4), 94 Å thick (46 layers:
+thin, but with a 4x level below the scene's mid_depth = 40 Å for md_layers = 12 too; 86 Å has
+none there), R = 15 Å, 22 ps (d = 9.5 Å at the end): past the first load drop, which full MD of
+this slab reaches at 7.8 Å and the graded hybrid with mts at 8.3 Å (2026-12-16, 20 ps runs: 44 s
+and 37 s on one thread). The sizes of tests/validation/hybrid_payoff.sh (20 x 20 cells, 150 Å,
+22 ps) take about 35 minutes on 2 cores with the uniform hybrid alone at 11 ps
+(docs/hybrid-payoff.md), far over this report's time, so the full mode is smaller. On a slab
+this thin the MD region is a large share of the particles, so the graded hybrid saves less
+against full MD than on the 150 Å slab of docs/hybrid-payoff.md (0.65 of full MD's time) or at
+scale (0.35).
 
-Timings 2026-12-16, 2-core machine: quick 20 s at load 1.8 (45 s at load 10); full 241 s at
-load 1.2-3.3 (the uniform hybrid 99 s of it), 461 s at load 7.5-10 (216 s).
+Timings 2026-12-16, 2-core machine: quick 20 s at load 1.8 (45 s at load 10); full (then 7.5 ps)
+241 s at load 1.2-3.3 (the uniform hybrid 99 s of it); at 22 ps about three times that.
 """
 import math
 
@@ -37,7 +39,7 @@ from common import Study
 COMMON = {"bridge": "B", "ghost": "current", "formulation": "total", "material": "lj_consistent",
           "vtk_every": 0, "history_every": 50, "speed": 0.5, "K": 10.0}
 QUICK = dict(cells_x=4, cells_z=4, thickness=60.0, radius=8.0, gap=1.0, relax=1.0, duration=7.5)
-FULL = dict(cells_x=8, cells_z=8, thickness=94.0, radius=15.0, gap=1.0, relax=1.0, duration=7.5)
+FULL = dict(cells_x=8, cells_z=8, thickness=94.0, radius=15.0, gap=1.0, relax=1.0, duration=22.0)
 MD_LAYERS = 8  # the scene default
 
 
@@ -74,7 +76,16 @@ def extras(row_dir, params):
         _, dc, _ = ind.relative_c_error(row_dir)
         dev = ind.mean_force_deviation(row_dir, ind.reference_dir(row_dir))
     drop_p, drop_d = ind.first_drop(row_dir)
-    return {"C": c, "dC": dc, "mean_dF": dev, "drop_force": drop_p, "drop_depth": drop_d}
+    ext = {"C": c, "dC": dc, "mean_dF": dev, "drop_force": drop_p, "drop_depth": drop_d,
+           "drop_dP": float("nan"), "drop_dd": float("nan")}
+    if _is_md(params):
+        ext.update(drop_dP=0.0 if ind.finite(drop_p) else float("nan"),
+                   drop_dd=0.0 if ind.finite(drop_d) else float("nan"))
+    else:
+        md_p, md_d = ind.first_drop(ind.reference_dir(row_dir))
+        if ind.finite(drop_p) and ind.finite(md_p):
+            ext.update(drop_dP=drop_p / md_p - 1.0, drop_dd=drop_d - md_d)
+    return ext
 
 
 def label(params):
@@ -136,6 +147,15 @@ def checks(points):
                     + ", ".join(f"{a.label}: {b.wall_s:.3g} against {a.wall_s:.3g} s"
                                 for a, b in pairs) + ")",
                     all(b.wall_s < a.wall_s for a, b in pairs)))
+    # Full mode indents to 9.5 Å, past the first load drop of full MD (7.8 Å on this slab,
+    # 2026-12-16) and of the graded hybrid (8.3 Å): every run must reach it.
+    deep = [p for p in points if float(p.params.get("duration", 0)) >= 20.0]
+    if deep:
+        out.append(("full mode: every run reaches the first load drop ("
+                    + ", ".join(f"{p.label}: " + (f"{p.extras['drop_depth']:.2f} Å"
+                                                  if ind.finite(p.extras["drop_depth"]) else "none")
+                                for p in deep) + ")",
+                    all(ind.finite(p.extras["drop_depth"]) for p in deep)))
     hyb = [p for p in points if not _is_md(p.params)]
     if hyb:
         worst = max(hyb, key=lambda p: p.error)
@@ -178,9 +198,14 @@ def describe(points, study):
     if drops:
         s.append("First load drop: " + "; ".join(
             f"{p.label} {p.extras['drop_force']:.3g} eV/Å at {p.extras['drop_depth']:.2f} Å"
-            for p in drops) + ".")
+            + ("" if _is_md(p.params) or not ind.finite(p.extras["drop_dP"]) else
+               f" ({_pct(p.extras['drop_dP'])} in force, {p.extras['drop_dd']:+.2f} Å in depth "
+               "against full MD)")
+            for p in drops) + ". The drop is where the MD region first yields (dislocations "
+            "nucleate under the indenter); a hybrid that puts it at the same force and depth "
+            "has the MD region's stress right, not only the elastic stiffness.")
     else:
-        s.append("No run reaches the first load drop (the runs end at the elastic branch).")
+        s.append("No run reaches the first load drop (quick mode ends in the elastic branch).")
     return " ".join(s)
 
 
@@ -195,14 +220,15 @@ STUDY = Study(
                "fit of P = C d^1.5 over 0.5 <= d <= 2.5 Å, as viz/indent_elastic_fit.py; "
                "mean_dF the mean |F - F_md(d)| / F_md(d) over the same rows; the first load "
                "drop as viz/hybrid_payoff.py (5 % below the running maximum). Quick: 4 x 4 "
-               "cells, 60 Å thick, R = 8 Å, 7.5 ps; full: 8 x 8 cells, 94 Å thick, R = 15 Å, "
-               "7.5 ps (the hybrid_payoff.sh sizes do not fit the report's time: "
-               "study_hybrid.py). Scheme: bridge B, ghost current, TLSPH, lj_consistent."),
+               "cells, 60 Å thick, R = 8 Å, 7.5 ps (elastic branch only); full: 8 x 8 cells, 94 Å "
+               "thick, R = 15 Å, 22 ps (9.5 Å deep, past the first load drop; the "
+               "hybrid_payoff.sh sizes do not fit the report's time: study_hybrid.py). "
+               "drop_dP, drop_dd: the drop's force (relative) and depth (Å) against full MD's. Scheme: bridge B, ghost current, TLSPH, lj_consistent."),
     tables=tables,
     error=error,
     extras=extras,
     extra_units={"C": "eV/Å^2.5", "dC": "1", "mean_dF": "1", "drop_force": "eV/Å",
-                 "drop_depth": "Å"},
+                 "drop_depth": "Å", "drop_dP": "1", "drop_dd": "Å"},
     label=label,
     checks=checks,
     describe=describe,

@@ -1,4 +1,5 @@
-"""SPH compression wave: the front-speed error against the cost, by resolution and kernel.
+"""SPH compression wave: the front-speed error against the cost, by resolution, kernel and
+formulation.
 
 scenes/wave.lua: an elastic column (saitoh2010, updated-Lagrangian SPH, no correction, alpha
 0.5), periodic in x and z (uniaxial strain), driven at its bottom by a piston at 0.1 Å/ps. The
@@ -9,7 +10,8 @@ layers, (floor(150/Δx) - floor(50/Δx)) Δx, divided by the time of flight. Ref
 longitudinal (P-wave) speed c_L = sqrt((K + 4G/3)/rho0) = 140.07 Å/ps of the saitoh2010
 constants (sph_reference.py). Error: |c - c_L|/c_L; the signed error is an extra column.
 
-Series: cubic_spline and wendland_c2 (h = 1.3Δx), at Δx = k × 2.5576 Å (the scene default
+Series: cubic_spline and wendland_c2 (h = 1.3Δx, the scene's updated-Lagrangian form), and total
+(the cubic spline with the total-Lagrangian form, TLSPH: `formulation = total`), at Δx = k × 2.5576 Å (the scene default
 al.spacing = Ω0^(1/3)), k = 2 ... 0.5, with the column 4 particles wide in x and z and the
 scene's dt = 1 fs (below the limit 0.3 h/c_L = 3.6 fs at the finest Δx here, 1.28 Å). Duration
 1.4 ps, as the test (the front passes the upper probe near 1.1 ps).
@@ -23,6 +25,8 @@ from sph_reference import C_L, SPACING
 
 QUICK = [2.0, 1.0]
 QUICK_WENDLAND = [2.0]
+QUICK_TOTAL = [2.0, 1.0]
+FULL_TOTAL = [2.0, 1.0, 0.5]
 FULL = [2.0, 1.5, 1.0, 0.5]
 FULL_WENDLAND = [2.0, 1.0]
 
@@ -34,12 +38,15 @@ def _spacing(k):
 def tables(quick):
     ks = QUICK if quick else FULL
     kw = QUICK_WENDLAND if quick else FULL_WENDLAND
-    base = {"duration": 1.4, "vtk_every": 0, "h_factor": 1.3}
+    kt = QUICK_TOTAL if quick else FULL_TOTAL
+    base = {"duration": 1.4, "vtk_every": 0, "h_factor": 1.3, "formulation": "updated"}
     return [
         ("cubic_spline", dict(base, kernel="cubic_spline"), ["spacing"],
          [[_spacing(k)] for k in ks]),
         ("wendland_c2", dict(base, kernel="wendland_c2"), ["spacing"],
          [[_spacing(k)] for k in kw]),
+        ("total", dict(base, kernel="cubic_spline", formulation="total"), ["spacing"],
+         [[_spacing(k)] for k in kt]),
     ]
 
 
@@ -97,7 +104,7 @@ def checks(points):
         out.append((f"cubic spline at the scene default Δx = {SPACING:.4f} Å: front speed within "
                     f"3 % of c_L = {C_L:.2f} Å/ps, the bound of tests/test_sph.cpp "
                     f"({d[0].extras['speed']:.2f} Å/ps)", d[0].error < 0.03))
-    for name in ("cubic_spline", "wendland_c2"):
+    for name in ("cubic_spline", "wendland_c2", "total"):
         ps = _series(points, name)
         if len(ps) >= 2:
             out.append((f"{name}: the error falls strictly as Δx falls (" + _list(ps) + ")",
@@ -109,6 +116,13 @@ def checks(points):
                     + ", ".join(f"{q.label}: {100 * q.error:.2f} % against {100 * p.error:.2f} %"
                                 for p, q in wl) + " Wendland C2)",
                     all(q.error < p.error for p, q in wl)))
+    tl = [(p, q) for p in _series(points, "total") for q in cs
+          if math.isclose(p.params["spacing"], q.params["spacing"])]
+    if tl:
+        out.append(("TLSPH's front is the more accurate at every Δx both forms ran ("
+                    + ", ".join(f"{q.label}: {100 * p.error:.2f} % against {100 * q.error:.2f} %"
+                                for p, q in tl) + " updated)",
+                    all(p.error < q.error for p, q in tl)))
     if len(cs) >= 2:
         out.append(("cubic_spline: the cost grows as Δx falls (" + ", ".join(
             f"{p.label}: {p.cost['cpu_s']:.2f} s" for p in cs) + " CPU)",
@@ -118,7 +132,7 @@ def checks(points):
 
 def describe(points, study):
     s = []
-    for name in ("cubic_spline", "wendland_c2"):
+    for name in ("cubic_spline", "wendland_c2", "total"):
         ps = _series(points, name)
         if ps:
             s.append(f"{name}: " + _list(ps) + ".")
@@ -130,7 +144,7 @@ def describe(points, study):
 
 STUDY = Study(
     name="sph_wave",
-    title="SPH compression wave: resolution and kernel",
+    title="SPH compression wave: resolution, kernel and formulation",
     scene="scenes/wave.lua",
     error_name="relative front-speed error |c − c_L|/c_L",
     error_unit="1",
@@ -151,14 +165,18 @@ STUDY = Study(
     label=label,
     checks=checks,
     describe=describe,
-    default={"spacing": SPACING, "kernel": "cubic_spline", "h_factor": 1.3},
+    default={"spacing": SPACING, "kernel": "cubic_spline", "h_factor": 1.3,
+             "formulation": "updated"},
     tolerance=0.02,
     tolerance_note=("2 %: inside the 3 % that tests/test_sph.cpp asserts, with room for the "
                     "timing of a front that is smeared over a few particles."),
     default_note=("the default spacing is the atomic one, Ω0^(1/3) = 2.5576 Å (an SPH particle "
                   "has the volume of an atom, as the MD–SPH scenes set it up); the wave scene is a "
                   "check of the solid against c_L, not a production setting, and a coarser column "
-                  "that still meets the tolerance is cheaper."),
+                  "that still meets the tolerance is cheaper. formulation = updated stays the "
+                  "scene's default because the column is the check of the updated-Lagrangian "
+                  "engines (SPHStress, SPHForce) that the paper's scenes run (tests/test_sph.cpp); "
+                  "the series total shows TLSPH's front on the same columns."),
     assert_default=False,
     threads=1,
     quick_seconds=10.0,

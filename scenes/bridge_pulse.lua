@@ -1,0 +1,64 @@
+-- A compressive pulse crosses the MD-SPH interface (docs/physics.md §7, test (c)), as a scene: an
+-- fcc column, 2 x 2 cells across, periodic in x and z, md_layers (010) layers of LJ atoms over
+-- sph_layers of SPH particles. A band of atoms 40 layers above the interface starts with
+-- v_y = -v0 exp(-u^2) (u: distance from the band's centre in half_width layers); it splits into two
+-- pulses of amplitude v0/2 and the downward one crosses the interface. For the particle velocity
+-- the transmission is T = 2 Z_MD / (Z_MD + Z_SPH), Z = rho c (impedances of the two sides).
+--
+-- The interface and the free ends also move on their own from t = 0 (the unbalanced forces of the
+-- missing bonds), so the pulse is the difference between this run and the same column with v0 = 0
+-- (the study runs both). History every step: probe_md_* and probe_sph_* [Å/ps], the mean velocity
+-- of one layer 8.5 layers above (incident pulse) and 8.5 below (transmitted) the interface. The
+-- default 1.1 ps ends after the transmitted pulse has passed the SPH probe and before the pulse
+-- reflected from the free top is back.
+local al = lj_aluminium
+local p = params {
+  md_layers = { 80, doc = "(010) layers of LJ atoms on top (even, >= 60: the band starts 40 layers above the interface)" },
+  sph_layers = { 40, doc = "(010) layers of SPH particles below (even, >= 20)" },
+  bridge = { "B", choices = { "A", "B", "C" }, doc = "MD-SPH bridging option: A (LJ across), B (SPH form, the paper's), C (mean)" },
+  ghost = { "current", choices = { "none", "initial", "current" }, doc = "ghost-force correction of the bridge (as nanoindent.lua)" },
+  formulation = { "total", choices = { "updated", "total" }, doc = "SPH side: updated (SPHDensity + SPHStress + SPHForce) or total (TLSPH)" },
+  material = { "saitoh2010", type = "string", doc = "SPH material (saitoh2010: c_L = 140.07 Å/ps against the LJ crystal's 112.9 Å/ps along [010], T = 0.8925)" },
+  v0 = { 0.5, unit = "Å/ps", doc = "peak initial speed of the band (0: the same column without a pulse, the baseline)" },
+  half_width = { 12.0, doc = "1/e half width of the band in (010) layers" },
+  duration = { 1.1, unit = "ps", doc = "simulated time" },
+  dt = { 0.001, unit = "ps", doc = "time step" },
+}
+if p.md_layers % 2 ~= 0 or p.sph_layers % 2 ~= 0 or p.md_layers < 60 or p.sph_layers < 20 then
+  error("md_layers (even, >= 60) and sph_layers (even, >= 20) are needed, got " .. p.md_layers .. ", " .. p.sph_layers)
+end
+if p.v0 < 0 or p.half_width <= 0 then
+  error("v0 >= 0 and half_width > 0 are needed, got " .. p.v0 .. ", " .. p.half_width)
+end
+local a = al.a0
+local dl = a / 2                        -- (010) layer spacing
+local layers = p.md_layers + p.sph_layers
+local yi = (p.sph_layers - 0.5) * dl    -- the interface plane
+box { lo = { 0, -20, 0 }, hi = { 2 * a, layers * dl + 20, 2 * a }, periodic = { true, false, true } }
+fcc { a = a, cells = { 2, layers / 2, 2 }, mass = al.mass }
+select { layers = { 0, p.sph_layers - 1 }, kind = "sph" }
+local yb, w, v0 = yi + 40 * dl, p.half_width * dl, p.v0
+set_velocity { fn = function(x, y, z) local u = (y - yb) / w return 0, -v0 * math.exp(-u * u), 0 end }
+select { layers = { p.sph_layers + 8, p.sph_layers + 8 }, group = "probe_md" }
+select { layers = { p.sph_layers - 9, p.sph_layers - 9 }, group = "probe_sph" }
+sph { spacing = al.spacing, h_factor = 1.3, rho0 = al.rho0 }
+simulation { dt = p.dt, steps = math.floor(p.duration / p.dt + 0.5) }
+
+local m = load_material(p.material)
+local bridge = { option = p.bridge, ghost_correction = p.ghost }
+local coupled
+if p.formulation == "updated" then
+  coupled = sph_solid { formulation = "updated", material = m, hardening = "none", correction = "none", bridge = bridge }
+else
+  coupled = sph_solid { formulation = "total", material = m, hardening = "none", alpha = 1.0, beta = 1.0, bridge = bridge }
+end
+engines {
+  ForceReset {},
+  CellBinner { skin = 1.0, sph_pairs = p.formulation ~= "total" },
+  LJForce { epsilon = al.epsilon, sigma = al.sigma, cutoff = al.cutoff, shift = true },
+  coupled,
+  Integrator {},
+  Probe { name = "probe_md", group = "probe_md", field = "velocity" },
+  Probe { name = "probe_sph", group = "probe_sph", field = "velocity" },
+  History { every = 1 },
+}
