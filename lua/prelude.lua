@@ -125,6 +125,48 @@ function sph_solid(o)
   return list
 end
 
+-- LJ MD of atoms read from a file (scenes/md_from_xyz.lua, md_from_lammps_data.lua), in two
+-- halves around the scene's reader:
+--   local p = params(read_atoms_md_params { boundary = { "ppp", doc = "..." } })
+--     the parameter specs they share (input, epsilon, sigma, cutoff, shift, atomic_volume, dt,
+--     steps, skin, vtk_every: the LJ aluminium's constants by default) with the scene's own added;
+--   engines(read_atoms_md_engines(p, { LAMMPSDataWriter {} }))
+--     ForceReset, CellBinner (Morton-sorted at every list rebuild: a file's atoms come in any
+--     order), LJForce, Integrator, VTKWriter (id, kind, velocity, force, mass, potential_energy,
+--     stress, von_mises), History, then the scene's own engines.
+function read_atoms_md_params(extra)
+  local al = lj_aluminium
+  local specs = {
+    input = { nil, type = "string", doc = "the file to read (required)" },
+    epsilon = { al.epsilon, unit = "eV", doc = "LJ well depth" },
+    sigma = { al.sigma, unit = "Å", doc = "LJ length" },
+    cutoff = { al.cutoff, unit = "Å", doc = "LJ cutoff" },
+    shift = { true, doc = "shift the LJ energy to zero at the cutoff" },
+    atomic_volume = { al.atomic_volume, unit = "Å³", doc = "atomic volume for the per-atom stress" },
+    dt = { 1.0e-3, unit = "ps", doc = "time step" },
+    steps = { 0, doc = "number of steps" },
+    skin = { 1.0, unit = "Å", doc = "Verlet skin" },
+    vtk_every = { 1, doc = "steps between VTU files and history rows" },
+  }
+  for k, v in pairs(extra or {}) do specs[k] = v end
+  return specs
+end
+
+function read_atoms_md_engines(p, more)
+  local list = {
+    ForceReset {},
+    CellBinner { skin = p.skin, sort_every = 1 },
+    LJForce { epsilon = p.epsilon, sigma = p.sigma, cutoff = p.cutoff, shift = p.shift,
+              atomic_volume = p.atomic_volume },
+    Integrator {},
+    VTKWriter { every = p.vtk_every, fields = { "id", "kind", "velocity", "force", "mass",
+                                                "potential_energy", "stress", "von_mises" } },
+    History { every = p.vtk_every },
+  }
+  for _, e in ipairs(more or {}) do list[#list + 1] = e end
+  return list
+end
+
 -- A block of SPH particles in levels of resolution (graded SPH; TLSPH handles the level steps,
 -- docs/physics.md "Graded resolution"). The levels are stacked along `axis` from the `from` side
 -- ("hi": the first level at hi, "lo": at lo); level k fills a band `depth` (Å) deep, the last

@@ -110,6 +110,19 @@ def default_cost(row_dir: Path) -> dict:
     }
 
 
+def cpu_cost(row_dir: Path) -> dict:
+    """default_cost and cpu_s (run.json cpu_seconds): the cost of the one-thread SPH studies,
+    less sensitive than the wall time to the other jobs of a shared machine."""
+    c = default_cost(row_dir)
+    c["cpu_s"] = float(run_record(row_dir)["cpu_seconds"])
+    return c
+
+
+# The Study fields of a study that plots CPU time: Study(..., **CPU_COST).
+CPU_COST = dict(cost=cpu_cost, cost_key="cpu_s", cost_label="CPU time, 1 thread [s]",
+                cost_unit="s CPU")
+
+
 @dataclass
 class Study:
     name: str

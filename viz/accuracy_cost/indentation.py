@@ -1,4 +1,4 @@
-"""Nanoindentation measures shared by study_coupling.py and study_hybrid.py (not a study itself:
+"""Nanoindentation measures and the Study pieces shared by study_coupling.py and study_hybrid.py (not a study itself:
 run.py loads study_*.py only).
 
 The elastic branch is measured as viz/indent_elastic_fit.py does it (docs/results.md,
@@ -99,3 +99,48 @@ def relative_c_error(row_dir: Path):
 
 def finite(x) -> bool:
     return isinstance(x, (int, float)) and math.isfinite(x)
+
+
+# ----------------------------------------------------------------------------------------------
+# Study pieces of both indentation studies (full MD is the series full_md, error 0)
+
+
+def is_full_md(params) -> bool:
+    return bool(params.get("full_md", False))
+
+
+def error(row_dir, params):
+    """The studies' error: 0 for full MD, else |C / C_md - 1|."""
+    return 0.0 if is_full_md(params) else relative_c_error(row_dir)[0]
+
+
+def branch_extras(row_dir, params) -> dict:
+    """C [eV/Å^2.5], the signed dC = C / C_md - 1 and mean_dF (mean |F - F_md| / F_md)."""
+    c = hertz_c(row_dir)
+    if is_full_md(params):
+        return {"C": c, "dC": 0.0, "mean_dF": 0.0}
+    _, dc, _ = relative_c_error(row_dir)
+    return {"C": c, "dC": dc, "mean_dF": mean_force_deviation(row_dir, reference_dir(row_dir))}
+
+
+def pct(x) -> str:
+    return f"{100 * x:+.1f} %"
+
+
+def hybrid_sentences(points, md, ratio_digits: int = 1) -> list:
+    """["Full MD: C = ... in ... s.", "Hybrids: <label> dC ... (mean |dF|/F ..., N x full MD's
+    time); ..."] for the describe paragraphs."""
+    s = []
+    if md:
+        s.append(f"Full MD: C = {md.extras['C']:.3f} eV/Å^2.5 in {md.wall_s:.3g} s.")
+    rows = []
+    for p in points:
+        if is_full_md(p.params):
+            continue
+        r = f"{p.label} dC {pct(p.extras['dC'])} (mean |dF|/F {100 * p.extras['mean_dF']:.1f} %"
+        if md:
+            r += f", {p.wall_s / md.wall_s:.{ratio_digits}f}x full MD's time"
+        rows.append(r + ")")
+    if rows:
+        s.append("Hybrids: " + "; ".join(rows) + ".")
+    return s

@@ -30,8 +30,6 @@ strained column in equilibrium, scenes/bridge_patch.lua) and coupling_pulse (the
 a compressive pulse, scenes/bridge_pulse.lua); the per-particle force balance of the transition
 layers stays in tests/test_bridge.cpp (docs/results.md, "Bridging tests").
 """
-import math
-
 import indentation as ind
 from common import Study
 
@@ -57,24 +55,11 @@ def tables(quick):
     return out
 
 
-def _is_md(params):
-    return bool(params.get("full_md", False))
-
-
-def error(row_dir, params):
-    if _is_md(params):
-        return 0.0
-    return ind.relative_c_error(row_dir)[0]
+_is_md = ind.is_full_md
 
 
 def extras(row_dir, params):
-    c = ind.hertz_c(row_dir)
-    if _is_md(params):
-        dc, dev = 0.0, 0.0
-    else:
-        _, dc, _ = ind.relative_c_error(row_dir)
-        dev = ind.mean_force_deviation(row_dir, ind.reference_dir(row_dir))
-    return {"C": c, "dC": dc, "mean_dF": dev}
+    return ind.branch_extras(row_dir, params)
 
 
 def label(params):
@@ -93,8 +78,7 @@ def _find(points, bridge=None, ghost=None, md=False):
     return None
 
 
-def _pct(x):
-    return f"{100 * x:+.1f} %"
+_pct = ind.pct
 
 
 def checks(points):
@@ -122,19 +106,7 @@ def checks(points):
 
 def describe(points, study):
     md = _find(points, md=True)
-    s = []
-    if md:
-        s.append(f"Full MD: C = {md.extras['C']:.3f} eV/Å^2.5 in {md.wall_s:.3g} s.")
-    rows = []
-    for p in points:
-        if _is_md(p.params):
-            continue
-        r = f"{p.label} dC {_pct(p.extras['dC'])} (mean |dF|/F {100 * p.extras['mean_dF']:.1f} %"
-        if md:
-            r += f", {p.wall_s / md.wall_s:.1f}x full MD's time"
-        rows.append(r + ")")
-    if rows:
-        s.append("Hybrids: " + "; ".join(rows) + ".")
+    s = ind.hybrid_sentences(points, md, ratio_digits=1)
     none, cur = _find(points, "B", "none"), _find(points, "B", "current")
     if none and cur:
         s.append(f"With bridge B the force-based ghost correction moves dC from "
@@ -199,7 +171,7 @@ STUDY = Study(
                "the demo slab (10 x 10 cells, 8 over 18 layers, R = 20 Å), 1 Å gap, 1 ps relaxation, 7.5 ps. SPH side "
                "TLSPH with lj_consistent in every hybrid."),
     tables=tables,
-    error=error,
+    error=ind.error,
     extras=extras,
     extra_units={"C": "eV/Å^2.5", "dC": "1", "mean_dF": "1"},
     label=label,

@@ -20,19 +20,14 @@ recommended one); in each, (bridge, ghost) pairs. Quick: B none and B current in
 B, C without correction and B with initial and current. Cost: wall seconds (one thread; 192
 particles, 4000 steps, a few seconds a run).
 """
-import math
-
+import interface as iface
 from common import Study, read_history
 
 COMMON = {"material": "lj_consistent"}
-QUICK_ROWS = [["B", "none"], ["B", "current"]]
-FULL_ROWS = [["A", "none"], ["B", "none"], ["C", "none"], ["B", "initial"], ["B", "current"]]
 
 
 def tables(quick):
-    rows = QUICK_ROWS if quick else FULL_ROWS
-    return [(f, dict(COMMON, formulation=f), ["bridge", "ghost"], [list(r) for r in rows])
-            for f in ("updated", "total")]
+    return iface.tables(COMMON, quick)
 
 
 def _last(h, name):
@@ -51,35 +46,22 @@ def extras(row_dir, params):
             "kinetic": _last(h, "kinetic[eV]")}
 
 
-def label(params):
-    return f"{params['bridge']}, {params['ghost']}"
-
-
-def _find(points, series, bridge, ghost):
-    for p in points:
-        if p.series == series and p.params["bridge"] == bridge and p.params["ghost"] == ghost:
-            return p
-    return None
-
-
-def _pct(p):
-    return f"{100 * p.error:.2f} %" if p else "missing"
-
-
 def checks(points):
     out = []
-    tc, uc = _find(points, "total", "B", "current"), _find(points, "updated", "B", "current")
-    un = _find(points, "updated", "B", "none")
+    tc = iface.find(points, "total", "B", "current")
+    uc = iface.find(points, "updated", "B", "current")
+    un = iface.find(points, "updated", "B", "none")
     out.append(("the recommended interface (B, ghost current, TLSPH) balances the two bulks "
-                f"within 1 % ({_pct(tc)}; tests/test_bridge.cpp measured 0.08 % after a "
+                f"within 1 % ({iface.pct(tc)}; tests/test_bridge.cpp measured 0.08 % after a "
                 "homogeneous strain)", tc is not None and tc.error < 0.01))
     out.append(("updated SPH side: the force-based ghost correction brings the two bulks "
-                f"closer than the paper's B alone (current {_pct(uc)} against none {_pct(un)})",
+                f"closer than the paper's B alone (current {iface.pct(uc)} against none "
+                f"{iface.pct(un)})",
                 uc is not None and un is not None and uc.error < un.error))
     out.append(("updated SPH side, B + current within the 5 % of docs/physics.md §7 (b) "
-                f"({_pct(uc)})", uc is not None and uc.error < 0.05))
+                f"({iface.pct(uc)})", uc is not None and uc.error < 0.05))
     out.append(("with B + current the TLSPH side is closer than the updated one "
-                f"({_pct(tc)} against {_pct(uc)})",
+                f"({iface.pct(tc)} against {iface.pct(uc)})",
                 tc is not None and uc is not None and tc.error < uc.error))
     ke = [p.extras["kinetic"] for p in points]
     out.append(("every run relaxed: kinetic energy at the end below 1e-4 eV (max "
@@ -117,7 +99,7 @@ STUDY = Study(
     error=error,
     extras=extras,
     extra_units={"sigma_md": "GPa", "sigma_sph": "GPa", "kinetic": "eV"},
-    label=label,
+    label=iface.label,
     checks=checks,
     describe=describe,
     default={"bridge": "B", "ghost": "current", "formulation": "total"},

@@ -22,6 +22,7 @@ current; full: also A and C without correction and B + initial. Cost: the wall s
 pulse run (one thread; its baseline costs the same again and is the measurement's, not the
 model's). 480 particles, 1100 steps: about 2 s a run.
 """
+import interface as iface
 from common import Study, baseline_dir, read_history
 
 C_MD = 112.9     # Å/ps, LJ crystal along [010] (docs/physics.md §7.4)
@@ -29,14 +30,10 @@ C_SPH = 140.07   # Å/ps, saitoh2010 c_L
 T_IMPEDANCE = 2 * C_MD / (C_MD + C_SPH)
 V0 = 0.5
 COMMON = {"material": "saitoh2010", "v0": V0}
-QUICK_ROWS = [["B", "none"], ["B", "current"]]
-FULL_ROWS = [["A", "none"], ["B", "none"], ["C", "none"], ["B", "initial"], ["B", "current"]]
 
 
 def tables(quick):
-    rows = QUICK_ROWS if quick else FULL_ROWS
-    return [(f, dict(COMMON, formulation=f), ["bridge", "ghost"], [list(r) for r in rows])
-            for f in ("updated", "total")]
+    return iface.tables(COMMON, quick)
 
 
 def _peaks(row_dir):
@@ -60,21 +57,6 @@ def extras(row_dir, params):
     return {"incident": -inc, "T": tr / inc}
 
 
-def label(params):
-    return f"{params['bridge']}, {params['ghost']}"
-
-
-def _find(points, series, bridge, ghost):
-    for p in points:
-        if p.series == series and p.params["bridge"] == bridge and p.params["ghost"] == ghost:
-            return p
-    return None
-
-
-def _pct(p):
-    return f"{100 * p.error:.2f} %" if p else "missing"
-
-
 def checks(points):
     out = []
     # Bridge B only: where the interface reflects strongly (A) the reflection reaches the MD
@@ -84,13 +66,14 @@ def checks(points):
                 f"{min(inc) if inc else float('nan'):.4f}-{max(inc) if inc else float('nan'):.4f})",
                 bool(inc) and all(abs(x - V0 / 2) < 0.1 * V0 / 2 for x in inc)))
     for f in ("updated", "total"):
-        p = _find(points, f, "B", "current")
+        p = iface.find(points, f, "B", "current")
         out.append((f"{f}: B + current transmits at the impedance ratio T = {T_IMPEDANCE:.4f} "
-                    f"within 5 % ({_pct(p)}; tests/test_bridge.cpp asks the same)",
+                    f"within 5 % ({iface.pct(p)}; tests/test_bridge.cpp asks the same)",
                     p is not None and p.error < 0.05))
-    u, un = _find(points, "updated", "B", "current"), _find(points, "updated", "B", "none")
+    u = iface.find(points, "updated", "B", "current")
+    un = iface.find(points, "updated", "B", "none")
     out.append(("updated: the force-based ghost correction transmits closer to the impedance "
-                f"ratio than the paper's B alone ({_pct(u)} against {_pct(un)})",
+                f"ratio than the paper's B alone ({iface.pct(u)} against {iface.pct(un)})",
                 u is not None and un is not None and u.error < un.error))
     return out
 
@@ -123,7 +106,7 @@ STUDY = Study(
     error=error,
     extras=extras,
     extra_units={"incident": "Å/ps", "T": "1"},
-    label=label,
+    label=iface.label,
     checks=checks,
     describe=describe,
     default={"bridge": "B", "ghost": "current", "formulation": "total"},

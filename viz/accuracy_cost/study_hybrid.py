@@ -31,8 +31,6 @@ scale (0.35).
 Timings 2026-12-16, 2-core machine: quick 20 s at load 1.8 (45 s at load 10); full (then 7.5 ps)
 241 s at load 1.2-3.3 (the uniform hybrid 99 s of it); at 22 ps about three times that.
 """
-import math
-
 import indentation as ind
 from common import Study
 
@@ -58,26 +56,13 @@ def tables(quick):
     return out
 
 
-def _is_md(params):
-    return bool(params.get("full_md", False))
-
-
-def error(row_dir, params):
-    if _is_md(params):
-        return 0.0
-    return ind.relative_c_error(row_dir)[0]
+_is_md = ind.is_full_md
 
 
 def extras(row_dir, params):
-    c = ind.hertz_c(row_dir)
-    if _is_md(params):
-        dc, dev = 0.0, 0.0
-    else:
-        _, dc, _ = ind.relative_c_error(row_dir)
-        dev = ind.mean_force_deviation(row_dir, ind.reference_dir(row_dir))
     drop_p, drop_d = ind.first_drop(row_dir)
-    ext = {"C": c, "dC": dc, "mean_dF": dev, "drop_force": drop_p, "drop_depth": drop_d,
-           "drop_dP": float("nan"), "drop_dd": float("nan")}
+    ext = dict(ind.branch_extras(row_dir, params), drop_force=drop_p, drop_depth=drop_d,
+               drop_dP=float("nan"), drop_dd=float("nan"))
     if _is_md(params):
         ext.update(drop_dP=0.0 if ind.finite(drop_p) else float("nan"),
                    drop_dd=0.0 if ind.finite(drop_d) else float("nan"))
@@ -111,8 +96,7 @@ def _find(points, levels=None, mts=None, md_layers=MD_LAYERS, md=False):
     return None
 
 
-def _pct(x):
-    return f"{100 * x:+.1f} %"
+_pct = ind.pct
 
 
 def checks(points):
@@ -167,19 +151,7 @@ def checks(points):
 
 def describe(points, study):
     md = _find(points, md=True)
-    s = []
-    if md:
-        s.append(f"Full MD: C = {md.extras['C']:.3f} eV/Å^2.5 in {md.wall_s:.3g} s.")
-    rows = []
-    for p in points:
-        if _is_md(p.params):
-            continue
-        r = f"{p.label} dC {_pct(p.extras['dC'])} (mean |dF|/F {100 * p.extras['mean_dF']:.1f} %"
-        if md:
-            r += f", {p.wall_s / md.wall_s:.2f}x full MD's time"
-        rows.append(r + ")")
-    if rows:
-        s.append("Hybrids: " + "; ".join(rows) + ".")
+    s = ind.hybrid_sentences(points, md, ratio_digits=2)
     cheaper = [p for p in points if not _is_md(p.params) and md and p.wall_s < md.wall_s]
     if md:
         s.append(("Cheaper than full MD on this slab: " + ", ".join(
@@ -225,7 +197,7 @@ STUDY = Study(
                "hybrid_payoff.sh sizes do not fit the report's time: study_hybrid.py). "
                "drop_dP, drop_dd: the drop's force (relative) and depth (Å) against full MD's. Scheme: bridge B, ghost current, TLSPH, lj_consistent."),
     tables=tables,
-    error=error,
+    error=ind.error,
     extras=extras,
     extra_units={"C": "eV/Å^2.5", "dC": "1", "mean_dF": "1", "drop_force": "eV/Å",
                  "drop_depth": "Å", "drop_dP": "1", "drop_dd": "Å"},

@@ -30,7 +30,7 @@ take about a second each, and the artificial stress is one more pair term.
 """
 import math
 
-from common import Study, default_cost, read_history, run_record
+from common import CPU_COST, Study, read_history
 from sph_reference import M_UNIAXIAL_GPA
 
 STRAIN = 0.07
@@ -76,12 +76,6 @@ def extras(row_dir, params):
     f, failed = failure(row_dir, params)
     return {"signed": slope(row_dir) / M_UNIAXIAL_GPA - 1.0, "fail_strain": f,
             "failed": 1.0 if failed else 0.0}
-
-
-def cost(row_dir):
-    c = default_cost(row_dir)
-    c["cpu_s"] = float(run_record(row_dir)["cpu_seconds"])
-    return c
 
 
 def label(params):
@@ -154,10 +148,7 @@ STUDY = Study(
     error=error,
     extras=extras,
     extra_units={"signed": "1", "fail_strain": "1", "failed": "1"},
-    cost=cost,
-    cost_key="cpu_s",
-    cost_label="CPU time, 1 thread [s]",
-    cost_unit="s CPU",
+    **CPU_COST,
     label=label,
     checks=checks,
     describe=describe,

@@ -29,7 +29,7 @@ table too.
 """
 import math
 
-from common import Study, default_cost, monotone, run_record
+from common import CPU_COST, Study, monotone
 from sph_reference import T_EB, plate_decay_per_period, plate_period
 
 PERIODS = 1.35
@@ -69,12 +69,6 @@ def extras(row_dir, params):
     return {"signed": plate_period(row_dir) / T_EB - 1.0,
             "period": plate_period(row_dir),
             "decay": plate_decay_per_period(row_dir)}
-
-
-def cost(row_dir):
-    c = default_cost(row_dir)
-    c["cpu_s"] = float(run_record(row_dir)["cpu_seconds"])
-    return c
 
 
 def across(params):
@@ -197,10 +191,7 @@ STUDY = Study(
     error=error,
     extras=extras,
     extra_units={"signed": "1", "period": "ps", "decay": "1"},
-    cost=cost,
-    cost_key="cpu_s",
-    cost_label="CPU time, 1 thread [s]",
-    cost_unit="s CPU",
+    **CPU_COST,
     label=label,
     checks=checks,
     describe=describe,

@@ -18,9 +18,7 @@ Series:
 Cost: CPU seconds (run.json cpu_seconds, one thread): see study_sph_plate.py. The viscosity is a
 pair term that every step computes, whatever alpha is; the cost differences here are small.
 """
-import math
-
-from common import Study, default_cost, monotone, run_record
+from common import CPU_COST, Study, monotone
 from sph_reference import T_EB, plate_decay_per_period, plate_extrema, plate_period
 
 PERIODS = 1.35
@@ -47,12 +45,6 @@ def extras(row_dir, params):
     a = plate_extrema(row_dir)
     return {"period_error": abs(plate_period(row_dir) / T_EB - 1.0),
             "A1": a[0] if a else float("nan")}
-
-
-def cost(row_dir):
-    c = default_cost(row_dir)
-    c["cpu_s"] = float(run_record(row_dir)["cpu_seconds"])
-    return c
 
 
 def label(params):
@@ -112,10 +104,7 @@ STUDY = Study(
     error=error,
     extras=extras,
     extra_units={"period_error": "1", "A1": "Å"},
-    cost=cost,
-    cost_key="cpu_s",
-    cost_label="CPU time, 1 thread [s]",
-    cost_unit="s CPU",
+    **CPU_COST,
     label=label,
     checks=checks,
     describe=describe,

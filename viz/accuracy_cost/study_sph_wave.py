@@ -20,7 +20,7 @@ Cost: CPU seconds (run.json cpu_seconds, one thread): see study_sph_plate.py.
 """
 import math
 
-from common import Study, default_cost, monotone, read_history, run_record
+from common import CPU_COST, Study, monotone, read_history
 from sph_reference import C_L, SPACING
 
 QUICK = [2.0, 1.0]
@@ -75,12 +75,6 @@ def error(row_dir, params):
 def extras(row_dir, params):
     c = front_speed(row_dir, params)
     return {"speed": c, "signed": c / C_L - 1.0}
-
-
-def cost(row_dir):
-    c = default_cost(row_dir)
-    c["cpu_s"] = float(run_record(row_dir)["cpu_seconds"])
-    return c
 
 
 def label(params):
@@ -158,10 +152,7 @@ STUDY = Study(
     error=error,
     extras=extras,
     extra_units={"speed": "Å/ps", "signed": "1"},
-    cost=cost,
-    cost_key="cpu_s",
-    cost_label="CPU time, 1 thread [s]",
-    cost_unit="s CPU",
+    **CPU_COST,
     label=label,
     checks=checks,
     describe=describe,
