@@ -92,7 +92,8 @@ TEST_CASE("Integrator damping: a free atom slows as exp(-gamma t) until damping_
 
 TEST_CASE("Integrator moving_until: a driven grip moves at its velocity, then is held") {
   // Two distant atoms, no forces: the grip (group "grip", moving) goes at 2 Å/ps until
-  // moving_until = 0.3 ps and then stands at x0 + 0.6 Å with zero velocity; the free atom drifts on.
+  // moving_until = 0.3 ps and then stands at x0 + 0.6 Å with zero velocity; the free atom drifts
+  // on.
   const auto dir = test::temp_dir("moving_until");
   const auto scene = dir / "grip.lua";
   std::ofstream(scene) << "box { lo = {0, 0, 0}, hi = {100, 100, 100}, periodic = {false, false, "

@@ -33,7 +33,7 @@ class Integrator : public Engine {
   std::uint32_t fixed_mask_ = 0, moving_mask_ = 0;
   bool kicked_ = false;                         // the first half kick of this step has been applied
   double damping_ = 0.0, damping_until_ = 0.0;  // 1/ps, ps
-  double moving_until_ = 0.0;                    // ps; 0 = the moving groups move all run
+  double moving_until_ = 0.0;                   // ps; 0 = the moving groups move all run
 };
 
 }  // namespace mdsph

@@ -1,5 +1,7 @@
 #include "engine/io/output_fields.hpp"
 
+#include <algorithm>
+
 #include "engine/core/errors.hpp"
 #include "engine/core/units.hpp"
 
@@ -35,6 +37,21 @@ OutputField output_field(const std::string& name, const std::string& owner) {
   OutputField f{name, info, vm, vm ? 1 : components(info->type), 1.0, info->unit};
   if (info->unit == "eV/Å³") f.scale = units::kEvPerA3ToGPa, f.unit = "GPa";
   return f;
+}
+
+std::vector<OutputField> resolve_output_fields(
+    const ParticleStore& ps, const std::vector<std::string>& requested, const std::string& owner,
+    const std::function<bool(const std::string&)>& skip) {
+  std::vector<OutputField> out;
+  for (const auto& a : output_field_names()) {
+    if (skip && skip(a)) continue;
+    OutputField f = output_field(a, owner);
+    const bool wanted = requested.empty()
+                            ? f.von_mises || f.source->default_output()
+                            : std::find(requested.begin(), requested.end(), a) != requested.end();
+    if (wanted && ps.has(f.source->name)) out.push_back(std::move(f));
+  }
+  return out;
 }
 
 std::vector<std::string> component_names(const OutputField& f, bool vtk) {

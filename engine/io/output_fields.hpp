@@ -3,6 +3,7 @@
 // (stress-like) are written in GPa, all others in their internal unit.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,12 @@ struct OutputField {
 const std::vector<std::string>& output_field_names();
 // The output `name`; ConfigError "<owner>: unknown field ..." listing the valid names.
 OutputField output_field(const std::string& name, const std::string& owner);
+// The fields an output writer writes: the `requested` names in catalogue order, or (empty) the
+// default outputs and von Mises; only those the store holds, and none that `skip` names (a
+// writer's fixed columns).
+std::vector<OutputField> resolve_output_fields(
+    const ParticleStore& ps, const std::vector<std::string>& requested, const std::string& owner,
+    const std::function<bool(const std::string&)>& skip = nullptr);
 // Component names of a tensor-valued output: VTK style (XX, XY...) or column style (x, xy...).
 // Vec3 has none in VTK files (a plain 3-vector); Mat3 is listed row by row.
 std::vector<std::string> component_names(const OutputField& f, bool vtk);

@@ -166,14 +166,7 @@ void VTKWriter::declare(FieldAccess& access) const {
 }
 
 void VTKWriter::setup(Scene& scene) {
-  arrays_.clear();
-  for (const auto& a : io::output_field_names()) {
-    io::OutputField f = io::output_field(a, "VTKWriter");
-    const bool wanted =
-        requested_.empty() ? f.von_mises || f.source->default_output()
-                           : std::find(requested_.begin(), requested_.end(), a) != requested_.end();
-    if (wanted && scene.particles.has(f.source->name)) arrays_.push_back(std::move(f));
-  }
+  arrays_ = io::resolve_output_fields(scene.particles, requested_, "VTKWriter");
   written_.clear();
 }
 

@@ -145,15 +145,7 @@ void XYZWriter::declare(FieldAccess& access) const {
 }
 
 void XYZWriter::setup(Scene& scene) {
-  columns_.clear();
-  for (const auto& a : io::output_field_names()) {
-    if (fixed_column(a)) continue;
-    io::OutputField f = io::output_field(a, "XYZWriter");
-    const bool wanted =
-        requested_.empty() ? f.von_mises || f.source->default_output()
-                           : std::find(requested_.begin(), requested_.end(), a) != requested_.end();
-    if (wanted && scene.particles.has(f.source->name)) columns_.push_back(std::move(f));
-  }
+  columns_ = io::resolve_output_fields(scene.particles, requested_, "XYZWriter", fixed_column);
   for (const auto& g : scene.group_names)
     if (!plain_name(g))
       throw ConfigError("XYZWriter: group name '" + g +
