@@ -125,6 +125,26 @@ function sph_solid(o)
   return list
 end
 
+-- The force engines of an MD-SPH interface column (scenes/bridge_patch.lua, bridge_pulse.lua):
+-- ForceReset, CellBinner, LJForce (LJ aluminium, shifted) and the elastic SPH side of `material`
+-- (its hardening off) coupled to the atoms by BridgeForce(`bridge`): formulation "updated" without
+-- kernel correction (the paper's engines), "total" TLSPH with alpha = beta = 1 (as nanoindent.lua).
+function md_sph_column_forces(formulation, material, bridge)
+  local al = lj_aluminium
+  local solid
+  if formulation == "updated" then
+    solid = sph_solid { formulation = "updated", material = material, hardening = "none",
+                        correction = "none", bridge = bridge }
+  else
+    solid = sph_solid { formulation = formulation, material = material, hardening = "none",
+                        alpha = 1.0, beta = 1.0, bridge = bridge }
+  end
+  return { ForceReset {},
+           CellBinner { skin = 1.0, sph_pairs = formulation ~= "total" },
+           LJForce { epsilon = al.epsilon, sigma = al.sigma, cutoff = al.cutoff, shift = true },
+           solid }
+end
+
 -- LJ MD of atoms read from a file (scenes/md_from_xyz.lua, md_from_lammps_data.lua), in two
 -- halves around the scene's reader:
 --   local p = params(read_atoms_md_params { boundary = { "ppp", doc = "..." } })

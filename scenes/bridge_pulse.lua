@@ -44,19 +44,9 @@ select { layers = { p.sph_layers - 9, p.sph_layers - 9 }, group = "probe_sph" }
 sph { spacing = al.spacing, h_factor = 1.3, rho0 = al.rho0 }
 simulation { dt = p.dt, steps = math.floor(p.duration / p.dt + 0.5) }
 
-local m = load_material(p.material)
 local bridge = { option = p.bridge, ghost_correction = p.ghost }
-local coupled
-if p.formulation == "updated" then
-  coupled = sph_solid { formulation = "updated", material = m, hardening = "none", correction = "none", bridge = bridge }
-else
-  coupled = sph_solid { formulation = "total", material = m, hardening = "none", alpha = 1.0, beta = 1.0, bridge = bridge }
-end
 engines {
-  ForceReset {},
-  CellBinner { skin = 1.0, sph_pairs = p.formulation ~= "total" },
-  LJForce { epsilon = al.epsilon, sigma = al.sigma, cutoff = al.cutoff, shift = true },
-  coupled,
+  md_sph_column_forces(p.formulation, load_material(p.material), bridge),
   Integrator {},
   Probe { name = "probe_md", group = "probe_md", field = "velocity" },
   Probe { name = "probe_sph", group = "probe_sph", field = "velocity" },
