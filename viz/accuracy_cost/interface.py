@@ -28,3 +28,10 @@ def find(points, series, bridge, ghost):
 def pct(p):
     """A point's error in percent, or "missing"."""
     return f"{100 * p.error:.2f} %" if p else "missing"
+
+
+# The Study fields both interface studies share: Study(..., **STUDY_FIELDS). Their default is
+# the recommended interface of scenes/nanoindent.lua, which both scenes ship.
+STUDY_FIELDS = dict(error_unit="1", label=label, tolerance=0.05, assert_default=False, threads=1,
+                    quick_seconds=20.0,
+                    default={"bridge": "B", "ghost": "current", "formulation": "total"})

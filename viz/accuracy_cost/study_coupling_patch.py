@@ -89,7 +89,6 @@ STUDY = Study(
     title="MD-SPH coupling: the interface patch test (uniform strain)",
     scene="scenes/bridge_patch.lua",
     error_name="bulk stress mismatch |σ_yy,MD − σ_yy,SPH| / |σ_yy,SPH| in equilibrium at 0.5 % strain",
-    error_unit="1",
     reference=("zero: a uniformly strained column in equilibrium carries one axial stress, so "
                "the bulk of the MD side and of the SPH side (7-17 Å from the interface) must "
                "read the same σ_yy (docs/physics.md §7, test (b)); lj_consistent makes the two "
@@ -99,18 +98,13 @@ STUDY = Study(
     error=error,
     extras=extras,
     extra_units={"sigma_md": "GPa", "sigma_sph": "GPa", "kinetic": "eV"},
-    label=iface.label,
     checks=checks,
     describe=describe,
-    default={"bridge": "B", "ghost": "current", "formulation": "total"},
-    tolerance=0.05,
+    **iface.STUDY_FIELDS,
     tolerance_note="5 %: the patch-test criterion of docs/physics.md §7 (b).",
     default_note=("the scene default is the recommended interface of scenes/nanoindent.lua "
                   "(bridge B, ghost current, TLSPH). Where another setting within the "
                   "tolerance is cheaper it is by the timing noise of a few-second run: every "
                   "point does the same SPH and LJ work and differs only in which pair forces the "
                   "bridge sums."),
-    assert_default=False,
-    threads=1,
-    quick_seconds=20.0,
 )

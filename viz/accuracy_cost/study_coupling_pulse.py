@@ -96,7 +96,6 @@ STUDY = Study(
     title="MD-SPH coupling: pulse transmission across the interface",
     scene="scenes/bridge_pulse.lua",
     error_name="transmission error |T_measured / T_impedance − 1| of the velocity pulse",
-    error_unit="1",
     reference=(f"the impedance ratio T = 2 Z_MD / (Z_MD + Z_SPH) = {T_IMPEDANCE:.4f} (Z = ρc, "
                f"c_MD = {C_MD} Å/ps along [010], c_SPH = c_L = {C_SPH} Å/ps for saitoh2010; "
                "docs/physics.md §7 test (c)); each run's velocities minus those of its baseline "
@@ -106,18 +105,13 @@ STUDY = Study(
     error=error,
     extras=extras,
     extra_units={"incident": "Å/ps", "T": "1"},
-    label=iface.label,
     checks=checks,
     describe=describe,
-    default={"bridge": "B", "ghost": "current", "formulation": "total"},
-    tolerance=0.05,
+    **iface.STUDY_FIELDS,
     tolerance_note="5 %: the criterion of tests/test_bridge.cpp for the transmitted peak.",
     default_note=("the scene default is the recommended interface of scenes/nanoindent.lua "
                   "(bridge B, ghost current, TLSPH). Every point does the same work; their "
                   "wall times differ by the noise of a two-second run, so the cheapest within "
                   "the tolerance is decided by the noise."),
     baseline={"v0": 0.0},
-    assert_default=False,
-    threads=1,
-    quick_seconds=20.0,
 )
