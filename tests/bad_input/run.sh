@@ -12,7 +12,8 @@
 #   $L  the inline scene, written to $T/inline.lua (lines separated by \n; $D, $S, $T expanded;
 #       $MD expands to 3 lines: a periodic box, a 256-atom fcc crystal, simulation{}; $SPH to 4:
 #       a closed box, a 64-particle SPH block, sph{}, simulation{}), so engines{} is on line 4/5
-# Lines after "pending:" are listed but skipped unless --pending is given.
+# Lines after "pending:" are listed but skipped unless --pending is given. Further tables, one
+# per family of cases, are the files cases_*.txt beside this script (read after this one).
 set -uo pipefail
 # Absolute paths: every case runs in its own folder.
 if [[ $1 == */* ]]; then mdsph=$(realpath -- "$1"); else mdsph=$(command -v -- "$1"); fi
@@ -61,6 +62,10 @@ while IFS= read -r line; do
     pending_section=1
     continue
   fi
+  if [[ $line == resume:* ]]; then
+    pending_section=0
+    continue
+  fi
   # Split on " ;; " (the pattern and the Lua code may contain anything else).
   rest=${line% ;;}
   fields=()
@@ -76,7 +81,16 @@ while IFS= read -r line; do
     continue
   fi
   run_case "${fields[0]// /}" "${fields[1]}" "${fields[2]}" "${fields[3]}"
-done < <(sed -n '/^__CASES__$/,$p' "$0" | tail -n +2)
+done < <(
+  sed -n '/^__CASES__$/,$p' "$0" | tail -n +2
+  # More case tables, one per family (cases_*.txt beside this file, the same format; a file's own
+  # "pending:" line starts its pending section).
+  for f in "$here"/cases_*.txt; do
+    [[ -e $f ]] || continue
+    echo "resume:"
+    cat "$f"
+  done
+)
 
 echo "$pass passed, $fail failed, $pending pending (not run)"
 [[ $fail -eq 0 ]]
