@@ -28,6 +28,7 @@
 #include "engine/core/errors.hpp"
 #include "engine/io/checkpoint.hpp"
 #include "engine/io/output_files.hpp"
+#include "engine/io/output_folder.hpp"
 
 namespace po = boost::program_options;
 
@@ -99,6 +100,8 @@ std::string scene_hash(const std::string& path) {
 }
 
 pid_t launch(const Options& o, const RowState& row, int threads, const std::filesystem::path& log) {
+  // Before the fork: a link or another file at the log's name is refused here, in the batch.
+  const int fd = open_output_fd(log, O_TRUNC);
   std::vector<std::string> argv = {
       "mdsph", "run", o.scene, "--out", row.dir.string(), "--threads", std::to_string(threads)};
   for (const auto& s : row.settings) {
@@ -108,8 +111,6 @@ pid_t launch(const Options& o, const RowState& row, int threads, const std::file
       argv.insert(argv.end(), {"--set", s});
   }
   if (row.rerun) argv.push_back("--overwrite");
-  const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw IOError("cannot write " + log.string() + ": " + std::strerror(errno));
   std::vector<char*> cargv;
   for (auto& a : argv) cargv.push_back(a.data());
   cargv.push_back(nullptr);
@@ -137,7 +138,8 @@ pid_t launch(const Options& o, const RowState& row, int threads, const std::file
   return pid;
 }
 
-void write_summary(const Options& o, const batch::Table& t, const std::vector<RowState>& rows,
+void write_summary(OutputFolder& folder, const batch::Table& t,
+                   const std::vector<RowState>& rows,
                    const std::vector<std::string>& collect,
                    std::vector<std::string>& collect_headers) {
   std::vector<batch::Collected> got;
@@ -180,7 +182,7 @@ void write_summary(const Options& o, const batch::Table& t, const std::vector<Ro
     s += batch::csv_cell(r.message);
     s += '\n';
   }
-  write_file_atomically(o.out / "summary.csv", s);
+  write_file_atomically(folder.claim("summary.csv"), s);
 }
 
 Options parse(const std::vector<std::string>& args, std::ostream& out, bool& help) {
@@ -268,6 +270,12 @@ int batch_command(const std::vector<std::string>& args, std::ostream& out, std::
   std::error_code ec;
   std::filesystem::create_directories(o.out, ec);
   if (ec) throw IOError("cannot create " + o.out.string() + ": " + ec.message());
+  // The batch folder's lock, held to the end: a second batch (or a run) on it is refused now,
+  // before any row is looked at. Each row's run locks its own folder.
+  std::string command = "mdsph", note;
+  for (const auto& a : args) command += " " + a;
+  OutputFolder folder(o.out, command, note);
+  if (!note.empty()) err << "mdsph batch: " << note << "\n";
 
   const std::string hash = scene_hash(o.scene);
   std::vector<RowState> rows(table.rows.size());
@@ -338,7 +346,7 @@ int batch_command(const std::vector<std::string>& args, std::ostream& out, std::
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0;
   bool forwarded = false;
-  write_summary(o, table, rows, collect, collect_headers);
+  write_summary(folder, table, rows, collect, collect_headers);
   for (;;) {
     const int sig = g_batch_signal;
     if (sig && !forwarded) {
@@ -358,7 +366,7 @@ int batch_command(const std::vector<std::string>& args, std::ostream& out, std::
       // A run that failed before its scene loaded writes no record: an older one must not be
       // read as this run's.
       std::filesystem::remove(r.dir / "run.json", ec);
-      const std::filesystem::path log = o.out / (batch::row_folder(next + 1) + ".log");
+      const std::filesystem::path log = folder.claim(batch::row_folder(next + 1) + ".log");
       r.started = std::chrono::steady_clock::now();
       r.pid = launch(o, r, threads, log);
       running[r.pid] = next;
@@ -399,9 +407,9 @@ int batch_command(const std::vector<std::string>& args, std::ostream& out, std::
     err << "mdsph batch: row " << i + 1 << " (" << row_label(table, i) << ") "
         << (r.status == 0 ? "finished" : "ended with exit status " + std::to_string(r.status))
         << " in " << r.wall << " s" << (r.status ? ": " + r.message : std::string()) << "\n";
-    write_summary(o, table, rows, collect, collect_headers);
+    write_summary(folder, table, rows, collect, collect_headers);
   }
-  write_summary(o, table, rows, collect, collect_headers);
+  write_summary(folder, table, rows, collect, collect_headers);
 
   // A collected column that a finished row's history does not have is a typo in --collect.
   int status = kExitOk;

@@ -5,6 +5,7 @@
 #include "engine/app/commands.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/core/pipeline.hpp"
+#include "engine/io/output_folder.hpp"
 
 namespace mdsph {
 
@@ -12,6 +13,7 @@ int plan_command(const SceneArgs& args, std::ostream& out) {
   LoadedScene loaded = load_scene(args);
   Scene& scene = *loaded.scene;
   Pipeline pipeline(std::move(loaded.engines));
+  pipeline.reserve_files(reserved_output_names());
 
   out << "scene " << args.scene_path << "\n";
   for (const auto& w : loaded.warnings) out << "warning: " << w << "\n";

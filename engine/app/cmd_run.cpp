@@ -1,5 +1,6 @@
 // `mdsph run SCENE.lua`: the simulation itself, with a progress line, checkpoints, the handling
 // of SIGINT/SIGTERM, and the timing summary.
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
@@ -7,6 +8,7 @@
 #include <iomanip>
 #include <iostream>
 #include <iterator>
+#include <memory>
 #include <system_error>
 
 #include <omp.h>
@@ -19,6 +21,7 @@
 #include "engine/core/pipeline.hpp"
 #include "engine/io/checkpoint.hpp"
 #include "engine/io/output_files.hpp"
+#include "engine/io/output_folder.hpp"
 
 namespace mdsph {
 
@@ -69,37 +72,77 @@ RunIdentity identity(const SceneArgs& args, const LoadedScene& loaded) {
   return id;
 }
 
-// A fresh run into a folder that holds an earlier run's files: refused, or (--overwrite) those
-// files are removed first, so no old VTU lingers beside a new collection.
-void prepare_output_folder(const SceneArgs& args, std::ostream& err) {
+std::string names_of(const std::vector<std::string>& names) {
+  std::string s;
+  for (std::size_t k = 0; k < names.size() && k < 3; ++k) s += (k ? ", " : "") + names[k];
+  if (names.size() > 3) s += ", ... (" + std::to_string(names.size()) + " files)";
+  return s;
+}
+
+// The output folder, locked: a fresh run into a folder that holds an earlier run's files (those
+// its manifest lists) is refused, or (--overwrite) exactly those files are removed first, so no
+// old VTU lingers beside a new collection; a restart keeps them. Then no file this run will
+// write may be taken by a file the manifest does not list: mdsph writes over no file of its
+// user's. `planned` are the engines' output names and patterns.
+void prepare_output_folder(const SceneArgs& args, OutputFolder& folder,
+                           const std::vector<std::string>& planned, std::ostream& err) {
   const auto& dir = args.out_dir;
   if (args.restart) {
-    if (const std::size_t n = remove_temporary_files(dir))
+    if (!folder.has_manifest())
+      throw ConfigError("--restart: " + dir.string() + " has no " + kManifestFile +
+                        ", the list of the files the checkpointed run wrote there: without it "
+                        "mdsph cannot tell the run's files from others; give the --out of the "
+                        "checkpointed run");
+    if (const std::size_t n = folder.remove_temporaries())
       err << "mdsph: removed " << n << " temporary file(s) a killed run left in " << dir.string()
           << "\n";
     return;
   }
-  const auto earlier = earlier_run_files(dir);
-  if (earlier.empty()) return;
-  if (!args.overwrite) {
-    std::string names;
-    for (std::size_t k = 0; k < earlier.size() && k < 3; ++k)
-      names += (k ? ", " : "") + earlier[k].filename().string();
-    if (earlier.size() > 3) names += ", ... (" + std::to_string(earlier.size()) + " files)";
-    throw ConfigError("output folder " + dir.string() + " holds files of an earlier run (" + names +
+  std::vector<std::string> earlier = folder.present();
+  std::sort(earlier.begin(), earlier.end());
+  // A lone run.json is the record of a run that failed at setup: replaced without a word.
+  const bool only_record = earlier.size() == 1 && earlier.front() == kRunRecordFile;
+  if (!earlier.empty() && !args.overwrite && !only_record)
+    throw ConfigError("output folder " + dir.string() + " holds files of an earlier run (" +
+                      names_of(earlier) +
                       "): give --overwrite to replace them, --out for another folder, or "
                       "--restart " +
                       (dir / kCheckpointFile).string() + " to continue that run");
-  }
+  if (!earlier.empty())
+    folder.remove_written();
+  else
+    folder.start_afresh();
+  // Files of this run's names (or series) that are not mdsph's.
+  std::vector<std::string> mine = planned;
+  mine.push_back(kRunRecordFile);
+  if (args.checkpoint_every > 0) mine.push_back(kCheckpointFile);
   std::error_code ec;
-  for (const auto& p : earlier)
-    if (!std::filesystem::remove(p, ec) && ec)
-      throw IOError("--overwrite: cannot remove " + p.string() + ": " + ec.message());
+  const auto looks_earlier = earlier_outputs(dir);
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    std::string name = entry.path().filename().string();
+    const bool tmp = name.size() > 4 && name.compare(name.size() - 4, 4, ".tmp") == 0;
+    const std::string base = tmp ? name.substr(0, name.size() - 4) : name;
+    for (const auto& m : mine) {
+      if (!output_names_overlap(base, m)) continue;
+      refuse_non_regular(entry.path());  // a link or a folder: said as such
+      const bool old = std::find(looks_earlier.begin(), looks_earlier.end(), entry.path()) !=
+                       looks_earlier.end();
+      throw ConfigError(
+          entry.path().string() + " is a file this run would write (" + m +
+          "), but it is not one mdsph wrote there (" + kManifestFile +
+          " does not list it): mdsph never overwrites or removes a file it did not write" +
+          (old ? " (it looks like the output of a run of an mdsph that kept no manifest: "
+                 "remove it by hand if it is no longer needed)"
+               : "") +
+          "; move it away, or give the writer another name or the run another --out");
+    }
+  }
 }
 
 // The run of a loaded scene; run_command writes its record.
 int run_loaded(const SceneArgs& args, LoadedScene& loaded, Pipeline& pipeline,
-               const RunIdentity& id, RunRecord& record, std::ostream& out, std::ostream& err) {
+               const RunIdentity& id, RunRecord& record, std::unique_ptr<OutputFolder>& locked,
+               std::ostream& out, std::ostream& err) {
   Scene& scene = *loaded.scene;
   const std::filesystem::path& out_dir = args.out_dir;
 
@@ -107,18 +150,38 @@ int run_loaded(const SceneArgs& args, LoadedScene& loaded, Pipeline& pipeline,
   if (args.restart) {
     checkpoint = read_checkpoint(*args.restart);
     for (const auto& w : check_identity(checkpoint->id, id)) err << "mdsph: warning: " << w << "\n";
+    if (loaded.steps <= checkpoint->id.step)
+      throw ConfigError("--restart: the checkpoint is of step " +
+                        std::to_string(checkpoint->id.step) + " and this run ends at step " +
+                        std::to_string(loaded.steps) +
+                        " (the scene's steps or --steps): no step is left to run; give --steps "
+                        "above " +
+                        std::to_string(checkpoint->id.step));
   }
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec)
     throw ConfigError("cannot create output folder " + out_dir.string() + ": " + ec.message());
+  // The folder's lock, held to the end of the run: a second run or batch here is refused now.
+  std::string note;
+  std::string command;
+  for (const auto& a : args.command_line) command += (command.empty() ? "" : " ") + a;
+  locked = std::make_unique<OutputFolder>(out_dir, command, note);
+  OutputFolder& folder = *locked;
+  if (!note.empty()) err << "mdsph: " << note << "\n";
+  record.locked(folder);
   scene.output_dir = out_dir;
   scene.restarting = checkpoint.has_value();
   // Writes no file: a scene refused here leaves an earlier run's files untouched (its run.json
   // goes only into a folder without them: RunRecord::write_failure).
   pipeline.setup(scene);
-  prepare_output_folder(args, err);
+  prepare_output_folder(args, folder, pipeline.output_files(), err);
+  scene.outputs = &folder;
   record.folder_accepted();
+  struct Release {  // the scene outlives the folder object
+    Scene& s;
+    ~Release() { s.outputs = nullptr; }
+  } release{scene};
   err << "mdsph: " << args.scene_path << ": " << scene.particles.size() << " particles, "
       << loaded.steps << " steps of " << scene.dt << " ps, " << omp_get_max_threads()
       << " threads (" << (args.threads > 0 ? "--threads" : "default: all cores")
@@ -146,6 +209,7 @@ int run_loaded(const SceneArgs& args, LoadedScene& loaded, Pipeline& pipeline,
   double checkpoint_seconds = 0;
   auto save = [&](Scene& s) {
     const auto c0 = clock::now();
+    folder.claim(kCheckpointFile);
     write_checkpoint(checkpoint_path, id, s, pipeline);
     checkpoint_seconds += std::chrono::duration<double>(clock::now() - c0).count();
     ++checkpoints;
@@ -206,11 +270,13 @@ int run_command(const SceneArgs& args, std::ostream& out, std::ostream& err) {
   LoadedScene loaded = load_scene(args);
   for (const auto& w : loaded.warnings) err << "mdsph: warning: " << w << "\n";
   Pipeline pipeline(std::move(loaded.engines));
+  pipeline.reserve_files(reserved_output_names());
   const RunIdentity id = identity(args, loaded);
   record.loaded(loaded, id, *loaded.scene, pipeline);
   int status = 0;
+  std::unique_ptr<OutputFolder> folder;  // locked by run_loaded, released after the record
   try {
-    status = run_loaded(args, loaded, pipeline, id, record, out, err);
+    status = run_loaded(args, loaded, pipeline, id, record, folder, out, err);
   } catch (...) {
     record.write_failure(std::current_exception(), err);
     throw;

@@ -70,8 +70,10 @@ std::vector<std::filesystem::path> earlier_run_files(const std::filesystem::path
 bool holds_nothing_but_a_record(const std::filesystem::path& dir) {
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec)) return false;
-  for (const auto& entry : std::filesystem::directory_iterator(dir, ec))
-    if (entry.path().filename() != kRunRecordFile) return false;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const auto name = entry.path().filename();
+    if (name != kRunRecordFile && name != kLockFile && name != kManifestFile) return false;
+  }
   return !ec;
 }
 
@@ -189,12 +191,14 @@ std::string RunRecord::json(int status) const {
 }
 
 void RunRecord::write(int status) {
-  write_file_atomically(args_.out_dir / kRunRecordFile, json(status));
+  write_file_atomically(folder_ ? folder_->claim(kRunRecordFile) : args_.out_dir / kRunRecordFile,
+                        json(status));
 }
 
 void RunRecord::write_failure(const std::exception_ptr& e, std::ostream& err) noexcept {
   try {
     if (!loaded_) return;  // the scene did not load: no record
+    if (!folder_) return;  // the folder was not locked (or not made): maybe another run's
     // Before the folder was accepted: only into a folder of nothing else, never a restart's.
     if (!writable_ && (args_.restart || !holds_nothing_but_a_record(args_.out_dir))) return;
     const ExitReport r = describe_failure(e);

@@ -24,19 +24,18 @@
 
 #include "engine/app/scene_options.hpp"
 #include "engine/io/checkpoint.hpp"
+#include "engine/io/output_folder.hpp"
 
 namespace mdsph {
 
 class Pipeline;
 struct Scene;
 
-inline constexpr const char* kRunRecordFile = "run.json";
-
 // The earlier run's files in `dir` that make a fresh run refuse the folder (earlier_outputs of
 // output_files.hpp), except a lone run.json: the record of a run that wrote no other file (it
 // failed at setup) is replaced by the next run's.
 std::vector<std::filesystem::path> earlier_run_files(const std::filesystem::path& dir);
-// True when `dir` is a folder with no entry other than run.json.
+// True when `dir` is a folder with no entry other than run.json and mdsph's lock and manifest.
 bool holds_nothing_but_a_record(const std::filesystem::path& dir);
 
 // `text` as a JSON string literal, quotes included: ", \ and control characters escaped, other
@@ -53,6 +52,9 @@ class RunRecord {
   // The output folder was accepted (earlier files cleared or none, or a restart): the record
   // may be written there from now on, whatever happens.
   void folder_accepted() { writable_ = true; }
+  // The run holds the output folder's lock: the record may be written there (into a folder the
+  // run could not lock, another run's perhaps, it never is), its name claimed in the manifest.
+  void locked(OutputFolder& folder) { folder_ = &folder; }
   // The first step of the loop is known (0, or the checkpoint's step on a restart).
   void started_at(long step) { first_step_ = step; }
   void set_message(std::string message) { message_ = std::move(message); }
@@ -77,6 +79,7 @@ class RunRecord {
   std::optional<long> first_step_;
   std::string message_ = "completed";
   bool writable_ = false;
+  OutputFolder* folder_ = nullptr;
 };
 
 }  // namespace mdsph

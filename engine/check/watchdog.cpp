@@ -10,6 +10,7 @@
 #include "engine/core/registry.hpp"
 #include "engine/core/scene.hpp"
 #include "engine/core/units.hpp"
+#include "engine/io/output_folder.hpp"
 #include "engine/io/vtk_writer.hpp"
 #include "engine/neighbor/thread_range.hpp"
 
@@ -117,6 +118,7 @@ void Watchdog::declare(FieldAccess& access) const {
   access.reads("velocity");
   access.reads("mass");
   access.reads("group");
+  if (enabled_ && vtu_) access.writes_file("watchdog_stepNNNNNN.vtu");
 }
 
 void Watchdog::setup(Scene& scene) {
@@ -231,8 +233,8 @@ void Watchdog::trip(Scene& scene, std::size_t i, const Culprits& culprits,
   if (vtu_ && !scene.dry_run) {
     char name[64];
     std::snprintf(name, sizeof name, "watchdog_step%06ld.vtu", scene.step);
-    const auto path = scene.output_dir / name;
     try {
+      const auto path = output_path(scene, name);
       write_particles_vtu(scene, allocated_output_fields(scene), path);
       msg << "; state at detection (the previous step passed every check) written to "
           << path.string();

@@ -87,7 +87,9 @@ class FieldAccess {
     partial_.emplace_back(field);
   }
   // A file in the output folder the engine writes (a name or a pattern such as
-  // "particles_NNNNNN.vtu"); two engines may not write the same file.
+  // "particles_NNNNNN.vtu", where NNNNNN stands for six or more digits); no two engines may write
+  // files whose names can coincide (output_names_overlap), nor take a name mdsph keeps for
+  // itself (Pipeline::reserve_files).
   void writes_file(std::string name) { files_.push_back(std::move(name)); }
   // An interaction that must be computed once: a second engine that declares the same key (a
   // second LJForce over the MD-MD pairs, TLSPH next to SPHForce) would double its forces.

@@ -82,11 +82,26 @@ void Pipeline::check_wiring() const {
       owner.emplace(f, k);
     }
     for (const auto& file : a.files()) {
-      if (auto it = file_writer.find(file); it != file_writer.end() && it->second != k)
-        throw ConfigError(e.name() + " writes the output file '" + file + "', which " +
-                              where(*engines_[it->second]) +
-                              " also writes; give one of them another name (History{file = "
-                              "...}, VTKWriter{prefix = ...})",
+      const std::string hint =
+          "give one of them another name (History{file = ...}, VTKWriter{prefix = ...})";
+      for (const auto& [other, l] : file_writer)
+        if (l != k && output_names_overlap(file, other))
+          throw ConfigError(e.name() + " writes the output file '" + file + "', which " +
+                                (other == file ? std::string() : "is also a name of '" + other +
+                                                                     "', which ") +
+                                where(*engines_[l]) + " also writes; " + hint,
+                            e.origin());
+      for (const auto& [name, keeper] : reserved_files_)
+        if (output_names_overlap(file, name))
+          throw ConfigError(e.name() + " writes the output file '" + file + "', which is " +
+                                (name == file ? std::string() : "also '" + name + "': ") +
+                                keeper + "; give " + e.name() + " another file name",
+                            e.origin());
+      if (file.size() >= 4 && file.compare(file.size() - 4, 4, ".tmp") == 0)
+        throw ConfigError(e.name() + " writes the output file '" + file +
+                              "': names ending in .tmp are the temporary files of mdsph's "
+                              "writes (NAME.tmp, renamed to NAME when complete); give " +
+                              e.name() + " another file name",
                           e.origin());
       file_writer.emplace(file, k);
     }
@@ -100,6 +115,44 @@ void Pipeline::check_wiring() const {
       pair_engine.emplace(key, k);
     }
   }
+}
+
+namespace {
+
+// `name` is an instance of `pattern` (a name with NNNNNN for six or more digits).
+bool instance_of(const std::string& name, const std::string& pattern) {
+  const std::size_t at = pattern.find("NNNNNN");
+  if (at == std::string::npos) return name == pattern;
+  const std::string head = pattern.substr(0, at), tail = pattern.substr(at + 6);
+  if (name.size() < head.size() + 6 + tail.size() || name.compare(0, head.size(), head) != 0 ||
+      name.compare(name.size() - tail.size(), tail.size(), tail) != 0)
+    return false;
+  for (std::size_t i = head.size(); i < name.size() - tail.size(); ++i)
+    if (name[i] < '0' || name[i] > '9') return false;
+  return true;
+}
+
+}  // namespace
+
+bool output_names_overlap(const std::string& a, const std::string& b) {
+  if (a == b) return true;
+  const bool pa = a.find("NNNNNN") != std::string::npos, pb = b.find("NNNNNN") != std::string::npos;
+  if (pa && pb) {
+    // Two series: they share a name when one's prefix and suffix fit the other's digits.
+    // Take the shortest instance of each and test it against the other.
+    const auto sample = [](const std::string& p) {
+      return p.substr(0, p.find("NNNNNN")) + "000000" + p.substr(p.find("NNNNNN") + 6);
+    };
+    return instance_of(sample(a), b) || instance_of(sample(b), a);
+  }
+  return pa ? instance_of(b, a) : pb ? instance_of(a, b) : false;
+}
+
+std::vector<std::string> Pipeline::output_files() const {
+  std::vector<std::string> all;
+  for (const auto& a : access_)
+    for (const auto& f : a.files()) all.push_back(f);
+  return all;
 }
 
 void Pipeline::setup(Scene& scene) {

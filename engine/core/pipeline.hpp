@@ -25,6 +25,13 @@ class Pipeline {
   explicit Pipeline(std::vector<std::unique_ptr<Engine>> engines);
 
   void setup(Scene& scene);  // throws ConfigError
+  // Names of the output folder that no engine may write (run.json, checkpoints...), each with
+  // the sentence saying who keeps it there; checked in setup() like the engines' own files.
+  void reserve_files(std::vector<std::pair<std::string, std::string>> names) {
+    reserved_files_ = std::move(names);
+  }
+  // Every file name or pattern the engines declared (FieldAccess::writes_file), in list order.
+  std::vector<std::string> output_files() const;
   // Compute the initial state (the step-0 pass: forces, first outputs). run() calls it if needed.
   void initialize(Scene& scene);
   // Advance up to `steps` steps, then let every engine finish. `after_step` is called after
@@ -65,6 +72,11 @@ class Pipeline {
   // For each provided field: the engines that read it (indices), to set demand flags per step.
   std::vector<std::pair<std::string, std::vector<std::size_t>>> consumers_;
   bool initial_done_ = false;
+  std::vector<std::pair<std::string, std::string>> reserved_files_;
 };
+
+// True when declared output names `a` and `b` (names or NNNNNN patterns, FieldAccess::writes_file)
+// can name the same file: equal, or a name that is an instance of the other's pattern.
+bool output_names_overlap(const std::string& a, const std::string& b);
 
 }  // namespace mdsph

@@ -15,6 +15,8 @@
 
 namespace mdsph {
 
+class OutputFolder;  // engine/io/output_folder.hpp
+
 // A global quantity an engine reports each step it runs; History writes one column per entry.
 struct Observable {
   std::string name;  // column name, with its unit: "indenter_force[eV/A]"
@@ -30,6 +32,9 @@ struct Scene {
   ParticleStore particles;
   NeighborList neighbors;
   std::filesystem::path output_dir = ".";
+  // The output folder's lock and manifest while `mdsph run` holds it (engine/io/output_folder.hpp;
+  // writers claim their files through io's output_path); null in `mdsph plan` and unit tests.
+  OutputFolder* outputs = nullptr;
   std::string scene_file;     // for messages and output metadata
   bool dry_run = false;       // `mdsph plan`: set up, but open no output files
   bool initial_pass = false;  // true during the step-0 pass (no time has elapsed)

@@ -19,12 +19,7 @@ namespace {
 constexpr char kMagic[8] = {'M', 'D', 'S', 'P', 'H', 'C', 'K', 'P'};
 
 std::uint64_t fnv1a(std::string_view bytes) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (const char c : bytes) {
-    h ^= std::uint8_t(c);
-    h *= 1099511628211ull;
-  }
-  return h;
+  return fnv1a64(bytes);
 }
 
 template <class T>
@@ -39,6 +34,7 @@ void persist_identity(StateIO& io, RunIdentity& id) {
   io("scene_hash", id.scene_hash);
   io("params", id.params);
   io("steps", id.steps);
+  io("step", id.step);
   io("threads", id.threads);
 }
 
@@ -54,6 +50,7 @@ void write_checkpoint(const std::filesystem::path& path, const RunIdentity& id, 
                       Pipeline& pipeline) {
   std::string meta, state;
   RunIdentity copy = id;
+  copy.step = scene.step;
   StateIO m = StateIO::saver(meta);
   persist_identity(m, copy);
   StateIO s = StateIO::saver(state);

@@ -24,7 +24,7 @@ namespace mdsph {
 struct Scene;
 class Pipeline;
 
-inline constexpr std::uint32_t kCheckpointVersion = 1;
+inline constexpr std::uint32_t kCheckpointVersion = 2;  // 2: the step; History hashes
 inline constexpr const char* kCheckpointFile = "checkpoint.mdsph";
 
 // What a restart compares with the scene it is given.
@@ -33,6 +33,7 @@ struct RunIdentity {
   std::string scene_hash;  // FNV-1a of the scene file's text, hex
   std::vector<std::pair<std::string, std::string>> params;  // every parameter's final value
   long steps = 0;                                           // the run's last step
+  long step = 0;  // the step of the checkpointed state (set by write_checkpoint)
   int threads = 0;                                          // OpenMP threads (sums depend on them)
   std::string version;
 };

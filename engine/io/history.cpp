@@ -7,6 +7,7 @@
 #include "engine/core/errors.hpp"
 #include "engine/core/scene.hpp"
 #include "engine/core/units.hpp"
+#include "engine/io/output_folder.hpp"
 
 namespace mdsph {
 
@@ -71,7 +72,7 @@ void History::setup(Scene& scene) {
 void History::step(Scene& scene) {
   // Opened at the first row (setup writes nothing, so a scene refused at setup leaves the
   // output folder as it was); on restart persist() reopened it where the checkpoint left it.
-  if (!out_.is_open()) out_.open(scene.output_dir / file_);
+  if (!out_.is_open()) out_.open(output_path(scene, file_));
   std::string row;
   if (!header_written_) {
     row = header();
@@ -105,13 +106,14 @@ void History::finish(Scene&) {
 // checkpoint are cut off, and the restarted run writes them again.
 void History::persist(Scene& scene, StateIO& io) {
   io("header_written", header_written_);
-  std::uint64_t bytes = out_.bytes();
+  std::uint64_t bytes = out_.bytes(), hash = out_.hash();
   io("file_bytes", bytes);
+  io("file_hash", hash);  // of those bytes: a file edited since the checkpoint is refused
   if (!io.loading() || scene.dry_run) return;
   if (bytes == 0)
-    out_.open(scene.output_dir / file_);  // nothing written yet: start it (again)
+    out_.open(output_path(scene, file_));  // nothing written yet: start it (again)
   else
-    out_.open_truncated_to(scene.output_dir / file_, bytes);
+    out_.open_truncated_to(output_path(scene, file_), bytes, hash);
 }
 
 }  // namespace mdsph

@@ -8,6 +8,7 @@
 #include "engine/core/errors.hpp"
 #include "engine/core/scene.hpp"
 #include "engine/io/output_files.hpp"
+#include "engine/io/output_folder.hpp"
 
 namespace mdsph {
 
@@ -62,7 +63,7 @@ void LAMMPSDataWriter::write(const Scene& scene, const std::string& file) const 
                 "LAMMPS data file written by mdsph LAMMPSDataWriter, step %ld, time %.17g ps "
                 "(atom_style atomic, metal units)",
                 scene.step, scene.time);
-  write_file_atomically(scene.output_dir / file, format_lammps_data(scene, kinds_, title));
+  write_file_atomically(output_path(scene, file), format_lammps_data(scene, kinds_, title));
 }
 
 void LAMMPSDataWriter::step(Scene& scene) {
@@ -92,7 +93,7 @@ void LAMMPSDataWriter::persist(Scene& scene, StateIO& io) {
                            std::all_of(name.begin() + long(prefix_.size()) + 1, name.end() - 5,
                                        [](char c) { return c >= '0' && c <= '9'; });
     const bool kept = std::find(written_.begin(), written_.end(), name) != written_.end();
-    if ((step_file && !kept) || name == prefix_ + "_final.data")
+    if (((step_file && !kept) || name == prefix_ + "_final.data") && is_own_output(scene, name))
       std::filesystem::remove(entry.path(), ec);
   }
 }

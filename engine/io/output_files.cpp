@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "engine/core/errors.hpp"
@@ -25,8 +26,73 @@ bool ends_with(const std::string& s, std::string_view tail) {
 
 }  // namespace
 
+std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t h) {
+  for (const char c : bytes) {
+    h ^= std::uint8_t(c);
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+namespace {
+
+std::string kind_of(mode_t mode) {
+  if (S_ISLNK(mode)) return "a symbolic link";
+  if (S_ISDIR(mode)) return "a folder";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISSOCK(mode)) return "a socket";
+  if (S_ISCHR(mode) || S_ISBLK(mode)) return "a device";
+  return "not a regular file";
+}
+
+[[noreturn]] void refuse(const std::filesystem::path& path, mode_t mode) {
+  throw ConfigError("output file " + path.string() + " is " + kind_of(mode) +
+                    ": mdsph writes only regular files and never through a link; remove it, or "
+                    "give the writer another name or the run another --out");
+}
+
+}  // namespace
+
+void refuse_non_regular(const std::filesystem::path& path) {
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) != 0) return;  // nothing there (or unreachable: open says)
+  if (!S_ISREG(st.st_mode)) refuse(path, st.st_mode);
+}
+
+int open_output_fd(const std::filesystem::path& path, int flags) {
+  refuse_non_regular(path);
+  const int fd =
+      ::open(path.c_str(), ((flags & O_RDWR) ? 0 : O_WRONLY) | O_CREAT | O_NOFOLLOW | O_CLOEXEC |
+                               O_NONBLOCK | flags,
+             0644);
+  if (fd < 0) {
+    const int err = errno;
+    struct stat st {};
+    // ELOOP: a link appeared since the check; ENXIO: a FIFO without a reader.
+    if ((err == ELOOP || err == ENXIO || err == EISDIR) && ::lstat(path.c_str(), &st) == 0 &&
+        !S_ISREG(st.st_mode))
+      refuse(path, st.st_mode);
+    io_error("write", path, err);
+  }
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    const mode_t mode = st.st_mode;
+    ::close(fd);
+    refuse(path, mode);
+  }
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  return fd;
+}
+
 void commit_file(const std::filesystem::path& tmp, const std::filesystem::path& path) {
   std::error_code ec;
+  struct stat st {};
+  // rename() would replace a link by the file (not write through it), but a link or a folder
+  // at the name is not the run's: refused like at every other output name.
+  if (::lstat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    std::filesystem::remove(tmp, ec);
+    refuse(path, st.st_mode);
+  }
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
     const std::string why = ec.message();
@@ -37,8 +103,9 @@ void commit_file(const std::filesystem::path& tmp, const std::filesystem::path& 
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view text, bool sync) {
   const std::filesystem::path tmp = path.string() + ".tmp";
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) io_error("write", tmp, errno);
+  refuse_non_regular(path);
+  // The temporary file of a killed write (a regular file) is replaced; a link there is refused.
+  const int fd = open_output_fd(tmp, O_TRUNC);
   auto fail = [&](const char* what) {
     const int err = errno;
     ::close(fd);
@@ -72,18 +139,33 @@ void AppendFile::fail(const char* what) const {
                 std::strerror(errno ? errno : EIO));
 }
 
+namespace {
+
+std::FILE* stream_of(int fd, const char* mode, const std::filesystem::path& path) {
+  std::FILE* f = ::fdopen(fd, mode);
+  if (!f) {
+    const int err = errno;
+    ::close(fd);
+    io_error("write", path, err);
+  }
+  return f;
+}
+
+}  // namespace
+
 void AppendFile::open(const std::filesystem::path& path) {
   close();
   path_ = path;
-  errno = 0;
-  file_ = std::fopen(path.c_str(), "wb");
-  if (!file_) fail("write");
+  file_ = stream_of(open_output_fd(path, O_TRUNC), "wb", path);
   bytes_ = 0;
+  hash_ = fnv1a64({});
 }
 
-void AppendFile::open_truncated_to(const std::filesystem::path& path, std::uint64_t keep_bytes) {
+void AppendFile::open_truncated_to(const std::filesystem::path& path, std::uint64_t keep_bytes,
+                                   std::uint64_t expected_hash) {
   close();
   path_ = path;
+  refuse_non_regular(path);
   std::error_code ec;
   const auto size = std::filesystem::file_size(path, ec);
   if (ec)
@@ -93,17 +175,45 @@ void AppendFile::open_truncated_to(const std::filesystem::path& path, std::uint6
     throw ConfigError("restart: " + path.string() + " has " + std::to_string(size) +
                       " bytes, fewer than the " + std::to_string(keep_bytes) +
                       " it had at the checkpoint: it is not the file of this run");
+  const int fd = open_output_fd(path, O_RDWR);
+  // The kept part must be what the run wrote: its hash at the checkpoint.
+  std::uint64_t h = fnv1a64({});
+  std::string buf(1 << 16, '\0');
+  for (std::uint64_t done = 0; done < keep_bytes;) {
+    const std::size_t want = std::size_t(std::min<std::uint64_t>(buf.size(), keep_bytes - done));
+    const ssize_t r = ::pread(fd, buf.data(), want, off_t(done));
+    if (r <= 0) {
+      const int err = r < 0 ? errno : EIO;
+      ::close(fd);
+      io_error("read", path, err);
+    }
+    h = fnv1a64(std::string_view(buf.data(), std::size_t(r)), h);
+    done += std::uint64_t(r);
+  }
+  if (h != expected_hash) {
+    ::close(fd);
+    throw ConfigError("restart: the first " + std::to_string(keep_bytes) + " bytes of " +
+                      path.string() +
+                      " are not the ones the run had written at the checkpoint (the file was "
+                      "edited or replaced since): the continued file would mix rows of another "
+                      "origin; restore the run's file, or start the run afresh with --overwrite");
+  }
   errno = 0;
-  if (::truncate(path.c_str(), off_t(keep_bytes)) != 0) fail("truncate");
-  file_ = std::fopen(path.c_str(), "ab");
-  if (!file_) fail("append to");
+  if (::ftruncate(fd, off_t(keep_bytes)) != 0 || ::lseek(fd, 0, SEEK_END) < 0) {
+    const int err = errno;
+    ::close(fd);
+    io_error("truncate", path, err);
+  }
+  file_ = stream_of(fd, "ab", path);
   bytes_ = keep_bytes;
+  hash_ = h;
 }
 
 void AppendFile::write(std::string_view text) {
   errno = 0;
   if (std::fwrite(text.data(), 1, text.size(), file_) != text.size()) fail("write");
   bytes_ += text.size();
+  hash_ = fnv1a64(text, hash_);
 }
 
 void AppendFile::flush() {
@@ -155,14 +265,6 @@ std::vector<std::filesystem::path> earlier_outputs(const std::filesystem::path& 
   }
   std::sort(found.begin(), found.end());
   return found;
-}
-
-std::size_t remove_temporary_files(const std::filesystem::path& dir) {
-  std::size_t removed = 0;
-  std::error_code ec;
-  for (const auto& p : earlier_outputs(dir))
-    if (ends_with(p.filename().string(), ".tmp") && std::filesystem::remove(p, ec)) ++removed;
-  return removed;
 }
 
 }  // namespace mdsph

@@ -2,6 +2,11 @@
 // IOError (exit status 4) naming the file and the reason, never a crash or a silent short file.
 // Whole files are written under a temporary name (NAME.tmp) and renamed, so a killed run never
 // leaves a half-written file under the real name; a failed write removes its temporary file.
+// No write follows a symbolic link: a link (or a folder, FIFO or device) at an output name or
+// its temporary name is a ConfigError (exit status 2) naming it, checked before the file is
+// opened and again by the open itself (O_NOFOLLOW), so nothing outside the output set is
+// written. Which files of a folder are a run's own is the manifest's business
+// (engine/io/output_folder.hpp).
 #pragma once
 
 #include <cstdint>
@@ -14,9 +19,21 @@
 namespace mdsph {
 
 // Write `text` to `path` atomically (temporary file + rename). With `sync`, the data reaches the
-// disk before the rename (checkpoints). Throws IOError.
+// disk before the rename (checkpoints). A regular file at PATH.tmp is the temporary file of a
+// killed write and is replaced. Throws IOError, or ConfigError for a link or a non-regular
+// file at `path` or PATH.tmp.
 void write_file_atomically(const std::filesystem::path& path, std::string_view text,
                            bool sync = false);
+// ConfigError when something other than a regular file is at `path` (a symbolic link, even a
+// dangling one; a folder, FIFO, socket or device), naming it; nothing when there is nothing.
+void refuse_non_regular(const std::filesystem::path& path);
+// Open `path` for writing without following a link: O_WRONLY | O_CREAT | O_NOFOLLOW |
+// O_CLOEXEC | `flags` (O_TRUNC, O_APPEND, O_EXCL; O_RDWR in place of O_WRONLY), mode 0644,
+// never blocking on a FIFO.
+// Returns the descriptor; ConfigError for what refuse_non_regular refuses, IOError otherwise.
+int open_output_fd(const std::filesystem::path& path, int flags);
+// FNV-1a (64 bits) of `bytes`, continuing from `h` (the offset basis by default).
+std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t h = 14695981039346656037ull);
 // Rename `tmp` to `path`, throwing IOError with both names on failure.
 void commit_file(const std::filesystem::path& tmp, const std::filesystem::path& path);
 
@@ -29,12 +46,16 @@ class AppendFile {
   AppendFile& operator=(const AppendFile&) = delete;
 
   // Start the file empty, or (restart) keep its first `keep_bytes` bytes and append after them.
+  // The kept bytes must hash to `expected_hash` (hash() when the checkpoint was taken): a file
+  // edited since is a ConfigError, so a continued file never mixes rows of another origin.
   void open(const std::filesystem::path& path);
-  void open_truncated_to(const std::filesystem::path& path, std::uint64_t keep_bytes);
+  void open_truncated_to(const std::filesystem::path& path, std::uint64_t keep_bytes,
+                         std::uint64_t expected_hash);
   bool is_open() const { return file_ != nullptr; }
   void write(std::string_view text);
   void flush();
   std::uint64_t bytes() const { return bytes_; }  // written so far, from the file's start
+  std::uint64_t hash() const { return hash_; }    // fnv1a64 of those bytes
   void close();
 
  private:
@@ -42,6 +63,7 @@ class AppendFile {
   std::filesystem::path path_;
   std::FILE* file_ = nullptr;
   std::uint64_t bytes_ = 0;
+  std::uint64_t hash_ = fnv1a64({});
 };
 
 // The files of an earlier run in an output folder: VTU/PVD series, XYZ frames, CSV histories,
@@ -54,7 +76,5 @@ std::vector<std::filesystem::path> earlier_outputs(const std::filesystem::path& 
 // True for PREFIX_NNNNNN<ext> (six or more digits) and PREFIX_final<ext>, PREFIX not empty: the
 // names of the series files a writer engine numbers by step.
 bool is_series_file(const std::string& name, const std::string& ext);
-// Remove the temporary files (NAME.tmp) a killed run left in `dir`. Returns how many.
-std::size_t remove_temporary_files(const std::filesystem::path& dir);
 
 }  // namespace mdsph

@@ -23,6 +23,7 @@
 #include "engine/core/units.hpp"
 #include "engine/io/output_fields.hpp"
 #include "engine/io/output_files.hpp"
+#include "engine/io/output_folder.hpp"
 
 namespace mdsph {
 
@@ -182,7 +183,7 @@ void VTKWriter::step(Scene& scene) {
   char name[64];
   std::snprintf(name, sizeof name, "_%06ld.vtu", scene.step);
   const std::string file = prefix_ + name;
-  write_particles_vtu(scene, arrays_, scene.output_dir / file, stress);
+  write_particles_vtu(scene, arrays_, output_path(scene, file), stress);
   written_.emplace_back(scene.time, file);
   write_collection(scene);
 }
@@ -196,7 +197,7 @@ void VTKWriter::write_collection(const Scene& scene) const {
   for (const auto& [t, f] : written_)
     pvd << "    <DataSet timestep=\"" << t << "\" group=\"\" part=\"0\" file=\"" << f << "\"/>\n";
   pvd << "  </Collection>\n</VTKFile>\n";
-  write_file_atomically(scene.output_dir / (prefix_ + ".pvd"), pvd.str());
+  write_file_atomically(output_path(scene, prefix_ + ".pvd"), pvd.str());
 }
 
 // On restart: the files listed at the checkpoint stay; the ones a killed run wrote after it are
@@ -212,7 +213,7 @@ void VTKWriter::persist(Scene& scene, StateIO& io) {
                       name.compare(name.size() - 4, 4, ".vtu") == 0;
     const bool kept = std::any_of(written_.begin(), written_.end(),
                                   [&](const auto& w) { return w.second == name; });
-    if (ours && !kept) std::filesystem::remove(entry.path(), ec);
+    if (ours && !kept && is_own_output(scene, name)) std::filesystem::remove(entry.path(), ec);
   }
   write_collection(scene);
 }

@@ -15,6 +15,7 @@
 #include "engine/core/scene.hpp"
 #include "engine/core/tensor.hpp"
 #include "engine/io/output_files.hpp"
+#include "engine/io/output_folder.hpp"
 
 namespace mdsph {
 
@@ -253,7 +254,7 @@ std::string XYZWriter::frame(const Scene& scene, const std::vector<Sym6>* stress
 void XYZWriter::step(Scene& scene) {
   // The stress of the file: the mean over the window ending here, or the instantaneous one.
   if (!window_.sample(scene.particles, trigger_, scene.step)) return;
-  write_file_atomically(scene.output_dir / file_name(scene.step), frame(scene, window_.stress()));
+  write_file_atomically(output_path(scene, file_name(scene.step)), frame(scene, window_.stress()));
 }
 
 void XYZWriter::reordered(Scene&, const std::vector<std::int32_t>& new_index_of_old) {
@@ -269,7 +270,8 @@ void XYZWriter::persist(Scene& scene, StateIO& io) {
   std::vector<std::filesystem::path> later;
   for (const auto& entry : std::filesystem::directory_iterator(scene.output_dir, ec)) {
     const long s = numbered_step(entry.path().filename().string(), prefix_);
-    if (s > scene.step) later.push_back(entry.path());
+    if (s > scene.step && is_own_output(scene, entry.path().filename().string()))
+      later.push_back(entry.path());
   }
   for (const auto& p : later) std::filesystem::remove(p, ec);
 }

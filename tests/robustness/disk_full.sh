@@ -87,7 +87,8 @@ fi
 # A read-only file system.
 if small_disk ro 64; then
   mkdir -p "$tmp/ro/run" && mount -o remount,ro "$tmp/ro"
-  expect 4 "I/O error: cannot write .*(history.csv|vtu.tmp): Read-only file system" \
+  # The first write is the output folder's lock (lock.mdsph).
+  expect 4 "I/O error: cannot write .*lock.mdsph: Read-only file system" \
     "${crystal[@]}" --out "$tmp/ro/run" --set steps=10
 fi
 # A file-size limit: write(2) fails with EFBIG (SIGXFSZ is ignored), as on a full disk.
