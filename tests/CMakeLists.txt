@@ -66,8 +66,9 @@ set_tests_properties(tutorial PROPERTIES TIMEOUT 900 ENVIRONMENT OMP_WAIT_POLICY
 add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(install PROPERTIES TIMEOUT 300 ENVIRONMENT OMP_WAIT_POLICY=passive)
 
-# Robustness: restart bit-identity (with kill -9 and SIGTERM), full disks and I/O errors.
-foreach(name restart disk_full)
+# Robustness: restart bit-identity (with kill -9 and SIGTERM), full disks and I/O errors, and
+# output safety (links, the manifest, the lock: output_safety.sh).
+foreach(name restart disk_full output_safety)
   add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/robustness/${name}.sh
                                 $<TARGET_FILE:mdsph> ${CMAKE_SOURCE_DIR})
   set_tests_properties(${name} PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_WAIT_POLICY=passive)

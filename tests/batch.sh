@@ -4,7 +4,8 @@
 # history values equal to the rows' own history.csv, the bad row's message), that --set applies
 # to every row, resume (finished rows skipped, the failed one run again, a mended table runs only
 # the mended row), a changed table refused, bad tables and a --collect typo refused (exit 2), and
-# SIGTERM passed on to the running rows (exit 143, rows marked interrupted).
+# SIGTERM passed on to the running rows (exit 143, rows marked interrupted); no batch file written
+# through a link or over a user's file, and two batches on one folder: one runs, one exits 2.
 # usage: batch.sh PATH/TO/mdsph SOURCE_DIR
 set -uo pipefail
 mdsph=$(readlink -f "$1")
@@ -164,6 +165,44 @@ expect_in "SIGTERM passed on" "SIGTERM: passed on to 2 running row" term.log
 B=$tmp/long summary_check "summary after SIGTERM" \
   '[r["result"] for r in rows] == ["interrupted", "interrupted", "not_run"]' \
   '[r["status"] for r in rows] == ["143", "143", ""]'
+
+# 7. Output safety: nothing written through a link, two batches on one folder, a user's file.
+printf 'cells\n2\n2\n' >two.txt
+echo "a file of the user's" >victim.txt
+cp victim.txt victim.orig
+for name in summary.csv.tmp summary.csv row_001.log; do
+  rm -rf "$tmp/links" && mkdir -p "$tmp/links" && ln -s "$tmp/victim.txt" "$tmp/links/$name"
+  "$mdsph" batch "$scene" --table two.txt --out "$tmp/links" --set steps=2 >link.log 2>&1
+  expect_status "link at $name" 2 $? link.log
+  expect_in "link at $name message" "links/$name is a symbolic link: mdsph writes only regular files and never through a link" link.log
+  cmp -s victim.txt victim.orig && ok || bad "link at $name: the link's target was written"
+done
+rm -rf "$tmp/mine" && mkdir -p "$tmp/mine" && cp victim.txt "$tmp/mine/summary.csv"
+"$mdsph" batch "$scene" --table two.txt --out "$tmp/mine" --set steps=2 >mine.log 2>&1
+expect_status "a user's summary.csv" 2 $? mine.log
+expect_in "a user's summary.csv message" "mine/summary.csv is in the output folder but is not a file mdsph wrote there" mine.log
+cmp -s "$tmp/mine/summary.csv" victim.orig && ok || bad "a user's summary.csv was overwritten"
+# Two batches started together on one folder: one runs, the other exits 2 at once naming it.
+printf 'cells temperature\n2 10\n2 20\n2 30\n2 40\n' >four.txt
+both=("$mdsph" batch "$scene" --table four.txt --out "$tmp/shared" --jobs 1 --threads 1 --set steps=400 --set vtk_every=0)
+"${both[@]}" >a.log 2>&1 &
+pa=$!
+"${both[@]}" >b.log 2>&1 &
+pb=$!
+wait $pa
+ra=$?
+wait $pb
+rb=$?
+if [[ $ra -eq 0 && $rb -eq 2 ]]; then loser=b.log; elif [[ $ra -eq 2 && $rb -eq 0 ]]; then loser=a.log; else
+  loser=a.log
+  bad "two batches on one folder: exit statuses $ra and $rb, expected 0 and 2: $(tail -2 a.log) / $(tail -2 b.log)"
+fi
+expect_in "two batches: the second names the holder" "shared is in use by another mdsph PID [0-9]+ \\(mdsph batch .*four.txt" $loser
+grep -q "started" $loser && bad "two batches: the refused one started a row" || ok
+B=$tmp/shared summary_check "two batches: the folder is consistent" \
+  '[r["result"] for r in rows] == ["ok"] * 4' \
+  'all(record(k)["status"] == 0 for k in (1, 2, 3, 4))' \
+  'all(int(hist(k)["step"]) == 400 for k in (1, 2, 3, 4))'
 
 echo "batch: $pass passed, $fail failed"
 [[ $fail -eq 0 ]]

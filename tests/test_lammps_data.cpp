@@ -439,11 +439,16 @@ TEST_CASE("LAMMPSDataWriter restart: files after the checkpoint are removed, the
   const auto full = dir / "full", part = dir / "part";
   run({"--out", full.string(), "--steps", "5"});
   run({"--out", part.string(), "--steps", "4", "--checkpoint-every", "4"});
-  // What a run killed after the checkpoint may leave: a later step file and a final file.
+  // What a run killed after the checkpoint may leave: a later step file and a final file,
+  // each listed in the manifest before it was written (a file it does not list is not the
+  // run's, and stays: the user's, below).
   std::ofstream(part / "md_000006.data") << "stale\n";
   std::ofstream(part / "md_final.data") << "stale\n";
+  std::ofstream(part / "manifest.mdsph", std::ios::app) << "md_000006.data\n";
+  std::ofstream(part / "md_000008.data") << "the user's\n";
   run({"--restart", (part / "checkpoint.mdsph").string(), "--steps", "5"});
   CHECK_FALSE(std::filesystem::exists(part / "md_000006.data"));
+  CHECK(text(part / "md_000008.data") == "the user's\n");
   for (const char* f : {"md_000000.data", "md_000002.data", "md_000004.data", "md_final.data"})
     CHECK_MESSAGE(text(part / f) == text(full / f), f);
   CHECK(text(part / "md_final.data").find("step 5,") != std::string::npos);

@@ -76,7 +76,7 @@ OutputFolder::OutputFolder(std::filesystem::path dir, const std::string& command
     : dir_(std::move(dir)) {
   note.clear();
   const std::filesystem::path lock = dir_ / kLockFile;
-  lock_fd_ = open_output_fd(lock, 0);
+  lock_fd_ = open_output_fd(lock, O_RDWR);
   if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
     const int err = errno;
     std::string who;
@@ -200,13 +200,15 @@ std::filesystem::path OutputFolder::claim(const std::string& name) {
   const std::filesystem::path path = dir_ / name;
   if (names_.count(name)) return path;
   for (const auto& p : {path, std::filesystem::path(path.string() + ".tmp")})
-    if (exists_no_follow(p))
+    if (exists_no_follow(p)) {
+      refuse_non_regular(p);  // a link or a folder: said as such
       throw ConfigError(p.string() + " is in the output folder but is not a file mdsph wrote "
                                      "there (" +
                         kManifestFile +
                         " does not list it): mdsph never overwrites or removes a file it did "
                         "not write; move it away, or give the writer another name or the run "
                         "another --out");
+    }
   append(name + "\n");
   names_.insert(name);
   order_.push_back(name);

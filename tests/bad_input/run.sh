@@ -9,6 +9,8 @@
 # ARGUMENTS are mdsph's arguments, split like a shell command line, with these variables:
 #   $S  tests/bad_input/scenes     $D  tests/bad_input/data     $SRC  the source tree
 #   $O  an output folder of this case (not created)              $T    the case's temp folder
+#   $W  a copy of tests/bad_input/data in the case's temp folder (made only for a case that
+#       names $W), for runs that are to find files in their output folder and may write there
 #   $L  the inline scene, written to $T/inline.lua (lines separated by \n; $D, $S, $T expanded;
 #       $MD expands to 3 lines: a periodic box, a 256-atom fcc crystal, simulation{}; $SPH to 4:
 #       a closed box, a 64-particle SPH block, sph{}, simulation{}), so engines{} is on line 4/5
@@ -33,7 +35,8 @@ run_case() {
   n=$((n + 1))
   local T=$tmp/case$n
   mkdir -p "$T"
-  local S=$here/scenes D=$here/data SRC=$src O=$T/out L=$T/inline.lua
+  local S=$here/scenes D=$here/data SRC=$src O=$T/out L=$T/inline.lua W=$T/data
+  [[ $args == *'$W'* ]] && cp -r "$D" "$W"
   if [[ -n $inline ]]; then
     inline=${inline//\$MD/"$md_base"}
     inline=${inline//\$SPH/"$sph_base"}
@@ -304,7 +307,7 @@ __CASES__
 2 ;; --restart: .*is not a checkpoint file ;; run $SRC/scenes/lj_crystal.lua --restart $SRC/scenes
 2 ;; --restart: .*lj_crystal\.lua is not a valid mdsph checkpoint: it does not start with the checkpoint signature ;; run $SRC/scenes/lj_crystal.lua --restart $SRC/scenes/lj_crystal.lua --out $T/ck2
 2 ;; cannot be combined with --overwrite ;; run $SRC/scenes/lj_crystal.lua --restart $T/x.mdsph --overwrite
-2 ;; holds files of an earlier run \(history\.csv, particles\.pvd, particles_000000\.vtu\): give --overwrite ;; run $SRC/scenes/lj_crystal.lua --set cells=2 --steps 0 --out $D/earlier_run
+2 ;; holds files of an earlier run \(history\.csv, particles\.pvd, particles_000000\.vtu\): give --overwrite ;; run $SRC/scenes/lj_crystal.lua --set cells=2 --steps 0 --out $W/earlier_run
 # ---- readers: values that used to be accepted silently
 2 ;; too_many_atoms\.xyz:5: .*(more|extra|count) ;; plan $L ;; read_xyz { file = "$D/too_many_atoms.xyz" }
 2 ;; trailing_garbage\.csv:7: .*'0\.010x' is not a finite number ;; calibrate $D/trailing_garbage.csv

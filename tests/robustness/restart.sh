@@ -4,7 +4,9 @@
 # history, the VTU series and its collection, and the final checkpoint, which holds every
 # particle field and every engine's state. Also: checkpointing does not change the run; SIGTERM
 # ends a run with exit 143, complete files and a checkpoint to continue from; a restart with
-# other parameters, a damaged checkpoint and a fresh run into an old run's folder are refused.
+# other parameters, a damaged checkpoint and a fresh run into an old run's folder are refused;
+# a restart touches only the files of the run's manifest (an edited history, a planted link or
+# file, no step left, no manifest: refused).
 # usage: restart.sh PATH/TO/mdsph SOURCE_DIR
 set -uo pipefail
 mdsph=$(realpath "$1")
@@ -173,6 +175,59 @@ expect 2 "holds files of an earlier run \(checkpoint.mdsph, history.csv" \
 expect 0 "" "$mdsph" run "$src/scenes/nanoindent.lua" --steps 10 "${indent[@]}" --out "$tmp/nanoindent/whole" --overwrite
 if [[ ! -e $tmp/nanoindent/whole/checkpoint.mdsph && $(ls "$tmp/nanoindent/whole"/*.vtu | wc -l) -eq 1 ]]; then ok; else bad "--overwrite did not clear the old series"; fi
 expect 2 "cannot be combined with --overwrite" "$mdsph" run "$src/scenes/nanoindent.lua" --restart "$ck" --overwrite
+
+# What a restart may touch: only the files the run's manifest lists. A history edited since the
+# checkpoint, a link planted at an output name, a user's file at a name of the series, a restart
+# with no step left, and a folder without a manifest are refused (exit 2), the planted files
+# untouched; a user's files beside the run survive the restart and --overwrite.
+lj=("$mdsph" run "$src/scenes/lj_crystal.lua" --threads 2 --set cells=2 --set history_every=1
+  --set vtk_every=5)
+d=$tmp/own
+"${lj[@]}" --steps 20 --checkpoint-every 10 --out "$d" >"$tmp/own.log" 2>&1 || bad "own: first run failed: $(tail -2 "$tmp/own.log")"
+echo "a file of the user's" >"$tmp/victim"
+cp "$tmp/victim" "$tmp/victim.orig"
+fresh() { rm -rf "$tmp/$1" && cp -a "$d" "$tmp/$1" && echo "$tmp/$1"; }
+e=$(fresh edited)
+sed -i '3s/^1,/7,/' "$e/history.csv"  # the row of step 1, same length
+expect 2 "the first [0-9]+ bytes of .*history.csv are not the ones the run had written at the checkpoint" \
+  "${lj[@]}" --steps 30 --restart "$e/checkpoint.mdsph"
+e=$(fresh nostep)
+expect 2 "the checkpoint is of step 20 and this run ends at step 20 .*give --steps above 20" \
+  "${lj[@]}" --steps 20 --restart "$e/checkpoint.mdsph"
+expect 2 "the checkpoint is of step 20 and this run ends at step 5" \
+  "${lj[@]}" --steps 5 --restart "$e/checkpoint.mdsph"
+cmp -s "$d/history.csv" "$e/history.csv" && ok || bad "a refused restart changed history.csv"
+e=$(fresh linked)
+mv "$e/history.csv" "$tmp/victim_history"
+cp "$tmp/victim_history" "$tmp/victim_history.orig"
+ln -s "$tmp/victim_history" "$e/history.csv"
+expect 2 "linked/history.csv is a symbolic link: mdsph writes only regular files and never through a link" \
+  "${lj[@]}" --steps 30 --restart "$e/checkpoint.mdsph"
+same "$tmp/victim_history" "$tmp/victim_history.orig" "restart through a link: the link's target"
+e=$(fresh planted)
+cp "$tmp/victim" "$e/particles_000025.vtu"  # a frame the restarted run would write
+expect 2 "planted/particles_000025.vtu is in the output folder but is not a file mdsph wrote there" \
+  "${lj[@]}" --steps 30 --restart "$e/checkpoint.mdsph"
+same "$e/particles_000025.vtu" "$tmp/victim.orig" "restart: a user's file named like a frame"
+e=$(fresh beside)
+for f in notes.csv checkpoint_mine.mdsph mine.tmp particles_000030.vtu.bak; do cp "$tmp/victim" "$e/$f"; done
+expect 0 "restarted from .* at step 20 " "${lj[@]}" --steps 30 --restart "$e/checkpoint.mdsph"
+expect 0 "" "${lj[@]}" --steps 10 --out "$e" --overwrite
+for f in notes.csv checkpoint_mine.mdsph mine.tmp particles_000030.vtu.bak; do
+  same "$e/$f" "$tmp/victim.orig" "restart and --overwrite: a user's $f beside the run"
+done
+if [[ ! -e $e/checkpoint.mdsph && ! -e $e/particles_000030.vtu && -e $e/particles_000010.vtu ]]; then ok; else
+  bad "--overwrite: the old run's files were not all removed: $(ls "$e")"
+fi
+e=$(fresh nomanifest)
+rm "$e/manifest.mdsph"
+expect 2 "nomanifest has no manifest.mdsph, the list of the files the checkpointed run wrote there" \
+  "${lj[@]}" --steps 30 --restart "$e/checkpoint.mdsph"
+e=$(fresh outside)
+echo "../victim" >>"$e/manifest.mdsph"
+expect 2 "manifest.mdsph:[0-9]+: '../victim' is not a file name of this folder" \
+  "${lj[@]}" --steps 10 --out "$e" --overwrite
+same "$tmp/victim" "$tmp/victim.orig" "a manifest listing ../victim: the file outside"
 
 echo "restart: $pass passed, $fail failed"
 [[ $fail -eq 0 ]]
