@@ -91,6 +91,8 @@ struct Loader {
   std::vector<Built> built;
   Vec3 layer_spacing = Vec3::Zero();  // from the last lattice built
   std::vector<int> params_tables;     // registry references of the tables params{} returned
+  std::vector<LuaRoot> lua_roots;     // where dofile/loadfile may read (lua_roots())
+  bool trust_scene = false;           // --trust-scene: anywhere
 };
 
 // The Loader of the scene being loaded (kept in the Lua registry).
@@ -98,6 +100,12 @@ Loader& loader(lua_State* L);
 
 // file:line of the innermost stack frame that runs scene code (skips C and prelude frames).
 std::string scene_location(lua_State* L);
+// file:line of the innermost Lua frame outside the prelude (the scene, or a file it loaded with
+// dofile): where an error of a prelude helper belongs, however deeply helpers call each other.
+std::string caller_location(lua_State* L);
+
+// The sandboxed dofile/loadfile/load and the prelude's hidden helpers (lua/sandbox.cpp).
+void register_sandbox(lua_State* L);
 
 template <class Body>
 int guarded(lua_State* L, Body&& body) {
@@ -111,6 +119,25 @@ int guarded(lua_State* L, Body&& body) {
       message = e.what();
     }
     message = scene_location(L) + ": " + message;
+    lua_pushlstring(L, message.data(), message.size());
+  }  // every C++ local is gone before Lua unwinds
+  return lua_error(L);
+}
+
+// As guarded, with the error placed at caller_location (the first Lua frame outside the
+// prelude: a file the scene loaded with dofile names its own line).
+template <class Body>
+int guarded_at_caller(lua_State* L, Body&& body) {
+  {
+    std::string message;
+    try {
+      return body();
+    } catch (const ConfigError& e) {
+      message = e.message();
+    } catch (const std::exception& e) {
+      message = e.what();
+    }
+    message = caller_location(L) + ": " + message;
     lua_pushlstring(L, message.data(), message.size());
   }  // every C++ local is gone before Lua unwinds
   return lua_error(L);

@@ -21,6 +21,37 @@ lj_aluminium = mdsph_constants.lj_aluminium
 materials = mdsph_constants.materials
 mdsph_constants = nil
 
+-- What a scene can reach (lua/sandbox.cpp; docs/user-guide.md "What a scene can reach"): loadfile
+-- and dofile read regular .lua files under the scene's folder, the shipped scenes' folders and
+-- the folders of --lua-path (any with --trust-scene); load, loadfile and dofile take Lua source
+-- text only (mode "t": a precompiled binary chunk is refused). `raise` is the error of a prelude
+-- helper: it names the first scene line outside the prelude, however deeply helpers call each
+-- other. The sandbox's functions stay local to the prelude.
+local sandbox = mdsph_sandbox
+mdsph_sandbox = nil
+local raise = sandbox.raise
+local raw_load = load
+
+function dofile(name)
+  local chunk, err = sandbox.loadfile_dofile(name)
+  if chunk == nil then error(err, 0) end  -- err names the scene's line already
+  return chunk()
+end
+
+function load(chunk, chunkname, mode, ...)
+  if mode ~= nil and mode ~= "t" and mode ~= "bt" and mode ~= "tb" then
+    raise("load: mode '" .. tostring(mode) .. "' is not allowed; a scene loads Lua source text only (mode \"t\")")
+  end
+  if type(chunk) == "string" and chunk:byte(1) == 27 then
+    raise("load: the chunk is a precompiled (binary) Lua chunk; a scene loads Lua source text only")
+  end
+  local f, err = raw_load(chunk, chunkname, "t", ...)
+  if f == nil and type(err) == "string" and err:find("attempt to load a binary chunk", 1, true) then
+    raise("load: the chunk is a precompiled (binary) Lua chunk; a scene loads Lua source text only")
+  end
+  return f, err
+end
+
 -- A copy of table t with the entries of changes set (neither argument is modified).
 function with(t, changes)
   local out = {}
@@ -31,22 +62,25 @@ end
 
 -- A material by preset name (a key of `materials`) or from a Lua file that returns one (as
 -- written by `mdsph calibrate --material FILE.lua`); a scene parameter `material` can then be
--- either: --set material=saitoh2010 or --set material=out/calibration/material.lua.
+-- either: --set material=saitoh2010 or --set material=out/calibration/material.lua (with
+-- --lua-path out/calibration unless the file lies in the scene's folder). The file is checked
+-- whole against the material schema (every key it gives: E, nu, hardening and its parameters).
 function load_material(name)
   if materials[name] ~= nil then return materials[name] end
   if type(name) == "string" and name:match("%.lua$") then
-    local ok, m = pcall(dofile, name)
-    if not ok then error("cannot load material file '" .. name .. "': " .. tostring(m), 2) end
-    if type(m) ~= "table" or m.E == nil or m.nu == nil then
-      error("material file '" .. name .. "' must return a table with E, nu, ... (SPHStress keys)", 2)
-    end
+    local chunk, err = sandbox.loadfile_load_material(name)
+    if chunk == nil then error(err, 0) end  -- err names the scene's line already
+    local ok, m = pcall(chunk)
+    if not ok then raise("load_material: material file '" .. name .. "' failed: " .. tostring(m)) end
+    -- The whole file is checked here, every key it gives (whatever the scene changes later).
+    sandbox.check_material(m, name)
     return m
   end
   local valid = {}
   for k in pairs(materials) do valid[#valid + 1] = k end
   table.sort(valid)
-  error("unknown material '" .. tostring(name) .. "'; valid: " .. table.concat(valid, ", ") ..
-        ", or a .lua file written by mdsph calibrate", 2)
+  raise("unknown material '" .. tostring(name) .. "'; valid: " .. table.concat(valid, ", ") ..
+        ", or a .lua file written by mdsph calibrate")
 end
 
 -- The SPH engines of an elastic-plastic solid, one vocabulary for every scene (docs/user-guide.md,
@@ -70,6 +104,7 @@ end
 --               an SPH particle in the neighbour list get a density (the ones the bridge reads)
 -- Keys left out take the engines' own defaults (mdsph engines).
 function sph_solid(o)
+  if type(o) ~= "table" then raise("sph_solid expects one table argument: sph_solid { formulation = ..., material = ... }") end
   local keys = { "formulation", "material", "hardening", "correction", "alpha", "beta",
                  "artificial_stress", "hourglass_stiffness", "hourglass_damping", "skin", "bridge",
                  "mts", "mts_cfl", "atom_density" }
@@ -77,16 +112,16 @@ function sph_solid(o)
   for _, k in ipairs(keys) do known[k] = true end
   for k in pairs(o) do
     if not known[k] then
-      error("sph_solid: unknown key '" .. tostring(k) .. "'; valid keys: " .. table.concat(keys, ", "), 2)
+      raise("sph_solid: unknown key '" .. tostring(k) .. "'; valid keys: " .. table.concat(keys, ", "))
     end
   end
   if type(o.material) ~= "table" then
-    error("sph_solid: material must be a material table (materials.saitoh2010, load_material(...))", 2)
+    raise("sph_solid: material must be a material table (materials.saitoh2010, load_material(...))")
   end
   local function only(formulation, key)
     if o[key] ~= nil and o.formulation ~= formulation then
-      error("sph_solid: " .. key .. " applies to formulation = " .. formulation ..
-            ", not " .. tostring(o.formulation), 3)
+      raise("sph_solid: " .. key .. " applies to formulation = " .. formulation ..
+            ", not " .. tostring(o.formulation))
     end
   end
   local mat = with(o.material, { hardening = o.hardening })
@@ -96,7 +131,7 @@ function sph_solid(o)
     for _, k in ipairs({ "correction", "artificial_stress", "hourglass_damping", "skin" }) do only("updated", k) end
     -- The bridge needs the atoms' density; TLSPH sets the SPH particles' own (rho0 / det F).
     if o.atom_density ~= nil and o.atom_density ~= "all" and o.atom_density ~= "near_sph" then
-      error("sph_solid: atom_density = " .. tostring(o.atom_density) .. " is not valid; valid: all, near_sph", 2)
+      raise("sph_solid: atom_density = " .. tostring(o.atom_density) .. " is not valid; valid: all, near_sph")
     end
     if o.bridge ~= nil then
       add(SPHDensity { sph = false, near_sph_only = o.atom_density == "near_sph" })
@@ -106,7 +141,7 @@ function sph_solid(o)
     if o.bridge ~= nil then add(BridgeForce(o.bridge)) end
     return list
   elseif o.formulation ~= "updated" then
-    error("sph_solid: formulation = " .. tostring(o.formulation) .. " is not valid; valid: updated, total", 2)
+    raise("sph_solid: formulation = " .. tostring(o.formulation) .. " is not valid; valid: updated, total")
   end
   only("total", "hourglass_stiffness")
   only("total", "mts")
@@ -114,7 +149,7 @@ function sph_solid(o)
   only("total", "atom_density")
   local corr = o.correction or "gradient"  -- the engines' defaults: SPHStress corrected
   if corr ~= "none" and corr ~= "gradient" and corr ~= "full" then
-    error("sph_solid: correction = " .. tostring(corr) .. " is not valid; valid: none, gradient, full", 2)
+    raise("sph_solid: correction = " .. tostring(corr) .. " is not valid; valid: none, gradient, full")
   end
   if o.skin ~= nil then add(CellBinner { skin = o.skin }) end
   add(SPHDensity {})
@@ -130,6 +165,9 @@ end
 -- (its hardening off) coupled to the atoms by BridgeForce(`bridge`): formulation "updated" without
 -- kernel correction (the paper's engines), "total" TLSPH with alpha = beta = 1 (as nanoindent.lua).
 function md_sph_column_forces(formulation, material, bridge)
+  if formulation ~= "updated" and formulation ~= "total" then
+    raise("md_sph_column_forces: formulation = " .. tostring(formulation) .. " is not valid; valid: updated, total")
+  end
   local al = lj_aluminium
   local solid
   if formulation == "updated" then
@@ -155,6 +193,9 @@ end
 --     order), LJForce, Integrator, VTKWriter (id, kind, velocity, force, mass, potential_energy,
 --     stress, von_mises), History, then the scene's own engines.
 function read_atoms_md_params(extra)
+  if extra ~= nil and type(extra) ~= "table" then
+    raise("read_atoms_md_params: give a table of the scene's own parameter specs (or nothing), got a " .. type(extra))
+  end
   local al = lj_aluminium
   local specs = {
     input = { nil, type = "string", doc = "the file to read (required)" },
@@ -173,6 +214,12 @@ function read_atoms_md_params(extra)
 end
 
 function read_atoms_md_engines(p, more)
+  if type(p) ~= "table" then
+    raise("read_atoms_md_engines: give the parameters of params(read_atoms_md_params{...}) first, got a " .. type(p))
+  end
+  if more ~= nil and type(more) ~= "table" then
+    raise("read_atoms_md_engines: give the scene's own engines as a list { Engine{...}, ... }, got a " .. type(more))
+  end
   local list = {
     ForceReset {},
     CellBinner { skin = p.skin, sort_every = 1 },
@@ -202,6 +249,7 @@ end
 -- Every band, and the block across, must hold whole lattice cells. Returns the number of
 -- particles added.
 function sph_block(o)
+  if type(o) ~= "table" then raise("sph_block expects one table argument: sph_block { lo = ..., hi = ..., levels = ... }") end
   local keys = { lo = true, hi = true, axis = true, from = true, lattice = true, density = true,
                  h_factor = true, group = true, levels = true }
   for k in pairs(o) do
@@ -209,44 +257,44 @@ function sph_block(o)
       local valid = {}
       for name in pairs(keys) do valid[#valid + 1] = name end
       table.sort(valid)
-      error("sph_block: unknown key '" .. tostring(k) .. "'; valid keys: " .. table.concat(valid, ", "), 2)
+      raise("sph_block: unknown key '" .. tostring(k) .. "'; valid keys: " .. table.concat(valid, ", "))
     end
   end
   local axes = { x = 1, y = 2, z = 3 }
   local ax = axes[o.axis or "y"]
-  if ax == nil then error("sph_block: axis must be \"x\", \"y\" or \"z\", got " .. tostring(o.axis), 2) end
+  if ax == nil then raise("sph_block: axis must be \"x\", \"y\" or \"z\", got " .. tostring(o.axis)) end
   local from = o.from or "hi"
-  if from ~= "hi" and from ~= "lo" then error("sph_block: from must be \"hi\" or \"lo\", got " .. tostring(from), 2) end
+  if from ~= "hi" and from ~= "lo" then raise("sph_block: from must be \"hi\" or \"lo\", got " .. tostring(from)) end
   local lattice = o.lattice or "sc"
   if lattice ~= "sc" and lattice ~= "fcc" then
-    error("sph_block: lattice must be \"sc\" or \"fcc\", got " .. tostring(lattice), 2)
+    raise("sph_block: lattice must be \"sc\" or \"fcc\", got " .. tostring(lattice))
   end
   if type(o.lo) ~= "table" or type(o.hi) ~= "table" or #o.lo ~= 3 or #o.hi ~= 3 then
-    error("sph_block: lo and hi must be {x, y, z} (Å)", 2)
+    raise("sph_block: lo and hi must be {x, y, z} (Å)")
   end
   if type(o.density) ~= "number" or not (o.density > 0) then
-    error("sph_block: density must be a positive number (amu/Å³)", 2)
+    raise("sph_block: density must be a positive number (amu/Å³)")
   end
   local hf = o.h_factor or 1.3
   if type(o.levels) ~= "table" or #o.levels < 1 then
-    error("sph_block: levels must be a list of { spacing = Å, depth = Å } (the last depth may be left out)", 2)
+    raise("sph_block: levels must be a list of { spacing = Å, depth = Å } (the last depth may be left out)")
   end
   local extent = o.hi[ax] - o.lo[ax]
   local used, added = 0.0, 0
   for k, lv in ipairs(o.levels) do
     local s = lv.spacing
     if type(s) ~= "number" or not (s > 0) then
-      error("sph_block: levels[" .. k .. "].spacing must be a positive number (Å)", 2)
+      raise("sph_block: levels[" .. k .. "].spacing must be a positive number (Å)")
     end
     local depth = lv.depth
     if k == #o.levels then
       depth = depth or (extent - used)
     elseif type(depth) ~= "number" or not (depth > 0) then
-      error("sph_block: levels[" .. k .. "].depth must be a positive number (Å)", 2)
+      raise("sph_block: levels[" .. k .. "].depth must be a positive number (Å)")
     end
     if used + depth > extent + 1e-6 * s then
-      error(string.format("sph_block: the levels' depths (%g Å so far) exceed the block (%g Å along %s)",
-                          used + depth, extent, o.axis or "y"), 2)
+      raise(string.format("sph_block: the levels' depths (%g Å so far) exceed the block (%g Å along %s)",
+                          used + depth, extent, o.axis or "y"))
     end
     local cell = lattice == "fcc" and s * 4 ^ (1 / 3) or s
     local blo, bhi = { o.lo[1], o.lo[2], o.lo[3] }, { o.hi[1], o.hi[2], o.hi[3] }
@@ -262,8 +310,8 @@ function sph_block(o)
       local len = bhi[d] - blo[d]
       cells[d] = math.floor(len / cell + 0.5)
       if cells[d] < 1 or math.abs(cells[d] * cell - len) > 1e-6 * cell then
-        error(string.format("sph_block: level %d (spacing %g Å, lattice cell %g Å) does not fit a whole number of cells into %g Å along %s",
-                            k, s, cell, len, ({ "x", "y", "z" })[d]), 2)
+        raise(string.format("sph_block: level %d (spacing %g Å, lattice cell %g Å) does not fit a whole number of cells into %g Å along %s",
+                            k, s, cell, len, ({ "x", "y", "z" })[d]))
       end
     end
     local h = hf * s
@@ -278,7 +326,7 @@ function sph_block(o)
     used = used + depth
   end
   if used < extent - 1e-6 * o.levels[#o.levels].spacing then
-    error(string.format("sph_block: the levels fill %g of the block's %g Å", used, extent), 2)
+    raise(string.format("sph_block: the levels fill %g of the block's %g Å", used, extent))
   end
   return added
 end

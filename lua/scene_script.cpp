@@ -8,8 +8,10 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 
 #include "engine/build/setup_checks.hpp"
+#include "engine/core/input_file.hpp"
 #include "engine/core/registry.hpp"
 #include "engine/core/units.hpp"
 #include "engine/material/presets.hpp"
@@ -27,7 +29,7 @@ namespace {
 
 // __index of the global table: reading an undefined global is an error, not nil.
 int l_strict_index(lua_State* L) {
-  return guarded(L, [&]() -> int {
+  return guarded_at_caller(L, [&]() -> int {
     const std::string key = lua_type(L, 2) == LUA_TSTRING ? lua_tostring(L, 2) : "?";
     std::string engines;
     for (const auto& n : Registry::instance().names()) engines += (engines.empty() ? "" : ", ") + n;
@@ -44,7 +46,33 @@ int l_strict_index(lua_State* L) {
 // built in C++ and copied out before the one Lua call that may raise (the binding's rule).
 int message_handler(lua_State* L) {
   const int t = lua_type(L, 1);
-  if (t == LUA_TSTRING) return 1;
+  if (t == LUA_TSTRING) {
+    // A Lua error inside a prelude helper ("prelude:123: attempt to ...") belongs to the line of
+    // the scene that called the helper: the first Lua frame outside the prelude, with the name
+    // of the helper it called.
+    std::size_t len = 0;
+    const char* m = lua_tolstring(L, 1, &len);
+    const std::string_view msg(m, len);
+    constexpr std::string_view kPrelude = "prelude:";
+    if (msg.substr(0, kPrelude.size()) != kPrelude) return 1;
+    const std::size_t colon = msg.find(": ", kPrelude.size());
+    if (colon == std::string_view::npos) return 1;
+    char text[4096];
+    {
+      std::string helper;
+      lua_Debug ar;
+      for (int level = 0; lua_getstack(L, level, &ar); ++level) {
+        if (!lua_getinfo(L, "Sn", &ar)) continue;
+        if (ar.source && ar.source[0] == '@') break;
+        if (ar.source && std::string_view(ar.source) == "=prelude" && ar.name) helper = ar.name;
+      }
+      std::string rest(msg.substr(colon + 2));
+      if (!helper.empty() && rest.rfind(helper + ":", 0) != 0) rest = helper + ": " + rest;
+      std::snprintf(text, sizeof text, "%s: %s", caller_location(L).c_str(), rest.c_str());
+    }
+    lua_pushstring(L, text);
+    return 1;
+  }
   char text[4096];
   {
     std::ostringstream os;
@@ -124,6 +152,9 @@ LoadedScene load_scene(const std::string& path, const SceneOptions& options) {
   if (std::filesystem::is_directory(path, ec))
     throw ConfigError("the scene file '" + path +
                       "' is a directory; give the path of a scene script (.lua)");
+  require_regular_file(path, "the scene file");
+  ld.lua_roots = lua_roots(path, options);
+  ld.trust_scene = options.trust_scene;
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError("cannot open scene file '" + path + "'");
   std::stringstream buf;
@@ -139,6 +170,7 @@ LoadedScene load_scene(const std::string& path, const SceneOptions& options) {
   luaL_requiref(L, LUA_STRLIBNAME, luaopen_string, 1);
   luaL_requiref(L, LUA_MATHLIBNAME, luaopen_math, 1);
   lua_settop(L, 0);
+  // dofile, loadfile and load are replaced by the sandbox's (lua/sandbox.cpp, the prelude).
   lua_pushlightuserdata(L, &ld);
   lua_rawsetp(L, LUA_REGISTRYINDEX, &kEngineMeta);
   luaL_newmetatable(L, kEngineMeta);
@@ -159,6 +191,7 @@ LoadedScene load_scene(const std::string& path, const SceneOptions& options) {
   register_params(L);
   register_builders(L);
   register_engines(L);
+  register_sandbox(L);
   if (luaL_loadbufferx(L, lua::kPreludeSource, std::strlen(lua::kPreludeSource), "=prelude", "t") ||
       lua_pcall(L, 0, 0, 0))
     throw std::logic_error(std::string("prelude failed: ") + lua_tostring(L, -1));

@@ -3,9 +3,11 @@
 // The script runs once, top to bottom, in a fresh Lua state with the prelude (units, material
 // constants) and the mdsph functions (params, box, simulation, fcc, select, velocities,
 // read_xyz, engines, and one constructor per registered engine). Every error becomes a
-// ConfigError whose message starts with the scene's file:line.
+// ConfigError whose message starts with the scene's file:line. The scene reaches no file beyond
+// what these functions read, and the .lua files of dofile/loadfile under lua_roots (text only).
 #pragma once
 
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <optional>
@@ -21,7 +23,20 @@ namespace mdsph {
 struct SceneOptions {
   std::map<std::string, std::string> sets;  // --set name=value
   std::optional<long> steps;                // --steps N
+  // The folders whose .lua files dofile/loadfile (and load_material) may read besides the
+  // scene's own folder and the shipped scenes' folders: --lua-path DIR (repeatable).
+  std::vector<std::string> lua_paths;
+  bool trust_scene = false;  // --trust-scene: dofile/loadfile may read any .lua file
 };
+
+// The folders a scene's dofile/loadfile may read, canonical, each with why it is allowed ("the
+// scene's folder", "shipped scenes", "--lua-path"), for `scene_path` and `options`. ConfigError
+// when a --lua-path is not a folder.
+struct LuaRoot {
+  std::filesystem::path dir;
+  std::string why;
+};
+std::vector<LuaRoot> lua_roots(const std::string& scene_path, const SceneOptions& options);
 
 // A parameter the scene declared with params{}, with the value the run uses.
 struct DeclaredParam {

@@ -25,11 +25,20 @@ struct Loaded {
   std::unique_ptr<Pipeline> pipeline;
 };
 
-inline Loaded load_text(const std::string& name, const std::string& text, bool initialize = true) {
+// The options of `--lua-path dir`: a scene may dofile/load_material the .lua files of `dir`.
+inline SceneOptions lua_path_options(const std::string& dir) {
+  SceneOptions o;
+  o.lua_paths = {dir};
+  return o;
+}
+
+// `options`: --set, --lua-path... as the command line would give them.
+inline Loaded load_text(const std::string& name, const std::string& text, bool initialize = true,
+                        const SceneOptions& options = {}) {
   const auto dir = temp_dir("sph_" + name);
   const auto path = (dir / (name + ".lua")).string();
   std::ofstream(path) << text;
-  Loaded out{load_scene(path, {}), nullptr};
+  Loaded out{load_scene(path, options), nullptr};
   out.pipeline = std::make_unique<Pipeline>(std::move(out.scene.engines));
   out.scene.scene->dry_run = true;
   out.scene.scene->output_dir = dir;

@@ -136,8 +136,36 @@ TEST_CASE("extended XYZ: bad files give ConfigError with file:line and what was 
                "1\nLattice=\"10 0 0 0 10 0 0 0 10\" Properties=species:S:1:pos:R:1\nAl 0\n");
   CHECK(m.find(":2: Properties: 'pos' must have 3 columns, got 1") != std::string::npos);
   // A non-finite box.
-  m = error_of("huge.xyz", "0\nLattice=\"1e308 0 0 0 10 0 0 0 10\" Origin=\"1e308 0 0\"\n");
+  m = error_of("huge.xyz", "1\nLattice=\"1e308 0 0 0 10 0 0 0 10\" Origin=\"1e308 0 0\"\n");
   CHECK(m.find("the box finite") != std::string::npos);
+  // No atoms at all.
+  m = error_of("zero.xyz", "0\n" + header);
+  CHECK(m == path_of("zero.xyz") + ":1: the file has 0 atoms (line 1); give at least one atom");
+  // More columns than Properties declares (the LAMMPS reader refuses them too).
+  m = error_of("extra.xyz", "2\n" + header + "Al 0 0 0\nAl 1 1 1 7\n");
+  CHECK(m.find(path_of("extra.xyz") + ":4: 5 columns, more than the 4 that Properties declares") ==
+        0);
+  // An id column: every id once; the repeat names its line and the first one's.
+  const std::string with_id =
+      "Lattice=\"10 0 0 0 10 0 0 0 10\" Properties=species:S:1:pos:R:3:id:I:1\n";
+  m = error_of("ids.xyz", "3\n" + with_id + "Al 0 0 0 7\nAl 1 1 1 8\nAl 2 2 2 7\n");
+  CHECK(m ==
+        path_of("ids.xyz") + ":5: atom id 7 appears twice (first at line 3); ids must be unique");
+  m = error_of("id_text.xyz", "1\n" + with_id + "Al 0 0 0 seven\n");
+  CHECK(m.find(":3: column 5 (id) is not a whole number: 'seven'") != std::string::npos);
+  {
+    const auto ok = (dir / "ids_ok.xyz").string();
+    std::ofstream(ok) << "2\n" << with_id << "Al 0 0 0 8\nAl 1 1 1 7\n";
+    Scene s;
+    CHECK(read_extended_xyz(s, ok, Kind::MD, {}) == 2);
+  }
+  // A mass column with a mass of 0 or below: named as such, not "no mass for species".
+  const std::string with_mass =
+      "Lattice=\"10 0 0 0 10 0 0 0 10\" Properties=species:S:1:pos:R:3:mass:R:1\n";
+  m = error_of("mass0.xyz", "2\n" + with_mass + "Al 0 0 0 26.98\nAl 1 1 1 0\n");
+  CHECK(m == path_of("mass0.xyz") + ":4: mass must be > 0 amu, got 0 (column 5, mass)");
+  m = error_of("mass_neg.xyz", "1\n" + with_mass + "Al 0 0 0 -3\n");
+  CHECK(m == path_of("mass_neg.xyz") + ":3: mass must be > 0 amu, got -3 (column 5, mass)");
 }
 
 TEST_CASE("parameter validation: types, ranges, choices, unknown keys, defaults") {

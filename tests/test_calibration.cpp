@@ -104,15 +104,16 @@ TEST_CASE("Calibration: the 0 K LJ uniaxial-strain curve gives Table 1's E, nu, 
   // The fitted material file loads in a scene and gives the same numbers.
   const auto file = (dir / "material.lua").string();
   std::ofstream(file) << calibration::material_lua(f, "test");
-  test::Loaded s = test::load_text(
-      "calibration_material",
-      "local m = load_material(\"" + file +
-          "\")\n"
-          "box { lo = {0, 0, 0}, hi = {8, 8, 8} }\n"
-          "block { lo = {0, 0, 0}, hi = {8, 8, 8}, spacing = 2, density = 1.6 }\n"
-          "sph { spacing = 2, h_factor = 1.3, rho0 = 1.6 }\n"
-          "simulation { dt = 0.001, steps = 1 }\n"
-          "engines { ForceReset {}, CellBinner {}, SPHDensity {}, SPHStress(m) }\n");
+  test::Loaded s =
+      test::load_text("calibration_material",
+                      "local m = load_material(\"" + file +
+                          "\")\n"
+                          "box { lo = {0, 0, 0}, hi = {8, 8, 8} }\n"
+                          "block { lo = {0, 0, 0}, hi = {8, 8, 8}, spacing = 2, density = 1.6 }\n"
+                          "sph { spacing = 2, h_factor = 1.3, rho0 = 1.6 }\n"
+                          "simulation { dt = 0.001, steps = 1 }\n"
+                          "engines { ForceReset {}, CellBinner {}, SPHDensity {}, SPHStress(m) }\n",
+                      true, test::lua_path_options(dir.string()));
   const ParamTable& p = test::engine<SPHStress>(*s.pipeline, "SPHStress").params();
   const double gpa = units::kEvPerA3ToGPa;
   CHECK(p.get_real("E") * gpa == test::rel(f.E, 1e-5));

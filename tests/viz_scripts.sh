@@ -119,7 +119,7 @@ done
 cal="$d/cal"
 if ! out=$("$mdsph" run "$src/scenes/tension_md.lua" --out "$cal/md" --threads 1 --set strain=0.04 2>&1) ||
   ! out=$("$mdsph" calibrate "$cal/md/history.csv" --material "$cal/m.lua" 2>&1) ||
-  ! out=$("$mdsph" run "$src/scenes/tension_sph.lua" --out "$cal/sph" --threads 1 --set strain=0.01 --set material="$cal/m.lua" 2>&1); then
+  ! out=$("$mdsph" run "$src/scenes/tension_sph.lua" --out "$cal/sph" --threads 1 --set strain=0.01 --set material="$cal/m.lua" --lua-path "$cal" 2>&1); then
   echo "FAIL: the calibration chain (tension_md, calibrate, tension_sph) failed; its output:"
   echo "$out"
   exit 1

@@ -9,6 +9,7 @@
 #include "engine/app/json_reader.hpp"
 #include "engine/app/run_record.hpp"
 #include "engine/core/errors.hpp"
+#include "engine/core/input_file.hpp"
 
 namespace mdsph::batch {
 
@@ -63,6 +64,7 @@ std::string unitless(const std::string& header) {
 }  // namespace
 
 Table read_table(const std::string& path) {
+  if (input_file_kind(path) != "missing") require_regular_file(path, "the table");
   std::ifstream in(path);
   if (!in) throw ConfigError("cannot read the table " + path);
   Table t;

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "engine/core/errors.hpp"
+#include "engine/core/input_file.hpp"
 #include "engine/material/presets.hpp"
 
 namespace mdsph::calibration {
@@ -71,6 +72,7 @@ std::array<double, 2> nelder_mead(Fn f, std::array<double, 2> start, std::array<
 }  // namespace
 
 Curve read_history(const std::string& path, const std::string& prefix) {
+  if (input_file_kind(path) != "missing") require_regular_file(path, "calibrate: the history");
   std::ifstream in(path);
   if (!in) throw ConfigError("calibrate: cannot open '" + path + "'");
   return read_history(in, path, prefix);
@@ -332,7 +334,7 @@ std::string table(const Fit& f) {
 }
 
 std::string material_lua(const Fit& f, const std::string& source) {
-  char buf[1024];
+  char buf[4096];
   std::string hard;
   if (f.hardening == "linear")
     std::snprintf(buf, sizeof buf, "hardening = \"linear\", H = %.6g * units.GPa", f.H);
@@ -345,7 +347,8 @@ std::string material_lua(const Fit& f, const std::string& source) {
       "-- SPH J2 material fitted by `mdsph calibrate` to %s\n"
       "-- (%s curve, %s convention; yield at strain %.5f; rms misfit of the hardening fit "
       "%.3f GPa).\n"
-      "-- Load it in a scene with: local m = dofile(\"this file\"); SPHStress(m)\n"
+      "-- Load it in a scene with: local m = load_material(\"this file\"); SPHStress(m)\n"
+      "-- (mdsph run ... --lua-path THIS_FOLDER unless it lies in the scene's folder)\n"
       "return { E = %.6g * units.GPa, nu = %.6g, sigma_y = %.6g * units.GPa,\n"
       "         %s }\n",
       source.c_str(), f.mode.c_str(), f.convention.c_str(), f.eps_y, f.rms, f.E, f.nu, f.sigma_y,

@@ -18,9 +18,11 @@ namespace mdsph {
 const char* const kUsage =
     "usage: mdsph run SCENE.lua [--out DIR] [--steps N] [--set NAME=VALUE]... [--threads N]\n"
     "                 [--checkpoint-every N] [--restart CHECKPOINT] [--overwrite]\n"
-    "       mdsph plan SCENE.lua [--set NAME=VALUE]...\n"
+    "                 [--lua-path DIR]... [--trust-scene]\n"
+    "       mdsph plan SCENE.lua [--set NAME=VALUE]... [--lua-path DIR]... [--trust-scene]\n"
     "       mdsph batch SCENE.lua --table FILE [--jobs N] [--out DIR] [--collect COL,...]\n"
     "                 [--set NAME=VALUE]... [--steps N] [--threads N] [--overwrite]\n"
+    "                 [--lua-path DIR]... [--trust-scene]\n"
     "       mdsph calibrate HISTORY.csv [--mode uniaxial_strain|uniaxial_stress]\n"
     "                 [--hardening swift|ludwik|linear] [--convention paper|consistent]\n"
     "                 [--max-strain X] [--material FILE.lua]\n"

@@ -26,6 +26,7 @@
 #include "engine/app/batch.hpp"
 #include "engine/app/commands.hpp"
 #include "engine/core/errors.hpp"
+#include "engine/core/input_file.hpp"
 #include "engine/io/checkpoint.hpp"
 #include "engine/io/output_files.hpp"
 
@@ -44,6 +45,7 @@ struct Options {
   std::string scene, table, collect;
   std::filesystem::path out;
   std::vector<std::string> sets;
+  SceneOptions lua;  // --lua-path DIR..., --trust-scene: passed on to every run
   std::optional<long> steps;
   int jobs = 1, threads = 0;
   bool overwrite = false;
@@ -108,6 +110,8 @@ pid_t launch(const Options& o, const RowState& row, int threads, const std::file
       argv.insert(argv.end(), {"--set", s});
   }
   if (row.rerun) argv.push_back("--overwrite");
+  for (const auto& d : o.lua.lua_paths) argv.insert(argv.end(), {"--lua-path", d});
+  if (o.lua.trust_scene) argv.push_back("--trust-scene");
   const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw IOError("cannot write " + log.string() + ": " + std::strerror(errno));
   std::vector<char*> cargv;
@@ -197,6 +201,7 @@ Options parse(const std::vector<std::string>& args, std::ostream& out, bool& hel
       "steps,n", po::value<long>(), "number of steps of every run (overrides the scene)")(
       "threads,t", po::value<int>(), "OpenMP threads of each run (default: cores / jobs)")(
       "overwrite", "run every row again, also those that finished in an earlier batch");
+  add_lua_options(opts);
   po::options_description hidden;
   hidden.add_options()("command", po::value<std::string>())("scene", po::value<std::string>());
   po::options_description all;
@@ -222,6 +227,9 @@ Options parse(const std::vector<std::string>& args, std::ostream& out, bool& hel
     throw ConfigError(
         "batch: missing --table FILE (first line parameter names, then one row per run)");
   o.scene = resolve_scene_path(vm["scene"].as<std::string>());
+  require_regular_file(o.scene, "the scene file");
+  read_lua_options(vm, o.lua);
+  (void)lua_roots(o.scene, o.lua);  // a --lua-path that is not a folder: refused here
   o.table = vm["table"].as<std::string>();
   o.jobs = vm["jobs"].as<int>();
   if (o.jobs < 1 || o.jobs > max_threads())

@@ -18,12 +18,27 @@ int max_threads() {
   return kThreadsPerCore * std::max(1, omp_get_num_procs());
 }
 
+void add_lua_options(po::options_description& opts) {
+  opts.add_options()("lua-path", po::value<std::vector<std::string>>()->composing(),
+                     "a folder whose .lua files the scene may read with dofile/loadfile/"
+                     "load_material, besides its own folder and the shipped scenes' (repeatable)")(
+      "trust-scene",
+      "let the scene's dofile/loadfile/load_material read .lua files anywhere (still Lua source "
+      "text only)");
+}
+
+void read_lua_options(const po::variables_map& vm, SceneOptions& options) {
+  if (vm.count("lua-path")) options.lua_paths = vm["lua-path"].as<std::vector<std::string>>();
+  options.trust_scene = vm.count("trust-scene") > 0;
+}
+
 void add_scene_options(po::options_description& opts) {
   opts.add_options()("out,o", po::value<std::string>(), "output folder (default out/<scene name>)")(
       "steps,n", po::value<long>(), "number of steps (overrides the scene)")(
       "set,s", po::value<std::vector<std::string>>()->composing(),
       "override a scene parameter: --set name=value (repeatable)")(
       "threads,t", po::value<int>(), "OpenMP threads (default: all cores)");
+  add_lua_options(opts);
 }
 
 void add_run_options(po::options_description& opts) {
@@ -69,6 +84,8 @@ SceneArgs scene_args(const std::string& scene_path, const po::variables_map& vm)
       a.options.sets[kv.substr(0, eq)] = kv.substr(eq + 1);
     }
   if (vm.count("steps")) a.options.steps = vm["steps"].as<long>();
+  read_lua_options(vm, a.options);
+  (void)lua_roots(a.scene_path, a.options);  // a --lua-path that is not a folder: refused here
   if (vm.count("threads")) {
     a.threads = vm["threads"].as<int>();
     const int most = max_threads();

@@ -1,6 +1,6 @@
 // The command-line options that `mdsph run` and `mdsph plan` share: --out, --steps,
-// --set NAME=VALUE (repeatable) and --threads, read into a SceneArgs, and the loading of the
-// scene they name.
+// --set NAME=VALUE (repeatable), --threads, --lua-path DIR (repeatable) and --trust-scene, read
+// into a SceneArgs, and the loading of the scene they name.
 #pragma once
 
 #include <filesystem>
@@ -20,9 +20,9 @@ namespace mdsph {
 struct SceneArgs {
   std::string scene_path;                 // as found by resolve_scene_path
   std::vector<std::string> command_line;  // "mdsph" and its arguments, for run.json
-  SceneOptions options;                   // --set NAME=VALUE..., --steps N
-  std::filesystem::path out_dir;          // --out DIR, default out/<scene file name without .lua>
-  int threads = 0;                        // --threads N; 0: OpenMP's default (all cores)
+  SceneOptions options;  // --set NAME=VALUE..., --steps N, --lua-path DIR..., --trust-scene
+  std::filesystem::path out_dir;  // --out DIR, default out/<scene file name without .lua>
+  int threads = 0;                // --threads N; 0: OpenMP's default (all cores)
   // `mdsph run` only:
   long checkpoint_every = 0;                     // --checkpoint-every N (steps; 0 = off)
   std::optional<std::filesystem::path> restart;  // --restart CHECKPOINT
@@ -37,8 +37,13 @@ void add_run_options(boost::program_options::options_description& opts);
 inline constexpr int kThreadsPerCore = 4;
 int max_threads();
 
-// Adds --out, --steps, --set and --threads to `opts` (in that order: --help lists them so).
+// Adds --out, --steps, --set, --threads, --lua-path and --trust-scene to `opts` (in that order:
+// --help lists them so).
 void add_scene_options(boost::program_options::options_description& opts);
+// Adds --lua-path DIR (repeatable) and --trust-scene: what the scene's dofile/loadfile may read
+// (lua/sandbox.cpp). `mdsph batch` adds them too and passes them on to its runs.
+void add_lua_options(boost::program_options::options_description& opts);
+void read_lua_options(const boost::program_options::variables_map& vm, SceneOptions& options);
 
 // The scene file a command names: `given` when that file exists (or, without an extension,
 // `given`.lua); otherwise, for a bare name such as `nanoindent` or `nanoindent.lua`, the shipped

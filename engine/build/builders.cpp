@@ -2,14 +2,17 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <numeric>
 #include <random>
 #include <sstream>
+#include <unordered_map>
 
 #include "engine/core/errors.hpp"
+#include "engine/core/input_file.hpp"
 #include "engine/core/units.hpp"
 
 namespace mdsph {
@@ -162,6 +165,7 @@ std::vector<double> numbers(const std::string& text, std::size_t expected, const
 
 std::size_t read_extended_xyz(Scene& scene, const std::string& path, Kind kind,
                               const std::map<std::string, double>& masses) {
+  require_regular_file(path, "extended-XYZ file");
   std::ifstream in(path);
   if (!in) throw ConfigError("cannot open extended-XYZ file '" + path + "'");
   return read_extended_xyz(scene, in, path, kind, masses);
@@ -181,6 +185,8 @@ std::size_t read_extended_xyz(Scene& scene, std::istream& in, const std::string&
     std::string rest;
     if (!(is >> n) || n < 0 || (is >> rest))
       throw ConfigError("line 1 must be the number of atoms, got \"" + line + "\"", where(1));
+    if (n == 0)
+      throw ConfigError("the file has 0 atoms (line 1); give at least one atom", where(1));
   }
   if (!std::getline(in, line)) throw ConfigError("missing comment line (Lattice=...)", where(2));
   auto kv = parse_header(line);
@@ -219,7 +225,7 @@ std::size_t read_extended_xyz(Scene& scene, std::istream& in, const std::string&
   // velo 3); other columns are skipped, whatever their count (1 to kMaxCount).
   const std::string props = kv.count("properties") ? kv["properties"] : "species:S:1:pos:R:3";
   constexpr long kMaxCount = 1000;
-  int col = 0, c_species = -1, c_pos = -1, c_mass = -1, c_velo = -1;
+  int col = 0, c_species = -1, c_pos = -1, c_mass = -1, c_velo = -1, c_id = -1;
   {
     std::vector<std::string> parts;
     std::stringstream ss(props);
@@ -249,6 +255,7 @@ std::size_t read_extended_xyz(Scene& scene, std::istream& in, const std::string&
       if (nm == "pos") c_pos = need(3);
       if (nm == "mass" || nm == "masses") c_mass = need(1);
       if (nm == "velo" || nm == "vel" || nm == "velocities") c_velo = need(3);
+      if (nm == "id") c_id = need(1);
       col += int(count);
       if (col > kMaxCount)
         throw ConfigError("Properties: more than " + std::to_string(kMaxCount) + " columns",
@@ -265,7 +272,8 @@ std::size_t read_extended_xyz(Scene& scene, std::istream& in, const std::string&
     if (!(scene.box.hi[a] > scene.box.lo[a]) || !std::isfinite(scene.box.lo[a]) ||
         !std::isfinite(scene.box.hi[a]))
       throw ConfigError("Lattice lengths must be positive and the box finite", where(2));
-  long l = 2;  // line number of the last line read
+  long l = 2;                                            // line number of the last line read
+  std::unordered_map<long long, long> first_line_of_id;  // id column: line of each id
   for (long i = 0; i < n; ++i) {
     ++l;
     if (!std::getline(in, line))
@@ -284,6 +292,11 @@ std::size_t read_extended_xyz(Scene& scene, std::istream& in, const std::string&
       throw ConfigError("expected " + std::to_string(col) + " columns (" + props + "), got " +
                             std::to_string(tok.size()),
                         where(l));
+    if (int(tok.size()) > col)
+      throw ConfigError(std::to_string(tok.size()) + " columns, more than the " +
+                            std::to_string(col) + " that Properties declares (" + props +
+                            "); declare every column in Properties (name:type:count)",
+                        where(l));
     auto num = [&](int c) {
       char* end = nullptr;
       const double d = std::strtod(tok[c].c_str(), &end);
@@ -292,11 +305,29 @@ std::size_t read_extended_xyz(Scene& scene, std::istream& in, const std::string&
                           where(l));
       return d;
     };
+    if (c_id >= 0) {
+      const std::string& s = tok[c_id];
+      char* end = nullptr;
+      errno = 0;
+      const long long id = std::strtoll(s.c_str(), &end, 10);
+      if (s.empty() || *end != '\0' || errno == ERANGE)
+        throw ConfigError(
+            "column " + std::to_string(c_id + 1) + " (id) is not a whole number: '" + s + "'",
+            where(l));
+      if (const auto [it, fresh] = first_line_of_id.emplace(id, l); !fresh)
+        throw ConfigError("atom id " + s + " appears twice (first at line " +
+                              std::to_string(it->second) + "); ids must be unique",
+                          where(l));
+    }
     const std::string& sp = tok[c_species];
     double m = 0;
-    if (c_mass >= 0)
+    if (c_mass >= 0) {
       m = num(c_mass);
-    else if (masses.count(sp))
+      if (!(m > 0))
+        throw ConfigError("mass must be > 0 amu, got " + tok[c_mass] + " (column " +
+                              std::to_string(c_mass + 1) + ", mass)",
+                          where(l));
+    } else if (masses.count(sp))
       m = masses.at(sp);
     else
       m = standard_mass(sp);

@@ -41,11 +41,14 @@ void assign_velocities(Scene& scene, double temperature, std::uint64_t seed,
 // moves with its particle. For benchmarks of memory locality (CellBinner sorts them back).
 void shuffle_particles(Scene& scene, std::uint64_t seed);
 
-// Extended XYZ: line 1 N; line 2 with Lattice="..." (orthorhombic), optional Origin="...",
-// Properties=species:S:1:pos:R:3 (other columns allowed after pos), pbc="T T F". Sets the box and
-// appends the atoms. Masses by species from `masses` or a built-in table. ConfigError on bad
+// Extended XYZ: line 1 N (at least 1); line 2 with Lattice="..." (orthorhombic), optional
+// Origin="...", Properties=species:S:1:pos:R:3 (other columns, declared there, allowed; mass:R:1,
+// velo:R:3 and id:I:1 are read), pbc="T T F". Sets the box and appends the atoms. Masses by
+// species from `masses` or a built-in table (a mass column: every mass > 0). ConfigError on bad
 // input, with file:line: among others an atom count on line 1 that disagrees with the atom lines
-// (fewer lines, or more non-blank lines after them: one frame only).
+// (fewer lines, or more non-blank lines after them: one frame only), an atom line with more or
+// fewer columns than Properties declares, an id of the id column that appears twice. The path
+// must name a regular file (require_regular_file).
 std::size_t read_extended_xyz(Scene& scene, const std::string& path, Kind kind,
                               const std::map<std::string, double>& masses);
 // The same from a stream; `path` names it in the messages.

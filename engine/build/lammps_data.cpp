@@ -14,6 +14,7 @@
 
 #include "engine/build/setup_checks.hpp"
 #include "engine/core/errors.hpp"
+#include "engine/core/input_file.hpp"
 
 namespace mdsph {
 
@@ -118,6 +119,7 @@ std::array<char, 3> parse_lammps_boundary(const std::string& letters, const std:
 
 LammpsDataResult read_lammps_data(Scene& scene, const std::string& path,
                                   const LammpsDataOptions& options) {
+  require_regular_file(path, "LAMMPS data file");
   std::ifstream in(path);
   if (!in) throw ConfigError("cannot open LAMMPS data file '" + path + "'");
   return read_lammps_data(scene, in, path, options);

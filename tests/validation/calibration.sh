@@ -15,7 +15,7 @@ for conv in paper consistent; do
   ./build/mdsph calibrate "$OUT/md/history.csv" --hardening "$HARD" --convention "$conv" \
     --material "$OUT/$conv/material.lua" | tee "$OUT/$conv/table1.md"
   ./build/mdsph run scenes/tension_sph.lua --out "$OUT/$conv/sph" --overwrite --set strain=0.04 \
-    --set material="$OUT/$conv/material.lua" > "$OUT/$conv/sph.log" 2>&1
+    --set material="$OUT/$conv/material.lua" --lua-path "$OUT/$conv" > "$OUT/$conv/sph.log" 2>&1
   /usr/bin/python3 viz/plot_calibration.py "$OUT/md" "$OUT/$conv/sph" "$OUT/$conv/calibration.png" \
     --material "$OUT/$conv/material.lua" | tee -a "$OUT/$conv/table1.md"
 done
