@@ -197,15 +197,16 @@ TEST_CASE("scene sandbox: a syntax error of a loaded file, and prelude errors at
   write(dir / "broken.lua", "return {\n");
   write(dir / "uses_broken.lua",
         "local x = 1\ndofile(\"" + (dir / "broken.lua").string() + "\")\n");
+  // (Lua shortens the loaded file's name in its syntax message to its last 60 characters.)
   std::string m = load_error((dir / "uses_broken.lua").string());
-  CHECK(m.find((dir / "uses_broken.lua").string() + ":2: dofile: " + (dir / "broken.lua").string() +
-               ":2:") == 0);
+  CHECK(m.find((dir / "uses_broken.lua").string() + ":2: dofile: ") == 0);
+  CHECK(m.find("broken.lua:2:") != std::string::npos);
   // loadfile returns nil and the message for a syntax error (as Lua's does).
   write(dir / "loadfile.lua", "local f, err = loadfile(\"" + (dir / "broken.lua").string() +
                                   "\")\nassert(f == nil)\nerror(err, 0)\n");
   m = load_error((dir / "loadfile.lua").string());
-  CHECK(m.find((dir / "loadfile.lua").string() +
-               ":1: loadfile: " + (dir / "broken.lua").string()) == 0);
+  CHECK(m.find((dir / "loadfile.lua").string() + ":1: loadfile: ") == 0);
+  CHECK(m.find("broken.lua:2:") != std::string::npos);
   // A helper file the scene loads calls a prelude helper, which calls another: the error names
   // the helper file's line (the first frame outside the prelude), not the prelude's.
   write(
