@@ -85,12 +85,14 @@ std::string read_lua_file(lua_State* L, const std::string& fn, const std::string
                         "; give --lua-path DIR to allow another folder (or --trust-scene to "
                         "allow any)");
   }
-  try {
-    require_regular_file(name, "Lua file");
-  } catch (const ConfigError& e) {
-    throw ConfigError(fn + ": " + e.what());
-  }
-  std::ifstream in(name, std::ios::binary);
+  // The file checked and read is the canonical path that was compared (not `name` again).
+  const std::string file = canon.empty() ? name : canon.string();
+  if (const std::string kind = input_file_kind(file); kind == "missing")
+    throw ConfigError(fn + ": cannot open Lua file '" + name + "': no such file");
+  else if (!kind.empty())
+    throw ConfigError(fn + ": Lua file '" + name + "' is " + kind +
+                      ": regular files only (give the path of a file)");
+  std::ifstream in(file, std::ios::binary);
   if (!in) throw ConfigError(fn + ": cannot open Lua file '" + name + "'");
   std::stringstream buf;
   buf << in.rdbuf();
