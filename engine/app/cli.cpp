@@ -3,6 +3,7 @@
 #include "engine/app/cli.hpp"
 
 #include <iostream>
+#include <new>
 
 #include <boost/program_options.hpp>
 
@@ -35,6 +36,11 @@ ExitReport describe_failure(const std::exception_ptr& e) {
     return {kExitNumerical, std::string("numerical failure: ") + n.what()};
   } catch (const IOError& i) {
     return {kExitIO, std::string("I/O error: ") + i.what()};
+  } catch (const std::bad_alloc&) {
+    return {kExitOutOfMemory,
+            "out of memory: an allocation failed (std::bad_alloc); the scene needs more memory "
+            "than this machine could give (fewer particles, a smaller cutoff, box or output "
+            "fields; `mdsph plan SCENE` shows the neighbour list and the allocated fields)"};
   } catch (const std::exception& x) {
     return {kExitBadInput, std::string("error: ") + x.what()};
   } catch (...) {
@@ -91,8 +97,8 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   if (vm.count("help")) {
     out << kUsage << "\n"
         << opts
-        << "\nExit status: 0 ok, 1 a batch row failed, 2 bad input, 3 numerical failure, 4 I/O error, 130 SIGINT, 143 "
-           "SIGTERM.\n";
+        << "\nExit status: 0 ok, 1 a batch row failed, 2 bad input, 3 numerical failure, 4 I/O "
+           "error, 5 out of memory, 130 SIGINT, 143 SIGTERM.\n";
     return kExitOk;
   }
   if (vm.count("version")) {

@@ -22,6 +22,8 @@ static_assert(sizeof(Vec3) == 3 * sizeof(double) && sizeof(Sym6) == 6 * sizeof(d
               "the checks read tensor fields as flat arrays of doubles");
 
 constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+// The length max_displacement multiplies when the neighbour-list skin is 0 (Å).
+constexpr double kSkinZeroScale = 1.0;
 
 // x - x is 0 for a finite x and NaN otherwise, and a sum with a NaN term is NaN: one pass with
 // eight independent sums (vectorised), no branch per value.
@@ -80,8 +82,9 @@ ParamSchema Watchdog::schema() {
       p_bool("enabled", true, "false: no checks at all"),
       p_real("max_displacement", 1.0, 0.0, {}, "",
              "largest displacement of a particle in one step, as a fraction of the "
-             "neighbour-list skin (CellBinner{skin}; 1 Å without a CellBinner; the minimum "
-             "image along periodic axes); 0 = off"),
+             "neighbour-list skin (CellBinner{skin}; 1 Å without a CellBinner or with skin = 0, "
+             "whose list is rebuilt at every step in which anything moved; the minimum image "
+             "along periodic axes); 0 = off"),
       p_bool("box", true, "stop when a particle leaves the box along a non-periodic axis"),
       p_real("box_margin", 0.0, 0.0, {}, "Å", "distance outside the box tolerated by `box`"),
       p_real("density_min", 0.5, 0.0, {}, "",
@@ -269,7 +272,11 @@ void Watchdog::step(Scene& scene) {
   const bool per[3] = {box.periodic[0], box.periodic[1], box.periodic[2]};
   const bool any_open = box_ && !(per[0] && per[1] && per[2]);
   const Vec3 lo = box.lo - Vec3::Constant(box_margin_), hi = box.hi + Vec3::Constant(box_margin_);
-  const double limit = max_displacement_ * scene.neighbors.skin, limit2 = limit * limit;
+  // A list with skin 0 is rebuilt at every step in which anything moved (NeighborList::
+  // needs_rebuild), so it is never stale: the check then measures in the 1 Å of a scene without
+  // a CellBinner instead of tripping at the first move.
+  const double skin = scene.neighbors.skin > 0 ? scene.neighbors.skin : kSkinZeroScale;
+  const double limit = max_displacement_ * skin, limit2 = limit * limit;
   // Only between consecutive steps: a second look at the same step (the step-0 pass after
   // setup, a test that moves particles by hand and runs the engines again) compares nothing.
   const bool moves = max_displacement_ > 0 && scene.step == previous_step_ + 1;
@@ -307,9 +314,11 @@ void Watchdog::step(Scene& scene) {
     const std::size_t i = found.moved;
     trip(scene, i, movers(scene, i),
          "moved " + fmt(displacement(i).norm()) + " Å in one step (dt = " + fmt(scene.dt) +
-             " ps), more than max_displacement = " + fmt(max_displacement_) + " x skin " +
-             fmt(scene.neighbors.skin) + " Å = " + fmt(limit) + " Å; position " +
-             fmt(x[i].data(), 3) + " Å, velocity " + fmt(ps.v()[i].data(), 3) + " Å/ps");
+             " ps), more than max_displacement = " + fmt(max_displacement_) +
+             (scene.neighbors.skin > 0 ? " x skin " + fmt(skin) + " Å"
+                                       : std::string(" x 1 Å (the neighbour-list skin is 0)")) +
+             " = " + fmt(limit) + " Å; position " + fmt(x[i].data(), 3) + " Å, velocity " +
+             fmt(ps.v()[i].data(), 3) + " Å/ps");
   }
   if (found.outside != kNone) {
     const std::size_t i = found.outside;

@@ -7,6 +7,8 @@
 //                      writes or provides of the field, or, for position and velocity, the
 //                      engines that move the particle)
 //   displacement       |x(step) - x(step - 1)| > max_displacement x the neighbour-list skin
+//                      (x 1 Å without a CellBinner, or with skin 0: that list is rebuilt at
+//                      every step in which anything moved, so no displacement makes it stale)
 //   box                outside the box (beyond box_margin) along a non-periodic axis
 //   density            SPH particles: rho / rho0 outside [density_min, density_max]
 //   energy             kinetic + potential energy rising by more than energy_jump x (K + |U|)

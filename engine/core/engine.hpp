@@ -94,7 +94,11 @@ class FieldAccess {
   void computes_pairs(std::string key) { pair_sets_.push_back(std::move(key)); }
   // An optional output, computed only on steps where an engine that reads it runs.
   void provides(std::string_view field) { provides_.emplace_back(field); }
-  void needs_neighbors(double cutoff) { cutoff_ = cutoff > cutoff_ ? cutoff : cutoff_; }
+  // The neighbour cutoff the engine needs; `param` names the parameter it comes from ("cutoff"),
+  // for messages about the list's size (empty: the engine's neighbour cutoff).
+  void needs_neighbors(double cutoff, std::string_view param = {}) {
+    if (cutoff > cutoff_) cutoff_ = cutoff, cutoff_param_ = param;
+  }
   // Who moves which particles: an engine that places a group itself (RigidDriver), and a time
   // integrator that moves every particle except the groups it holds. The pipeline checks that
   // no integrator moves a placed group.
@@ -127,6 +131,7 @@ class FieldAccess {
   const std::vector<std::string>& pair_sets() const { return pair_sets_; }
   const std::vector<std::string>& provides() const { return provides_; }
   double neighbor_cutoff() const { return cutoff_; }
+  const std::string& neighbor_cutoff_param() const { return cutoff_param_; }
   const std::vector<std::string>& placed_groups() const { return placed_groups_; }
   bool integrates() const { return integrates_; }
   const std::vector<std::string>& held_groups() const { return held_groups_; }
@@ -140,6 +145,7 @@ class FieldAccess {
   bool integrates_ = false;
   bool does_work_ = false;
   double cutoff_ = 0.0;
+  std::string cutoff_param_;
 };
 
 class Engine {

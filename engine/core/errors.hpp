@@ -11,7 +11,10 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitSomeRowsFailed = 1;  // mdsph batch: a row's run failed (summary.csv)
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitNumerical = 3;
-inline constexpr int kExitIO = 4;             // a write or read of an output/checkpoint failed
+inline constexpr int kExitIO = 4;  // a write or read of an output/checkpoint failed
+// An allocation failed (std::bad_alloc) beyond what the set-up estimates caught
+// (engine/neighbor/list_memory.hpp refuses a neighbour list larger than the memory, exit 2).
+inline constexpr int kExitOutOfMemory = 5;
 inline constexpr int kExitInterrupted = 130;  // SIGINT (128 + 2)
 inline constexpr int kExitTerminated = 143;   // SIGTERM (128 + 15)
 

@@ -9,6 +9,7 @@
 
 #include "engine/check/watchdog.hpp"  // every run has a Watchdog (engine/check/watchdog.hpp)
 #include "engine/core/errors.hpp"
+#include "engine/io/history.hpp"  // the fixed columns of History (check_history_columns)
 
 namespace mdsph {
 
@@ -169,8 +170,15 @@ void Pipeline::setup(Scene& scene) {
     }
     for (const auto& f : acc.writes()) available.insert(f), used.insert(f);
     for (const auto& f : acc.provides()) provided.insert(f);
-    if (acc.neighbor_cutoff() > 0)
-      scene.neighbors.cutoff = std::max(scene.neighbors.cutoff, acc.neighbor_cutoff());
+    if (acc.neighbor_cutoff() > scene.neighbors.cutoff) {
+      scene.neighbors.cutoff = acc.neighbor_cutoff();
+      const std::string& param = acc.neighbor_cutoff_param();
+      scene.neighbors.cutoff_source = param.find('{') != std::string::npos
+                                          ? param + " (for " + e.name() + ")"
+                                      : param.empty() ? e.name() + " (its neighbour cutoff)"
+                                                      : e.name() + "{" + param + "}";
+      scene.neighbors.cutoff_origin = e.origin();
+    }
   }
   // Optional outputs are allocated and computed only when an engine reads them.
   for (const auto& f : used) {
@@ -185,9 +193,31 @@ void Pipeline::setup(Scene& scene) {
   }
   for (auto& e : engines_) {
     const long perms = scene.particles.permutations();
+    scene.setting_up = where(*e);           // the source of the observables it registers
     located(*e, [&] { e->setup(scene); });  // CellBinner sorts the particles here
     if (scene.particles.permutations() != perms) reordered(scene);
   }
+  scene.setting_up.clear();
+  check_history_columns(scene);
+}
+
+// History writes fixed columns (step, time, energies, momenta) before the observables: an
+// observable of the same name would make two columns of one name.
+void Pipeline::check_history_columns(const Scene& scene) const {
+  const Engine* history = nullptr;
+  for (const auto& e : engines_)
+    if (e->name() == "History") history = e.get();
+  if (!history) return;
+  std::set<std::string> fixed;
+  std::stringstream header(History::header());
+  for (std::string column; std::getline(header, column, ',');) fixed.insert(column);
+  for (const auto& o : scene.observables)
+    if (fixed.count(o.name))
+      throw ConfigError("the history column '" + o.name + "' is reported by " + o.source +
+                            " and is also one of the columns " + where(*history) +
+                            " always writes (" + History::header() +
+                            "); every history column needs a unique name",
+                        history->origin());
 }
 
 void Pipeline::update_demand(Scene& scene) {

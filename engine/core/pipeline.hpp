@@ -52,6 +52,7 @@ class Pipeline {
     double ns = 0;
   };
   void declare(const Scene& scene);
+  void check_history_columns(const Scene& scene) const;  // observables vs History's columns
   void check_wiring() const;  // one owner per field, output file and pair interaction
   void pass(Scene& scene, bool pre);
   void update_demand(Scene& scene);

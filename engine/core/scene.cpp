@@ -15,8 +15,14 @@ std::uint32_t Scene::group_bit(const std::string& name) {
 
 std::size_t Scene::register_observable(const std::string& name) {
   for (const auto& o : observables)
-    if (o.name == name) throw ConfigError("two engines report the observable '" + name + "'");
-  observables.push_back({name, 0.0});
+    if (o.name == name)
+      throw ConfigError(
+          "the history column '" + name + "' is reported by " +
+          (o.source.empty() ? std::string("another engine") : o.source) +
+          (setting_up.empty() ? std::string(" and by this engine") : " and by " + setting_up) +
+          "; every history column needs a unique name (give the engines different "
+          "names, e.g. Probe{name = ...})");
+  observables.push_back({name, 0.0, setting_up});
   return observables.size() - 1;
 }
 
@@ -27,6 +33,20 @@ std::uint32_t Scene::find_group(const std::string& name) const {
   std::string valid = "all";
   for (const auto& g : group_names) valid += ", " + g;
   throw ConfigError("unknown group '" + name + "'; defined groups: " + valid);
+}
+
+std::size_t Scene::group_size(std::uint32_t mask) const {
+  if (mask == 0) return particles.size();
+  std::size_t n = 0;
+  for (std::uint32_t g : particles.group()) n += (g & mask) != 0;
+  return n;
+}
+
+std::uint32_t Scene::find_nonempty_group(const std::string& name, const std::string& why) const {
+  const std::uint32_t mask = find_group(name);
+  if (group_size(mask) == 0)
+    throw ConfigError("group '" + name + "' is empty (no particle selected at setup): " + why);
+  return mask;
 }
 
 void Scene::persist(StateIO& io) {

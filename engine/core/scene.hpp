@@ -19,6 +19,7 @@ namespace mdsph {
 struct Observable {
   std::string name;  // column name, with its unit: "indenter_force[eV/A]"
   double value = 0;
+  std::string source;  // the engine that registered it, "Probe (scene.lua:12)", for messages
 };
 
 struct Scene {
@@ -39,12 +40,22 @@ struct Scene {
   // declares writes("observables") registers its entries at setup (register_observable returns
   // a stable index) and writes observables[index].value when it runs.
   std::vector<Observable> observables;
+  // ConfigError when another engine registered the same name (naming both engines).
   std::size_t register_observable(const std::string& name);
+  // The engine whose setup runs now, "Name (file:line)" (set by the pipeline): the source of the
+  // observables it registers.
+  std::string setting_up;
 
   // Groups: bit k of the `group` field = membership of group_names[k]. "all" is implicit.
   std::vector<std::string> group_names;
   std::uint32_t group_bit(const std::string& name);         // creates the group if new
   std::uint32_t find_group(const std::string& name) const;  // ConfigError if unknown; 0 = all
+  // The number of particles in a group (mask from find_group; 0 = all).
+  std::size_t group_size(std::uint32_t mask) const;
+  // find_group, and a ConfigError "group 'NAME' is empty (no particle selected at setup): WHY"
+  // when it selects no particle. Groups are final at setup: the builder calls of the scene
+  // script (box, fcc, select, read_xyz, ...) have all run by then.
+  std::uint32_t find_nonempty_group(const std::string& name, const std::string& why) const;
 
   // Restart (engine/io/checkpoint.hpp): set while the run is being continued from a
   // checkpoint, so that writers continue their files instead of starting them.

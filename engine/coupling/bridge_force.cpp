@@ -87,8 +87,8 @@ void BridgeForce::declare(FieldAccess& access) const {
   access.writes("transition");
   if (ghost_ == Ghost::Initial) access.writes("ghost_force");
   access.reads("sph_wave_speed");  // set with the SPH stress by SPHStress or TLSPH
-  access.needs_neighbors(cutoff_);
-  access.needs_neighbors(access.sph().support());
+  access.needs_neighbors(cutoff_, "cutoff");
+  access.needs_neighbors(access.sph().support(), "the kernel support 2h of sph{}");
   access.computes_pairs("coupling forces of the MD-SPH pairs");
 }
 

@@ -52,12 +52,14 @@ void Integrator::declare(FieldAccess& access) const {
 void Integrator::setup(Scene& scene) {
   fixed_mask_ = moving_mask_ = 0;
   for (const auto& g : params().get_list("fixed")) {
-    const std::uint32_t bit = scene.find_group(g);
+    const std::uint32_t bit = scene.find_nonempty_group(
+        g, "Integrator{fixed} would hold nothing; select particles into it or remove it");
     if (bit == 0) throw ConfigError("Integrator: fixing group 'all' would freeze everything");
     fixed_mask_ |= bit;
   }
   for (const auto& g : params().get_list("moving")) {
-    const std::uint32_t bit = scene.find_group(g);
+    const std::uint32_t bit = scene.find_nonempty_group(
+        g, "Integrator{moving} would drive nothing; select particles into it or remove it");
     if (bit == 0) throw ConfigError("Integrator: group 'all' cannot be 'moving'");
     moving_mask_ |= bit;
   }

@@ -50,7 +50,9 @@ void RigidDriver::setup(Scene& scene) {
   for (std::size_t i = 0; i < x.size(); ++i)
     if (scene.particles.group()[i] & mask_) members_.push_back(i), r0_.push_back(x[i] - centre0_);
   if (members_.empty())
-    throw ConfigError("RigidDriver: group '" + params().get_string("group") + "' is empty");
+    throw ConfigError("RigidDriver: group '" + params().get_string("group") +
+                      "' is empty (no particle selected at setup): there is no rigid body to "
+                      "drive (its torque columns would read 0)");
   t0_ = scene.time;
   for (int k = 0; k < 3; ++k)
     obs_[k] = scene.register_observable(name() + "_torque_" + "xyz"[k] + "[eV]");

@@ -51,7 +51,9 @@ void Probe::declare(FieldAccess& access) const {
 }
 
 void Probe::setup(Scene& scene) {
-  mask_ = scene.find_group(group_);
+  mask_ = scene.find_nonempty_group(
+      group_, "a Probe over it would report " + std::string(reduce_ == "max" ? "-inf" : "0") +
+                  " instead of a " + reduce_ + "; select particles into it or probe another group");
   field_info_ = io::output_field(field_, "Probe");
   slots_.clear();
   std::string unit = "[";

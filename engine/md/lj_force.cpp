@@ -40,7 +40,7 @@ void LJForce::declare(FieldAccess& access) const {
   access.accumulates("force");
   access.provides("potential_energy");
   access.provides("stress");
-  access.needs_neighbors(cutoff_);
+  access.needs_neighbors(cutoff_, "cutoff");
   access.computes_pairs("LJ forces of the MD-MD pairs");
 }
 

@@ -6,12 +6,16 @@
 
 #include "engine/core/errors.hpp"
 #include "engine/core/scene.hpp"
+#include "engine/neighbor/list_memory.hpp"
 #include "engine/neighbor/spatial_sort.hpp"
 
 namespace mdsph {
 
 ParamSchema CellBinner::schema() {
-  return {p_real("skin", 1.0, 0.0, 10.0, "Å", "Verlet skin added to the largest cutoff"),
+  return {p_real("skin", 1.0, 0.0, 10.0, "Å",
+                 "Verlet skin added to the largest cutoff. 0 is valid: the list is then rebuilt "
+                 "at every step in which any particle moved (exact, but a rebuild per step), and "
+                 "the Watchdog's displacement check measures in 1 Å instead of the skin"),
           p_int("sort_every", 0, 0, {}, "rebuilds",
                 "put the particles in Morton (spatial) order at setup and before every N-th "
                 "neighbour-list rebuild, the first one included (0 = never: particles keep the "
@@ -45,6 +49,10 @@ void CellBinner::setup(Scene& scene) {
   const Vec3 L = scene.box.length();
   for (int a = 0; a < 3; ++a)
     if (!(L[a] > 0)) throw ConfigError("the box has zero or negative length along an axis");
+  // Before anything is allocated: the list's cells, images and pairs must fit in memory.
+  check_list_memory(scene.box, scene.particles.x(), scene.neighbors.cutoff, skin_,
+                    scene.neighbors.cutoff_source, scene.neighbors.cutoff_origin,
+                    physical_memory_bytes());
   // Sorted before the engines after this one set up, so that what they derive at setup (TLSPH's
   // reference pairs) is in spatial order too.
   if (sort_every_ > 0) sort(scene);
@@ -71,7 +79,6 @@ void CellBinner::step(Scene& scene) {
   ++rebuilds_;
   scene.neighbors.build(scene.box, x, omp_get_max_threads());
 }
-
 
 void CellBinner::persist(Scene&, StateIO& io) {
   io("rebuilds", rebuilds_);

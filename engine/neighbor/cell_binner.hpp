@@ -17,7 +17,10 @@ class CellBinner : public Engine {
       "rebuilt when a particle has moved more than skin/2. Periodic per axis with explicit "
       "images, so boxes shorter than two cutoffs are exact. Sorts the particles into Morton "
       "(Z-curve) order at list rebuilds (sort_every), so that neighbours sit close in memory; "
-      "every field follows its particle, and outputs identify particles by id.";
+      "every field follows its particle, and outputs identify particles by id. At setup it "
+      "estimates the list's memory (cell grid, periodic image tables, pairs from the particles' "
+      "density and the list radius) and refuses (exit status 2) a list larger than the machine's "
+      "physical memory, naming the cutoff's parameter and what would fit.";
   static ParamSchema schema();
   explicit CellBinner(const ParamTable& p);
 

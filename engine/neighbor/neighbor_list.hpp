@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "engine/core/box.hpp"
@@ -22,6 +23,9 @@ class NeighborList {
  public:
   double cutoff = 0.0;  // largest interaction cutoff any engine asked for (Å)
   double skin = 1.0;    // Å
+  // Where the largest cutoff comes from, for messages: the parameter ("LJForce{cutoff}") and the
+  // scene's file:line of its engine (set by the pipeline with `cutoff`).
+  std::string cutoff_source, cutoff_origin;
   // When set (CellBinner{sph_pairs = false}): pairs of two SPH particles are left out (kind[i] ==
   // kind[j] == 1), for scenes whose SPH pairs are TLSPH's own reference pairs.
   const std::vector<int>* skip_sph_pairs_of = nullptr;
@@ -32,7 +36,8 @@ class NeighborList {
   // Bin, wrap positions into the box along periodic axes, and rebuild the list.
   void build(const Box& box, std::vector<Vec3>& x, int threads);
   // True when the list is stale: never built, particle count changed, or some particle moved
-  // more than skin/2 since the last build.
+  // more than skin/2 since the last build (with skin 0: moved at all, so the list is rebuilt at
+  // every step in which anything moves).
   bool needs_rebuild(const std::vector<Vec3>& x) const;
 
   // After the box lengths changed (BoxDeform): recompute the image shift vectors. The listed

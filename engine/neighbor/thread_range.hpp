@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <exception>
 #include <vector>
 
 #include <omp.h>
@@ -20,15 +21,39 @@ inline IndexRange thread_range(std::size_t n, int t, int nt) {
   return {n * t / nt, n * (t + 1) / nt};
 }
 
+// An exception may not leave an OpenMP region (the runtime would call std::terminate): each
+// thread's body runs under capture(), and the first exception is rethrown after the region
+// (a std::bad_alloc in a list build becomes the out-of-memory exit status, not a crash).
+class ThreadExceptions {
+ public:
+  template <class Fn>
+  void capture(Fn&& fn) noexcept {
+    try {
+      fn();
+    } catch (...) {
+#pragma omp critical(mdsph_thread_exceptions)
+      if (!first_) first_ = std::current_exception();
+    }
+  }
+  void rethrow() const {
+    if (first_) std::rethrow_exception(first_);
+  }
+
+ private:
+  std::exception_ptr first_;
+};
+
 // body(t, begin, end) once on each of `threads` OpenMP threads, with the thread's share of n.
 template <class Body>
 void parallel_ranges(std::size_t n, int threads, Body&& body) {
+  ThreadExceptions errors;
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num();
     const IndexRange r = thread_range(n, t, omp_get_num_threads());
-    body(t, r.begin, r.end);
+    errors.capture([&] { body(t, r.begin, r.end); });
   }
+  errors.rethrow();
 }
 
 // The same over the rows of a pair list (row i holds entries row[i] .. row[i + 1]): each thread
@@ -37,6 +62,7 @@ void parallel_ranges(std::size_t n, int threads, Body&& body) {
 // The split depends only on the row offsets and the thread count.
 template <class Body>
 void parallel_row_ranges(const std::size_t* row, std::size_t n, int threads, Body&& body) {
+  ThreadExceptions errors;
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
@@ -47,8 +73,9 @@ void parallel_row_ranges(const std::size_t* row, std::size_t n, int threads, Bod
       const std::size_t target = row[0] + total * std::size_t(k) / std::size_t(nt);
       return std::size_t(std::lower_bound(row, row + n, target) - row);
     };
-    body(t, boundary(t), boundary(t + 1));
+    errors.capture([&] { body(t, boundary(t), boundary(t + 1)); });
   }
+  errors.rethrow();
 }
 
 // body(i) for every i < n: a loop over particles, each thread its contiguous share.

@@ -49,7 +49,7 @@ void SPHDensity::declare(FieldAccess& access) const {
   access.reads("neighbors");
   access.writes("density");
   if (couple_atoms_) access.writes("atom_norm");
-  access.needs_neighbors(access.sph().support());
+  access.needs_neighbors(access.sph().support(), "the kernel support 2h of sph{}");
 }
 
 void SPHDensity::setup(Scene& scene) {

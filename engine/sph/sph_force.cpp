@@ -64,7 +64,7 @@ void SPHForce::declare(FieldAccess& access) const {
   }
   access.reads("sph_wave_speed");      // viscosity and time-step guard
   access.provides("sph_pair_forces");  // on steps where a reader (TorqueScaling) runs
-  access.needs_neighbors(access.sph().support());
+  access.needs_neighbors(access.sph().support(), "the kernel support 2h of sph{}");
   access.computes_pairs("SPH forces of the SPH-SPH pairs");
 }
 

@@ -50,7 +50,7 @@ void SPHStress::declare(FieldAccess& access) const {
   access.provides("strain_rate");
   access.provides("spin");
   access.writes("sph_wave_speed");  // c0, cL from the material, at setup
-  access.needs_neighbors(access.sph().support());
+  access.needs_neighbors(access.sph().support(), "the kernel support 2h of sph{}");
 }
 
 void SPHStress::setup(Scene& scene) {

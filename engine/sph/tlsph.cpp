@@ -99,7 +99,7 @@ void TLSPH::declare(FieldAccess& access) const {
   if (mts_) access.writes("time_stride");
   // TLSPH keeps its own reference pairs; a CellBinner listed with it (coupled engines) builds
   // at least the kernel support.
-  access.needs_neighbors(access.sph().support());
+  access.needs_neighbors(access.sph().support(), "the kernel support 2h of sph{}");
   access.computes_pairs("SPH forces of the SPH-SPH pairs");
 }
 

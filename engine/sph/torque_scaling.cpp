@@ -72,13 +72,27 @@ void TorqueScaling::declare(FieldAccess& access) const {
 }
 
 void TorqueScaling::setup(Scene& scene) {
-  group_ = scene.find_group(params().get_string("group"));
+  group_ = scene.find_nonempty_group(params().get_string("group"),
+                                     "the body whose internal torque TorqueScaling removes would "
+                                     "have no pair (its torque column would read 0)");
   exclude_ = 0;
   for (const auto& g : params().get_list("exclude")) {
-    const std::uint32_t bit = scene.find_group(g);
+    const std::uint32_t bit = scene.find_nonempty_group(
+        g,
+        "excluding it from the body changes nothing (a misspelt selection?); remove it from "
+        "`exclude` or select particles into it");
     if (bit == 0) throw ConfigError("TorqueScaling: excluding group 'all' leaves no body");
     exclude_ |= bit;
   }
+  std::size_t body = 0;
+  const auto& g = scene.particles.group();
+  const auto& kind = scene.particles.kind();
+  for (std::size_t i = 0; i < g.size(); ++i)
+    body += kind[i] == 1 && (group_ == 0 || (g[i] & group_)) && !(g[i] & exclude_);
+  if (body == 0)
+    throw ConfigError("the body (the SPH particles of group '" + params().get_string("group") +
+                      "' not in `exclude`) is empty at setup: there is no internal torque to "
+                      "remove (its torque column would read 0)");
   obs_ = scene.register_observable(name() + "_torque[eV]");
 }
 
