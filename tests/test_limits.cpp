@@ -239,3 +239,21 @@ TEST_CASE("std::bad_alloc becomes exit status 5 with a message; a thread's excep
                                         }),
                     "from a thread");
 }
+
+TEST_CASE("a box whose cell grid alone exceeds the limit is named as the box") {
+  Box box;
+  box.hi = Vec3(1e6, 1e6, 1e6);  // 1024^3 cells of the 6 Å list radius: 16 GiB of offsets
+  const std::vector<Vec3> x = uniform(10, Vec3::Zero(), Vec3(20, 20, 20), 2);
+  const ListEstimate e = estimate_list(box, x, 6.0);
+  CHECK(e.cells[0] == 1024);
+  CHECK(e.cell_bytes > 16.0 * 1024 * 1024 * 1024);
+  try {
+    check_list_memory(box, x, 5.0, 1.0, "LJForce{cutoff}", "s.lua:4", 1024.0 * 1024 * 1024);
+    FAIL("no ConfigError");
+  } catch (const ConfigError& err) {
+    INFO(err.message());
+    CHECK(err.where().empty());  // the pipeline adds CellBinner's line
+    CHECK(has(err.what(), "cell grid 1024 x 1024 x 1024 = 16 GiB"));
+    CHECK(has(err.what(), "the box is too large"));
+  }
+}

@@ -104,10 +104,9 @@ void check_list_memory(const Box& box, const std::vector<Vec3>& x, double cutoff
       << num(e.images) << " entries = " << gib(e.image_bytes);
   const bool grid = e.cell_bytes >= e.pair_bytes + e.image_bytes;
   if (grid) {
-    // The grid has one cell per list radius along each axis, at most 1024.
-    msg << "; the box is too large for the list radius: give a smaller box (the cell grid has "
-           "one cell per "
-        << num(rl) << " Å along each axis) or a larger cutoff";
+    // build(): one cell per list radius along each axis, at most 1024.
+    msg << "; the box is too large: the cell grid has one cell per list radius (" << num(rl)
+        << " Å) along each axis, at most 1024; give a smaller box";
     throw ConfigError(msg.str());
   }
   // The largest radius that fits (the estimate grows with the radius), by bisection.
@@ -118,8 +117,8 @@ void check_list_memory(const Box& box, const std::vector<Vec3>& x, double cutoff
   }
   msg << "; the pairs grow with the radius cubed: ";
   if (lo > skin)
-    msg << "a cutoff of at most about " << num(round_down(lo - skin)) << " Å (with skin " << num(skin)
-        << " Å) would fit";
+    msg << "a cutoff of at most about " << num(round_down(lo - skin)) << " Å (with skin "
+        << num(skin) << " Å) would fit";
   else
     msg << "no cutoff would fit with these particles (list radius at most " << num(lo) << " Å)";
   throw ConfigError(
