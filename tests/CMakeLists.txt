@@ -113,3 +113,16 @@ if(SYSTEM_PYTHON3)
   set_tests_properties(accuracy_cost_quick PROPERTIES TIMEOUT 900
                        ENVIRONMENT OMP_WAIT_POLICY=passive)
 endif()
+
+# `ctest --test-dir build -L quick`: the inner loop, the entries that take seconds on a 2-core
+# machine (under a minute together): every unit-test file but the long physics ones, the CLI,
+# run-record, batch and output-safety scripts, the bad-input corpus.
+set(MDSPH_QUICK_TESTS batch builders calibration constitutive inputs lammps_data limits lj_kernel
+                      lj_lammps lj_lattice neighbor_list nve output pipeline registry run_record
+                      scenes setup_checks spatial_sort sph_kernel watchdog xyz_writer
+                      cli_exit_codes run_json batch_sweep disk_full output_safety bad_input)
+foreach(t IN LISTS MDSPH_QUICK_TESTS)
+  if(TEST ${t})
+    set_property(TEST ${t} APPEND PROPERTY LABELS quick)
+  endif()
+endforeach()

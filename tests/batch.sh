@@ -184,7 +184,7 @@ expect_in "a user's summary.csv message" "mine/summary.csv is in the output fold
 cmp -s "$tmp/mine/summary.csv" victim.orig && ok || bad "a user's summary.csv was overwritten"
 # Two batches started together on one folder: one runs, the other exits 2 at once naming it.
 printf 'cells temperature\n2 10\n2 20\n2 30\n2 40\n' >four.txt
-both=("$mdsph" batch "$scene" --table four.txt --out "$tmp/shared" --jobs 1 --threads 1 --set steps=400 --set vtk_every=0)
+both=("$mdsph" batch "$scene" --table four.txt --out "$tmp/shared" --jobs 1 --threads 1 --set steps=2000 --set vtk_every=0)
 "${both[@]}" >a.log 2>&1 &
 pa=$!
 "${both[@]}" >b.log 2>&1 &
@@ -202,7 +202,7 @@ grep -q "started" $loser && bad "two batches: the refused one started a row" || 
 B=$tmp/shared summary_check "two batches: the folder is consistent" \
   '[r["result"] for r in rows] == ["ok"] * 4' \
   'all(record(k)["status"] == 0 for k in (1, 2, 3, 4))' \
-  'all(int(hist(k)["step"]) == 400 for k in (1, 2, 3, 4))'
+  'all(int(hist(k)["step"]) == 2000 for k in (1, 2, 3, 4))'
 
 echo "batch: $pass passed, $fail failed"
 [[ $fail -eq 0 ]]

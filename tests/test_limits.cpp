@@ -240,20 +240,43 @@ TEST_CASE("std::bad_alloc becomes exit status 5 with a message; a thread's excep
                     "from a thread");
 }
 
-TEST_CASE("a box whose cell grid alone exceeds the limit is named as the box") {
+TEST_CASE("a huge box with few particles: the cell grid follows the particle count, exactly") {
   Box box;
-  box.hi = Vec3(1e6, 1e6, 1e6);  // 1024^3 cells of the 6 Å list radius: 16 GiB of offsets
-  const std::vector<Vec3> x = uniform(10, Vec3::Zero(), Vec3(20, 20, 20), 2);
+  box.hi = Vec3(1e6, 1e6, 1e6);  // 1024^3 cells of the 6 Å list radius would be 16 GiB
+  std::vector<Vec3> x = uniform(50, Vec3::Zero(), Vec3(20, 20, 20), 2);
   const ListEstimate e = estimate_list(box, x, 6.0);
-  CHECK(e.cells[0] == 1024);
-  CHECK(e.cell_bytes > 16.0 * 1024 * 1024 * 1024);
+  CHECK(e.cells[0] * e.cells[1] * e.cells[2] <= double(1 << 21));  // cap_cell_grid
+  CHECK(e.cell_bytes < 64.0 * 1024 * 1024);
+  CHECK_NOTHROW(check_list_memory(box, x, 5.0, 1.0, "LJForce{cutoff}", "s.lua:4",
+                                  1024.0 * 1024 * 1024));
+  // The list on the coarser grid is the exact one: every pair within the list radius, once.
+  NeighborList list;
+  list.cutoff = 5.0;
+  list.skin = 1.0;
+  const std::vector<Vec3> x0 = x;
+  list.build(box, x, 1);
+  std::size_t brute = 0;
+  for (std::size_t i = 0; i < x0.size(); ++i)
+    for (std::size_t j = i + 1; j < x0.size(); ++j) brute += (x0[i] - x0[j]).norm() < 6.0;
+  CHECK(brute > 0);
+  CHECK(list.pairs() == brute);
+  // A limit below even that grid still names the box.
   try {
-    check_list_memory(box, x, 5.0, 1.0, "LJForce{cutoff}", "s.lua:4", 1024.0 * 1024 * 1024);
+    check_list_memory(box, x, 5.0, 1.0, "LJForce{cutoff}", "s.lua:4", 1024.0 * 1024);
     FAIL("no ConfigError");
   } catch (const ConfigError& err) {
     INFO(err.message());
     CHECK(err.where().empty());  // the pipeline adds CellBinner's line
-    CHECK(has(err.what(), "cell grid 1024 x 1024 x 1024 = 16 GiB"));
     CHECK(has(err.what(), "the box is too large"));
   }
+}
+
+TEST_CASE("cap_cell_grid: a dense grid as it was, a sparse one to at most 16 cells per particle") {
+  std::array<int, 3> dense{100, 100, 100};
+  cap_cell_grid(dense, 100000);
+  CHECK(dense == std::array<int, 3>{100, 100, 100});
+  std::array<int, 3> sparse{1024, 1024, 1024};
+  cap_cell_grid(sparse, 1u << 20);
+  CHECK(double(sparse[0]) * sparse[1] * sparse[2] <= 16.0 * (1 << 20));
+  CHECK(double(sparse[0]) * sparse[1] * sparse[2] > 8.0 * (1 << 20));  // halved no further
 }

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "engine/core/errors.hpp"
+#include "engine/neighbor/neighbor_list.hpp"
 
 namespace mdsph {
 
@@ -51,12 +52,10 @@ ListEstimate estimate_list(const Box& box, const std::vector<Vec3>& x, double ra
   const Vec3 L = box.length();
   double depth = 1;  // product over the axes of the length the density is taken over
   double images = 1;
+  std::array<int, 3> nc{};
   for (int a = 0; a < 3; ++a) {
-    double reach = 1;
     if (box.periodic[a]) {
-      e.cells[a] = std::clamp(std::floor(L[a] / rl), 1.0, 1024.0);
-      reach = std::ceil(rl / (L[a] / e.cells[a]));
-      images *= 2 * (std::floor((reach + e.cells[a] - 1) / e.cells[a]) + 1) + 1;
+      nc[a] = int(std::clamp(std::floor(L[a] / rl), 1.0, 1024.0));
       depth *= L[a];
     } else {
       double mn = 0, mx = 0;
@@ -64,9 +63,16 @@ ListEstimate estimate_list(const Box& box, const std::vector<Vec3>& x, double ra
         mn = mx = x[0][a];
         for (const auto& p : x) mn = std::min(mn, p[a]), mx = std::max(mx, p[a]);
       }
-      e.cells[a] = std::clamp(std::floor((mx - mn) / rl), 1.0, 1024.0);
+      nc[a] = int(std::clamp(std::floor((mx - mn) / rl), 1.0, 1024.0));
       depth *= std::max(mx - mn, 2 * rl);
     }
+  }
+  cap_cell_grid(nc, x.size());  // build()'s grid
+  for (int a = 0; a < 3; ++a) {
+    e.cells[a] = nc[a];
+    if (!box.periodic[a]) continue;
+    const double reach = std::ceil(rl / (L[a] / e.cells[a]));
+    images *= 2 * (std::floor((reach + e.cells[a] - 1) / e.cells[a]) + 1) + 1;
   }
   const double ncell = e.cells[0] * e.cells[1] * e.cells[2];
   e.cell_bytes = (ncell + 1) * kBytesPerCell;
@@ -104,9 +110,11 @@ void check_list_memory(const Box& box, const std::vector<Vec3>& x, double cutoff
       << num(e.images) << " entries = " << gib(e.image_bytes);
   const bool grid = e.cell_bytes >= e.pair_bytes + e.image_bytes;
   if (grid) {
-    // build(): one cell per list radius along each axis, at most 1024.
+    // build(): one cell per list radius along each axis, at most 1024, and at most
+    // max(2^21, 16 n) cells in all (cap_cell_grid).
     msg << "; the box is too large: the cell grid has one cell per list radius (" << num(rl)
-        << " Å) along each axis, at most 1024; give a smaller box";
+        << " Å) along each axis, at most 1024 and at most 16 per particle in all; give a "
+           "smaller box";
     throw ConfigError(msg.str());
   }
   // The largest radius that fits (the estimate grows with the radius), by bisection.

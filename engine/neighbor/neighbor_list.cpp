@@ -29,6 +29,14 @@ void NeighborList::rescale(const Box& box) {
     for (int a = 0; a < 3; ++a) shift[k][a] = images[k][a] * L[a];
 }
 
+void cap_cell_grid(std::array<int, 3>& cells, std::size_t n) {
+  const double cap = std::max(double(1 << 21), 16.0 * double(n));
+  while (double(cells[0]) * cells[1] * cells[2] > cap) {
+    const int a = int(std::max_element(cells.begin(), cells.end()) - cells.begin());
+    cells[a] = std::max(1, cells[a] / 2);
+  }
+}
+
 void NeighborList::build(const Box& box, std::vector<Vec3>& x, int threads) {
   const std::size_t n = x.size();
   const double rl = list_radius();
@@ -39,14 +47,12 @@ void NeighborList::build(const Box& box, std::vector<Vec3>& x, int threads) {
   // a box shorter than rl gets one cell and a stencil reaching several images. Non-periodic: the
   // extent of the particles; no images.
   std::array<int, 3> nc{}, reach{};
-  Vec3 lo, cs;
+  Vec3 lo, cs, ext;
   for (int a = 0; a < 3; ++a) {
     if (box.periodic[a]) {
       for (auto& p : x) p = box.wrap(p);
       lo[a] = box.lo[a];
-      nc[a] = std::clamp(static_cast<int>(std::floor(L[a] / rl)), 1, 1024);
-      cs[a] = L[a] / nc[a];
-      reach[a] = static_cast<int>(std::ceil(rl / cs[a]));
+      nc[a] = static_cast<int>(std::clamp(std::floor(L[a] / rl), 1.0, 1024.0));
     } else {
       double mn = 0, mx = 0;
       if (n) {
@@ -54,9 +60,17 @@ void NeighborList::build(const Box& box, std::vector<Vec3>& x, int threads) {
         for (const auto& p : x) mn = std::min(mn, p[a]), mx = std::max(mx, p[a]);
       }
       lo[a] = mn;
-      const double ext = mx - mn;
-      nc[a] = std::clamp(static_cast<int>(std::floor(ext / rl)), 1, 1024);
-      cs[a] = std::max(ext / nc[a], rl);
+      ext[a] = mx - mn;
+      nc[a] = static_cast<int>(std::clamp(std::floor(ext[a] / rl), 1.0, 1024.0));
+    }
+  }
+  cap_cell_grid(nc, n);
+  for (int a = 0; a < 3; ++a) {
+    if (box.periodic[a]) {
+      cs[a] = L[a] / nc[a];
+      reach[a] = static_cast<int>(std::ceil(rl / cs[a]));
+    } else {
+      cs[a] = std::max(ext[a] / nc[a], rl);
       reach[a] = 1;
     }
   }

@@ -19,6 +19,13 @@
 
 namespace mdsph {
 
+// The cell grid of a list build: `cells` per axis (at most 1024 each, from the list radius),
+// reduced for a sparse scene (a huge box, few particles) to at most max(2^21, 16 n) cells in all
+// by halving the finest axis, so that the grid's memory follows the particle count; a dense
+// scene's grid is left as it is. The list is exact for any grid whose cells are no smaller than
+// the list radius (larger cells only widen the search).
+void cap_cell_grid(std::array<int, 3>& cells, std::size_t n);
+
 class NeighborList {
  public:
   double cutoff = 0.0;  // largest interaction cutoff any engine asked for (Å)

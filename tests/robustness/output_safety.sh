@@ -87,10 +87,11 @@ for f in "${mine[@]}"; do cmp -s "$d/$f" victim.orig && ok || bad "--overwrite r
   bad "--overwrite left the old run's files: $(ls "$d")"
 grep -qx "my_measurements.csv" "$d/manifest.mdsph" && bad "the manifest lists a user's file" || ok
 
-# 3. One run per folder: a second run exits 2 at once, naming the first one; the first ends well.
+# 3. One run per folder: a second run exits 2 at once, naming the first one; the first goes on
+#    (stopped by SIGTERM here, with complete files and its record).
 d=$tmp/busy
 "$mdsph" run "$src/scenes/lj_crystal.lua" --threads 1 --set cells=3 --set vtk_every=0 \
-  --steps 3000 --out "$d" >"$tmp/first.log" 2>&1 &
+  --steps 100000000 --out "$d" >"$tmp/first.log" 2>&1 &
 pid=$!
 for _ in $(seq 1 300); do
   [[ -s $d/lock.mdsph ]] && break
@@ -101,10 +102,13 @@ expect 2 "busy is in use by another mdsph PID $pid \(mdsph run .*lj_crystal.lua 
   "${lj[@]}" --out "$d" --overwrite
 took=$((($(date +%s%N) - start) / 1000000))
 ((took < 3000)) && ok || bad "the second run took $took ms to give up"
+kill -0 $pid 2>/dev/null && ok || bad "the first run did not survive the second one's refusal"
+kill -TERM $pid
 wait $pid
 rc=$?
-[[ $rc -eq 0 ]] && ok || bad "the first run, next to a refused second one, ended with $rc: $(tail -2 "$tmp/first.log")"
-[[ -e $d/run.json ]] && grep -q '"status": 0' "$d/run.json" && ok || bad "the first run's run.json is missing or not status 0"
+[[ $rc -eq 143 ]] && ok || bad "the first run, next to a refused second one, ended with $rc: $(tail -2 "$tmp/first.log")"
+[[ -e $d/run.json ]] && grep -q '"status": 143' "$d/run.json" && ok || bad "the first run's run.json is missing or not status 143"
+grep -q "history.csv" "$d/manifest.mdsph" && ! grep -q "in use" "$d/run.json" && ok || bad "the refused run touched the first one's record or manifest"
 [[ -s $d/lock.mdsph ]] && bad "the lock file still names a holder after the run ended" || ok
 # A run killed with -9 leaves its lock file; the next run takes the lock over, with a note.
 d=$tmp/killed
