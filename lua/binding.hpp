@@ -14,6 +14,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 extern "C" {
@@ -107,8 +108,9 @@ std::string caller_location(lua_State* L);
 // The sandboxed dofile/loadfile/load and the prelude's hidden helpers (lua/sandbox.cpp).
 void register_sandbox(lua_State* L);
 
-template <class Body>
-int guarded(lua_State* L, Body&& body) {
+// The body's ConfigError (or other exception) as a Lua error placed at `where(L)`.
+template <class Body, class Where>
+int guarded_with(lua_State* L, Body&& body, Where&& where) {
   {
     std::string message;
     try {
@@ -118,29 +120,22 @@ int guarded(lua_State* L, Body&& body) {
     } catch (const std::exception& e) {
       message = e.what();
     }
-    message = scene_location(L) + ": " + message;
+    message = where(L) + ": " + message;
     lua_pushlstring(L, message.data(), message.size());
   }  // every C++ local is gone before Lua unwinds
   return lua_error(L);
+}
+
+template <class Body>
+int guarded(lua_State* L, Body&& body) {
+  return guarded_with(L, std::forward<Body>(body), scene_location);
 }
 
 // As guarded, with the error placed at caller_location (the first Lua frame outside the
 // prelude: a file the scene loaded with dofile names its own line).
 template <class Body>
 int guarded_at_caller(lua_State* L, Body&& body) {
-  {
-    std::string message;
-    try {
-      return body();
-    } catch (const ConfigError& e) {
-      message = e.message();
-    } catch (const std::exception& e) {
-      message = e.what();
-    }
-    message = caller_location(L) + ": " + message;
-    lua_pushlstring(L, message.data(), message.size());
-  }  // every C++ local is gone before Lua unwinds
-  return lua_error(L);
+  return guarded_with(L, std::forward<Body>(body), caller_location);
 }
 
 // The single table argument of a scene function `fn{ ... }`.

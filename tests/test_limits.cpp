@@ -247,8 +247,8 @@ TEST_CASE("a huge box with few particles: the cell grid follows the particle cou
   const ListEstimate e = estimate_list(box, x, 6.0);
   CHECK(e.cells[0] * e.cells[1] * e.cells[2] <= double(1 << 21));  // cap_cell_grid
   CHECK(e.cell_bytes < 64.0 * 1024 * 1024);
-  CHECK_NOTHROW(check_list_memory(box, x, 5.0, 1.0, "LJForce{cutoff}", "s.lua:4",
-                                  1024.0 * 1024 * 1024));
+  CHECK_NOTHROW(
+      check_list_memory(box, x, 5.0, 1.0, "LJForce{cutoff}", "s.lua:4", 1024.0 * 1024 * 1024));
   // The list on the coarser grid is the exact one: every pair within the list radius, once.
   NeighborList list;
   list.cutoff = 5.0;

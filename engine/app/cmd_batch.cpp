@@ -142,8 +142,7 @@ pid_t launch(const Options& o, const RowState& row, int threads, const std::file
   return pid;
 }
 
-void write_summary(OutputFolder& folder, const batch::Table& t,
-                   const std::vector<RowState>& rows,
+void write_summary(OutputFolder& folder, const batch::Table& t, const std::vector<RowState>& rows,
                    const std::vector<std::string>& collect,
                    std::vector<std::string>& collect_headers) {
   std::vector<batch::Collected> got;

@@ -108,11 +108,8 @@ void prepare_output_folder(const SceneArgs& args, OutputFolder& folder,
                       "): give --overwrite to replace them, --out for another folder, or "
                       "--restart " +
                       (dir / kCheckpointFile).string() + " to continue that run");
-  if (!earlier.empty())
-    folder.remove_written();
-  else
-    folder.start_afresh();
-  // Files of this run's names (or series) that are not mdsph's.
+  // Files of this run's names (or series) that are not mdsph's: refused before anything is
+  // removed.
   std::vector<std::string> mine = planned;
   mine.push_back(kRunRecordFile);
   if (args.checkpoint_every > 0) mine.push_back(kCheckpointFile);
@@ -122,6 +119,7 @@ void prepare_output_folder(const SceneArgs& args, OutputFolder& folder,
     std::string name = entry.path().filename().string();
     const bool tmp = name.size() > 4 && name.compare(name.size() - 4, 4, ".tmp") == 0;
     const std::string base = tmp ? name.substr(0, name.size() - 4) : name;
+    if (folder.wrote(base)) continue;  // the earlier run's: removed below (--overwrite)
     for (const auto& m : mine) {
       if (!output_names_overlap(base, m)) continue;
       refuse_non_regular(entry.path());  // a link or a folder: said as such
@@ -137,6 +135,10 @@ void prepare_output_folder(const SceneArgs& args, OutputFolder& folder,
           "; move it away, or give the writer another name or the run another --out");
     }
   }
+  if (!earlier.empty())
+    folder.remove_written();
+  else
+    folder.start_afresh();
 }
 
 // The run of a loaded scene; run_command writes its record.

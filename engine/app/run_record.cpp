@@ -18,16 +18,6 @@ namespace mdsph {
 
 namespace {
 
-// ISO 8601, UTC, to the second: 2026-12-16T12:58:02Z.
-std::string utc_now() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
-
 // User + system CPU time of the process, all threads, seconds.
 double cpu_seconds() {
   rusage ru{};

@@ -87,16 +87,16 @@ void Pipeline::check_wiring() const {
           "give one of them another name (History{file = ...}, VTKWriter{prefix = ...})";
       for (const auto& [other, l] : file_writer)
         if (l != k && output_names_overlap(file, other))
-          throw ConfigError(e.name() + " writes the output file '" + file + "', which " +
-                                (other == file ? std::string() : "is also a name of '" + other +
-                                                                     "', which ") +
-                                where(*engines_[l]) + " also writes; " + hint,
-                            e.origin());
+          throw ConfigError(
+              e.name() + " writes the output file '" + file + "', which " +
+                  (other == file ? std::string() : "is also a name of '" + other + "', which ") +
+                  where(*engines_[l]) + " also writes; " + hint,
+              e.origin());
       for (const auto& [name, keeper] : reserved_files_)
         if (output_names_overlap(file, name))
           throw ConfigError(e.name() + " writes the output file '" + file + "', which is " +
-                                (name == file ? std::string() : "also '" + name + "': ") +
-                                keeper + "; give " + e.name() + " another file name",
+                                (name == file ? std::string() : "also '" + name + "': ") + keeper +
+                                "; give " + e.name() + " another file name",
                             e.origin());
       if (file.size() >= 4 && file.compare(file.size() - 4, 4, ".tmp") == 0)
         throw ConfigError(e.name() + " writes the output file '" + file +

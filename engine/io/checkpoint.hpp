@@ -33,8 +33,8 @@ struct RunIdentity {
   std::string scene_hash;  // FNV-1a of the scene file's text, hex
   std::vector<std::pair<std::string, std::string>> params;  // every parameter's final value
   long steps = 0;                                           // the run's last step
-  long step = 0;  // the step of the checkpointed state (set by write_checkpoint)
-  int threads = 0;                                          // OpenMP threads (sums depend on them)
+  long step = 0;    // the step of the checkpointed state (set by write_checkpoint)
+  int threads = 0;  // OpenMP threads (sums depend on them)
   std::string version;
 };
 

@@ -61,10 +61,10 @@ void refuse_non_regular(const std::filesystem::path& path) {
 
 int open_output_fd(const std::filesystem::path& path, int flags) {
   refuse_non_regular(path);
-  const int fd =
-      ::open(path.c_str(), ((flags & O_RDWR) ? 0 : O_WRONLY) | O_CREAT | O_NOFOLLOW | O_CLOEXEC |
-                               O_NONBLOCK | flags,
-             0644);
+  const int fd = ::open(
+      path.c_str(),
+      ((flags & O_RDWR) ? 0 : O_WRONLY) | O_CREAT | O_NOFOLLOW | O_CLOEXEC | O_NONBLOCK | flags,
+      0644);
   if (fd < 0) {
     const int err = errno;
     struct stat st {};

@@ -43,15 +43,6 @@ std::string read_fd(int fd) {
   return text;
 }
 
-std::string utc_now_text() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
-
 // "pid 123, command ..., since ..." from a lock file's lines.
 std::string holder_of(const std::string& text) {
   std::string pid, command, since;
@@ -71,8 +62,7 @@ std::string holder_of(const std::string& text) {
 
 }  // namespace
 
-OutputFolder::OutputFolder(std::filesystem::path dir, const std::string& command,
-                           std::string& note)
+OutputFolder::OutputFolder(std::filesystem::path dir, const std::string& command, std::string& note)
     : dir_(std::move(dir)) {
   note.clear();
   const std::filesystem::path lock = dir_ / kLockFile;
@@ -90,16 +80,15 @@ OutputFolder::OutputFolder(std::filesystem::path dir, const std::string& command
     if (err != EWOULDBLOCK)
       throw IOError("cannot lock " + lock.string() + ": " + std::strerror(err));
     throw ConfigError("output folder " + dir_.string() + " is in use by another mdsph " +
-                      (who.empty() ? std::string("process") : who) +
-                      " (it holds " + lock.string() +
+                      (who.empty() ? std::string("process") : who) + " (it holds " + lock.string() +
                       "): wait for it to end, or give this one another --out");
   }
   const std::string old = holder_of(read_fd(lock_fd_));
   if (!old.empty())
     note = "took over the lock of " + dir_.string() + " left by " + old +
            ", which ended without releasing it";
-  const std::string mine = "pid " + std::to_string(::getpid()) + "\ncommand " + command +
-                           "\nsince " + utc_now_text() + "\n";
+  const std::string mine =
+      "pid " + std::to_string(::getpid()) + "\ncommand " + command + "\nsince " + utc_now() + "\n";
   if (::ftruncate(lock_fd_, 0) != 0 ||
       ::pwrite(lock_fd_, mine.data(), mine.size(), 0) != ssize_t(mine.size())) {
     const int err = errno;
@@ -202,8 +191,9 @@ std::filesystem::path OutputFolder::claim(const std::string& name) {
   for (const auto& p : {path, std::filesystem::path(path.string() + ".tmp")})
     if (exists_no_follow(p)) {
       refuse_non_regular(p);  // a link or a folder: said as such
-      throw ConfigError(p.string() + " is in the output folder but is not a file mdsph wrote "
-                                     "there (" +
+      throw ConfigError(p.string() +
+                        " is in the output folder but is not a file mdsph wrote "
+                        "there (" +
                         kManifestFile +
                         " does not list it): mdsph never overwrites or removes a file it did "
                         "not write; move it away, or give the writer another name or the run "
@@ -247,6 +237,15 @@ std::size_t OutputFolder::remove_temporaries() {
     if (::unlink(tmp.c_str()) == 0) ++removed;
   }
   return removed;
+}
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
 }
 
 std::filesystem::path output_path(const Scene& scene, const std::string& name) {

@@ -80,6 +80,9 @@ std::filesystem::path output_path(const Scene& scene, const std::string& name);
 // when the scene has no output folder object (unit tests).
 bool is_own_output(const Scene& scene, const std::string& name);
 
+// The time now, ISO 8601, UTC, to the second: 2026-12-16T12:58:02Z (the lock's holder, run.json).
+std::string utc_now();
+
 // The names mdsph itself keeps in an output folder, with who writes them, for the setup check
 // that no engine's file takes one (Pipeline::reserve_files).
 std::vector<std::pair<std::string, std::string>> reserved_output_names();

@@ -86,6 +86,12 @@ for f in "${mine[@]}"; do cmp -s "$d/$f" victim.orig && ok || bad "--overwrite r
 [[ ! -e $d/checkpoint.mdsph && ! -e $d/particles_000010.vtu && -e $d/particles_000005.vtu ]] && ok ||
   bad "--overwrite left the old run's files: $(ls "$d")"
 grep -qx "my_measurements.csv" "$d/manifest.mdsph" && bad "the manifest lists a user's file" || ok
+# A user's file at a name the new run would write: refused before the earlier run's files go.
+cp victim "$d/particles_000020.vtu"
+expect 2 "particles_000020.vtu is a file this run would write \(particles_NNNNNN.vtu\), but it is not one mdsph wrote there" \
+  "${lj[@]}" --out "$d" --overwrite --set steps=20
+cmp -s "$d/particles_000020.vtu" victim.orig && ok || bad "a user's particles_000020.vtu was changed"
+[[ -e $d/particles_000005.vtu && -e $d/history.csv ]] && ok || bad "a refused --overwrite removed the earlier run's files"
 
 # 3. One run per folder: a second run exits 2 at once, naming the first one; the first goes on
 #    (stopped by SIGTERM here, with complete files and its record).
