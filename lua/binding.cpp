@@ -1,6 +1,8 @@
 // The Lua value conversion and the guard shared by every scene function.
 #include "lua/binding.hpp"
 
+#include <cstdio>
+
 namespace mdsph::lua {
 
 LValue to_value(lua_State* L, int idx, int depth) {
@@ -110,6 +112,36 @@ ParamValue to_param_value(const LValue& v, const std::string& owner, const std::
     default:
       throw ConfigError(owner + ": parameter '" + key + "' has an unsupported type");
   }
+}
+
+ParamValue to_param_value(const LValue& v, const std::string& owner, const std::string& key,
+                          const ParamSchema& schema) {
+  const ParamSpec* spec = nullptr;
+  for (const auto& s : schema)
+    if (s.name == key) spec = &s;
+  if (!spec || spec->type != ParamType::String || v.type != LValue::Table || !v.fields.empty() ||
+      v.array.empty())
+    return to_param_value(v, owner, key);
+  std::string text;
+  char buf[40];
+  for (const auto& row : v.array) {
+    if (row.type != LValue::Table || !row.fields.empty())
+      throw ConfigError(owner + ": parameter '" + key +
+                        "' must be a string or a table of rows of numbers, e.g. {{1, 0, 0}, "
+                        "{0, 1, 0}, {0, 0, 1}}");
+    if (!text.empty()) text += ", ";
+    bool first = true;
+    for (const auto& e : row.array) {
+      if (e.type != LValue::Int && e.type != LValue::Real)
+        throw ConfigError(owner + ": parameter '" + key + "': the rows must hold numbers, got " +
+                          e.type_name());
+      std::snprintf(buf, sizeof buf, "%.17g", e.type == LValue::Int ? double(e.i) : e.d);
+      if (!first) text += ' ';
+      text += buf;
+      first = false;
+    }
+  }
+  return text;
 }
 
 }  // namespace mdsph::lua

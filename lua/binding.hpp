@@ -70,6 +70,12 @@ LValue to_value(lua_State* L, int idx, int depth = 0);
 
 // A parameter value of `owner`'s key `key`: boolean, integer, number, string or list of strings.
 ParamValue to_param_value(const LValue& v, const std::string& owner, const std::string& key);
+// As to_param_value, with the parameter's schema: a table of rows of numbers given for a String
+// parameter of `schema` (a matrix such as the cubic orientation {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}})
+// becomes the text "r11 r12 r13, r21 r22 r23, ..." of its numbers (%.17g: exact), which the
+// engine parses.
+ParamValue to_param_value(const LValue& v, const std::string& owner, const std::string& key,
+                          const ParamSchema& schema);
 
 const std::vector<SceneFunction>& all_scene_functions();
 

@@ -61,7 +61,9 @@ int l_make_engine(lua_State* L) {
       LValue t = to_value(L, 1);
       if (!t.array.empty())
         throw ConfigError(name + ": parameters are named (key = value), not a list");
-      for (auto& [k, v] : t.fields) given[k] = to_param_value(v, name, k);
+      const EngineInfo* info = Registry::instance().find(name);
+      for (auto& [k, v] : t.fields)
+        given[k] = info ? to_param_value(v, name, k, info->schema) : to_param_value(v, name, k);
     }
     auto engine = Registry::instance().create(name, given);
     const std::string where = scene_location(L);

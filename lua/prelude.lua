@@ -13,7 +13,10 @@
 --   materials     engine/material/presets.hpp: elastic-plastic materials for SPHStress and TLSPH
 --                 (docs/physics.md §5, §13), keys are their parameter names, stresses in eV/Å³:
 --                 saitoh2010 (Saitoh, Akagi, Okada, Table 1) and lj_consistent (the elastic
---                 constants of the LJ crystal, the plastic ones of Table 1). A scene writes
+--                 constants of the LJ crystal, the plastic ones of Table 1), and the cubic
+--                 lj_cubic (C11, C12, C44 of the LJ crystal from its lattice sums, identity
+--                 orientation; with(materials.lj_cubic, { orientation = {{...}, {...}, {...}} })
+--                 turns the crystal, docs/physics.md §5.7). A scene writes
 --                 SPHStress(materials.saitoh2010) or, with changes,
 --                 SPHStress(with(materials.saitoh2010, { hardening = "ludwik" })).
 units = mdsph_constants.units
@@ -76,9 +79,14 @@ function load_material(name)
     sandbox.check_material(m, name)
     return m
   end
-  local valid = {}
-  for k in pairs(materials) do valid[#valid + 1] = k end
+  -- The isotropic presets, then the cubic ones (C11, C12, C44), each group sorted.
+  local valid, cubic = {}, {}
+  for k, m in pairs(materials) do
+    if m.C11 ~= nil then cubic[#cubic + 1] = k else valid[#valid + 1] = k end
+  end
   table.sort(valid)
+  table.sort(cubic)
+  for _, k in ipairs(cubic) do valid[#valid + 1] = k end
   raise("unknown material '" .. tostring(name) .. "'; valid: " .. table.concat(valid, ", ") ..
         ", or a .lua file written by mdsph calibrate")
 end

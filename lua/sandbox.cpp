@@ -165,8 +165,9 @@ int l_check_material(lua_State* L) {
     if (!t.array.empty())
       throw ConfigError(owner + " must return named parameters (E = ..., nu = ...), not a list");
     std::map<std::string, ParamValue> given;
-    for (const auto& [k, v] : t.fields) given[k] = to_param_value(v, owner, k);
-    const ParamTable p = validate_params(material::j2_schema(), given, owner);
+    const ParamSchema schema = material::j2_schema();
+    for (const auto& [k, v] : t.fields) given[k] = to_param_value(v, owner, k, schema);
+    const ParamTable p = validate_params(schema, given, owner);
     (void)material::j2_from_params(p, owner);
     return 0;
   });

@@ -117,7 +117,7 @@ endif()
 # `ctest --test-dir build -L quick`: the inner loop, the entries that take seconds on a 2-core
 # machine (under a minute together): every unit-test file but the long physics ones, the CLI,
 # run-record, batch and output-safety scripts, the bad-input corpus.
-set(MDSPH_QUICK_TESTS batch builders calibration constitutive inputs lammps_data limits lj_kernel
+set(MDSPH_QUICK_TESTS batch builders calibration constitutive cubic inputs lammps_data limits lj_kernel
                       lj_lammps lj_lattice neighbor_list nve output pipeline registry run_record
                       scenes setup_checks spatial_sort sph_kernel watchdog xyz_writer
                       cli_exit_codes run_json batch_sweep disk_full output_safety bad_input)

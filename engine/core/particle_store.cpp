@@ -36,6 +36,9 @@ const std::vector<FieldInfo>& field_catalogue() {
        "SPH strain rate D = sym(L) of the velocity gradient (xx yy zz xy yz xz)"},
       {"spin", FieldType::Vec3, "rad/ps",
        "SPH spin: the axial vector w of W = skew(L), W x = w x x (half the vorticity)"},
+      {"crystal_orientation", FieldType::Mat3, "",
+       "SPHStress with a cubic material: the crystal axes [100], [010], [001] of the particle in "
+       "the box frame (rows), rotated with the spin W = skew(L) each step (docs/physics.md §5.7)"},
       {"yielded", FieldType::Int, "", "1 if the SPH particle yielded in the last step"},
       {"atom_norm", FieldType::Real, "",
        "SPHDensity: an atom's summation-density normalisation c_i = sum_j m_j W_ij / rho0 on its "

@@ -1,6 +1,7 @@
 #include "engine/material/presets.hpp"
 
 #include "engine/core/units.hpp"
+#include "engine/material/cubic.hpp"
 
 namespace mdsph::material {
 
@@ -8,6 +9,13 @@ J2Material MaterialPreset::material() const {
   J2Material m;
   m.E = E_GPa * units::kGPa;
   m.nu = nu;
+  if (cubic) {
+    const LatticeConstants& c = lj_aluminium_constants();
+    const CubicElastic ce{c.C11, c.C12, c.C44, Mat3::Identity()};
+    const double K = ce.K(), G = ce.G_voigt();
+    m.E = 9.0 * K * G / (3.0 * K + G);
+    m.nu = (3.0 * K - 2.0 * G) / (2.0 * (3.0 * K + G));
+  }
   m.sigma_y = sigma_y_GPa * units::kGPa;
   m.F = F_GPa * units::kGPa;
   m.n = n;
@@ -16,7 +24,7 @@ J2Material MaterialPreset::material() const {
 }
 
 const std::vector<MaterialPreset>& material_presets() {
-  static const std::vector<MaterialPreset> presets = {kSaitoh2010, kLJConsistent};
+  static const std::vector<MaterialPreset> presets = {kSaitoh2010, kLJConsistent, kLJCubic};
   return presets;
 }
 
@@ -27,6 +35,16 @@ const MaterialPreset* find_material_preset(std::string_view name) {
 }
 
 std::vector<PresetField> preset_fields(const MaterialPreset& p) {
+  if (p.cubic) {
+    const LatticeConstants& c = lj_aluminium_constants();
+    return {{"C11", c.C11 / units::kGPa, "GPa"},
+            {"C12", c.C12 / units::kGPa, "GPa"},
+            {"C44", c.C44 / units::kGPa, "GPa"},
+            {"sigma_y", p.sigma_y_GPa, "GPa"},
+            {"F", p.F_GPa, "GPa"},
+            {"n", p.n, ""},
+            {"hardening", std::string(hardening_name(p.hardening)), ""}};
+  }
   return {{"E", p.E_GPa, "GPa"},
           {"nu", p.nu, ""},
           {"sigma_y", p.sigma_y_GPa, "GPa"},

@@ -23,8 +23,12 @@ struct MaterialPreset {
   double F_GPa;        // strength coefficient (GPa)
   double n;            // hardening exponent
   Hardening hardening;
+  // A cubic crystal: E_GPa, nu unused (0); C11, C12, C44 of the LJ aluminium crystal computed from
+  // the lattice (lj_aluminium_constants(), cubic.hpp), identity orientation.
+  bool cubic = false;
 
-  // In metal units: stresses times units::kGPa (eV/Å³).
+  // In metal units (a cubic preset: E, nu of its isotropic equivalent, material_params.hpp):
+  // stresses times units::kGPa (eV/Å³).
   J2Material material() const;
 };
 
@@ -50,6 +54,20 @@ inline constexpr MaterialPreset kLJConsistent{
     kSaitoh2010.n,
     Hardening::Swift};
 
+// The cubic LJ crystal: C11, C12, C44 from the lattice sums of the LJ pair potential at its 0 K
+// lattice constant (C11 = 341.23, C12 = C44 = 194.26 GPa); the plastic constants of Table 1.
+inline constexpr MaterialPreset kLJCubic{
+    "lj_cubic",
+    "cubic: the LJ crystal's C11, C12, C44 from the lattice sums (0 K); the plastic constants of "
+    "Table 1",
+    0.0,  // E: cubic (C11, C12, C44)
+    0.0,  // nu: cubic
+    kSaitoh2010.sigma_y_GPa,
+    kSaitoh2010.F_GPa,
+    kSaitoh2010.n,
+    Hardening::Swift,
+    true};
+
 // Every preset, in the order the prelude lists them.
 const std::vector<MaterialPreset>& material_presets();
 // The preset called `name`, or nullptr.
@@ -63,7 +81,7 @@ struct PresetField {
   std::variant<double, std::string> value;
   std::string unit;
 };
-// E, nu, sigma_y, F, n, hardening, in that order.
+// E, nu, sigma_y, F, n, hardening, in that order (a cubic preset: C11, C12, C44 for E, nu).
 std::vector<PresetField> preset_fields(const MaterialPreset& preset);
 
 // Aluminium in the Lennard-Jones model (Halicioglu & Pound 1975), metal units.

@@ -11,6 +11,7 @@
 #include "engine/core/sph_settings.hpp"
 #include "engine/core/tensor.hpp"
 #include "engine/material/constitutive.hpp"
+#include "engine/material/cubic.hpp"
 #include "engine/material/material_params.hpp"
 
 namespace mdsph::material {
@@ -33,7 +34,9 @@ struct SolidFields {
 };
 
 struct SolidMaterial {
-  J2Material j2;
+  J2Material j2;  // a cubic material: E, nu of its isotropic equivalent (material_params.hpp)
+  bool is_cubic = false;  // C11, C12, C44 given (docs/physics.md §5.7)
+  CubicElastic cubic;
   bool tait = false;    // eos = "tait" (else linear)
   double tait_n = 7.0;  // exponent of the Tait/Murnaghan EOS
 
@@ -44,9 +47,12 @@ struct SolidMaterial {
 
   // EOS pressure p(rho) (compression positive).
   double pressure(double rho, double rho0) const {
-    return tait ? pressure_tait(rho, rho0, j2.K(), tait_n) : pressure_linear(rho, rho0, j2.K());
+    const double K = is_cubic ? cubic.K() : j2.K();
+    return tait ? pressure_tait(rho, rho0, K, tait_n) : pressure_linear(rho, rho0, K);
   }
-  // Bulk sound speed c0 = sqrt(K/rho0) and longitudinal wave speed cL = sqrt((K + 4G/3)/rho0).
+  // Bulk sound speed c0 = sqrt(K/rho0) and longitudinal wave speed cL = sqrt((K + 4G/3)/rho0);
+  // a cubic crystal: K = (C11 + 2 C12)/3 and the fastest wave of any direction,
+  // cL = sqrt(CubicElastic::max_longitudinal_modulus() / rho0).
   double bulk_sound_speed(double rho0) const;
   double longitudinal_wave_speed(double rho0) const;
   // Set the scene's SPH wave speeds c0, cL (the resource sph_wave_speed) from this material.
@@ -63,6 +69,25 @@ struct SolidMaterial {
     Mat3 S = to_mat3(f.S[i]);
     if (advance) {
       const ReturnResult r = j2_update(S, f.eps_p[i], L, dt, j2);
+      S = r.S;
+      f.eps_p[i] += r.d_eps_p;
+      f.yielded[i] = r.yielded ? 1 : 0;
+      f.S[i] = to_sym6(S);
+    }
+    f.pressure[i] = pressure(rho, rho0);
+    const Mat3 s = S - f.pressure[i] * Mat3::Identity();
+    f.stress[i] = to_sym6(s);
+    return s;
+  }
+
+  // The same for a cubic crystal whose axes are the rows of Q (the current orientation): the
+  // cubic Jaumann predictor (cubic_jaumann_trial) and the J2 radial return with the Voigt shear
+  // modulus G_V (j2.G()); then the EOS pressure with K = (C11 + 2 C12)/3 and sigma = -p I + S.
+  Mat3 update_cubic(const SolidFields& f, std::size_t i, const Mat3& L, double rho, double rho0,
+                    double dt, bool advance, const Mat3& Q) const {
+    Mat3 S = to_mat3(f.S[i]);
+    if (advance) {
+      const ReturnResult r = j2_return_map(cubic_jaumann_trial(S, L, cubic, Q, dt), f.eps_p[i], j2);
       S = r.S;
       f.eps_p[i] += r.d_eps_p;
       f.yielded[i] = r.yielded ? 1 : 0;

@@ -47,6 +47,7 @@ void SPHStress::declare(FieldAccess& access) const {
   access.writes("pressure");
   access.writes("stress");
   if (correction_) access.writes("kernel_correction");
+  if (solid_.is_cubic) access.writes("crystal_orientation");
   access.provides("strain_rate");
   access.provides("spin");
   access.writes("sph_wave_speed");  // c0, cL from the material, at setup
@@ -58,6 +59,14 @@ void SPHStress::setup(Scene& scene) {
   sph::require_uniform_resolution(scene, name());
   sph::require_sph_pairs(scene, name());
   solid_.publish_wave_speeds(scene.sph);
+  if (solid_.is_cubic) {
+    // Every SPH particle starts with the material's orientation; one already set (a checkpoint's
+    // field, never the zero matrix of a new field) is kept.
+    auto& Q = scene.particles.get<Mat3>("crystal_orientation");
+    const auto& kind = scene.particles.kind();
+    for (std::size_t i = 0; i < Q.size(); ++i)
+      if (kind[i] == int(Kind::SPH) && Q[i].isZero(0.0)) Q[i] = solid_.cubic.Q0;
+  }
   atoms_ = false;
   for (int k : scene.particles.kind()) atoms_ = atoms_ || (couple_atoms_ && k == int(Kind::MD));
   want_rate_ = scene.particles.has("strain_rate") ? scene.demand_flag("strain_rate") : nullptr;
@@ -118,6 +127,7 @@ void SPHStress::step(Scene& scene) {
   const bool advance = !scene.initial_pass;
   std::vector<Sym6>* correction = correction_ ? &ps.get<Sym6>("kernel_correction") : nullptr;
   L_.resize(n);
+  std::vector<Mat3>* orientation = solid.is_cubic ? &ps.get<Mat3>("crystal_orientation") : nullptr;
   parallel_for(n, threads, [&](std::size_t i) {
     if (kind[i] != 1) {
       L_[i] = Mat3::Zero();
@@ -133,7 +143,13 @@ void SPHStress::step(Scene& scene) {
       (*correction)[i] = to_sym6(B);
     }
     L_[i] = L;
-    solid.update(fields, i, L, rho[i], rho0, dt, advance);
+    if (orientation) {  // cubic: the stiffness in the current axes, which then turn with W
+      Mat3& Q = (*orientation)[i];
+      solid.update_cubic(fields, i, L, rho[i], rho0, dt, advance, Q);
+      if (advance) Q = material::rotate_with_spin(Q, L, dt);
+    } else {
+      solid.update(fields, i, L, rho[i], rho0, dt, advance);
+    }
   });
   if (want_rate_ && *want_rate_) {  // L = D + W, W x = w x x
     auto& D = ps.get<Sym6>("strain_rate");

@@ -462,7 +462,11 @@ void TLSPH::step(Scene& scene) {
         advance && midpoint_ ? Mat3(Fdot * (F - 0.5 * dt * Fdot).inverse()) : Mat3(Fdot * Finv);
     F_s[i] = F, Fdot_s[i] = Fdot, L_s[i] = L;
     rho[i] = rho0 / J;
-    const Mat3 s = solid.update(fields, i, L, rho[i], rho0, dt, advance);
+    // Cubic: the reference axes Q0 turned by the rotation of F = R U (axes R a0, Q = Q0 R^T).
+    const Mat3 s = solid.is_cubic ? solid.update_cubic(
+                                        fields, i, L, rho[i], rho0, dt, advance,
+                                        solid.cubic.Q0 * material::polar_rotation(F).transpose())
+                                  : solid.update(fields, i, L, rho[i], rho0, dt, advance);
     A_s[i] = J * s * Finv.transpose() * B[i].transpose();
     return 0;
   });
@@ -594,7 +598,10 @@ void TLSPH::step_mts(Scene& scene) {
     const Mat3 L = advance ? Mat3(Fdot * (0.5 * (F + F_s[i])).inverse()) : Mat3(Mat3::Zero());
     F_s[i] = F, Fdot_s[i] = Fdot, L_s[i] = L;
     rho[i] = rho0 / J;
-    const Mat3 s = solid.update(fields, i, L, rho[i], rho0, dts, advance);
+    const Mat3 s = solid.is_cubic ? solid.update_cubic(
+                                        fields, i, L, rho[i], rho0, dts, advance,
+                                        solid.cubic.Q0 * material::polar_rotation(F).transpose())
+                                  : solid.update(fields, i, L, rho[i], rho0, dts, advance);
     A_s[i] = J * s * F.inverse().transpose() * B[i].transpose();
     return 0;
   });

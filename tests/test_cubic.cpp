@@ -1,0 +1,348 @@
+// Cubic anisotropic elasticity of the SPH solid (engine/material/cubic.hpp, docs/physics.md §5.7)
+// against exact answers: the isotropic limit equals the Hooke/Jaumann law of the isotropic
+// material, rotation covariance, the Christoffel wave speeds of [100], [110], [111], the LJ
+// crystal's 0 K constants from the lattice against finite differences of the lattice energy, the
+// fastest wave in the time-step speed, energy conservation of an elastic TLSPH block, and the
+// checks of bad constants and orientations.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "approx.hpp"
+#include "engine/core/errors.hpp"
+#include "engine/core/units.hpp"
+#include "engine/material/cubic.hpp"
+#include "engine/material/material_params.hpp"
+#include "engine/material/presets.hpp"
+#include "engine/material/solid.hpp"
+#include "scene_util.hpp"
+
+using namespace mdsph;
+using namespace mdsph::material;
+
+namespace {
+
+Mat3 random_rotation(std::mt19937_64& rng) {
+  std::normal_distribution<double> g;
+  const Eigen::Quaterniond q(g(rng), g(rng), g(rng), g(rng));
+  return q.normalized().toRotationMatrix();
+}
+
+Mat3 random_matrix(std::mt19937_64& rng, double scale) {
+  std::uniform_real_distribution<double> u(-scale, scale);
+  Mat3 m;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) m(a, b) = u(rng);
+  return m;
+}
+
+double rel_diff(const Mat3& a, const Mat3& b) {
+  return (a - b).norm() / std::max(a.norm(), b.norm());
+}
+
+CubicElastic lj_cubic_elastic(const Mat3& Q = Mat3::Identity()) {
+  const LatticeConstants& c = lj_aluminium_constants();
+  return {c.C11, c.C12, c.C44, Q};
+}
+
+std::string orientation_text(const Mat3& Q) {
+  std::string s = "{";
+  char buf[40];
+  for (int a = 0; a < 3; ++a) {
+    s += a ? ", {" : "{";
+    for (int b = 0; b < 3; ++b) {
+      std::snprintf(buf, sizeof buf, "%s%.17g", b ? ", " : "", Q(a, b));
+      s += buf;
+    }
+    s += "}";
+  }
+  return s + "}";
+}
+
+}  // namespace
+
+TEST_CASE("cubic: the isotropic limit equals the Jaumann Hooke law over a strain history") {
+  // C11 = lambda + 2 mu, C12 = lambda, C44 = mu; any orientation. 200 steps of a random L.
+  const J2Material iso = lj_consistent();
+  const double mu = iso.G(), lambda = iso.lambda();
+  std::mt19937_64 rng(7);
+  for (int trial = 0; trial < 3; ++trial) {
+    const Mat3 Q = trial == 0 ? Mat3(Mat3::Identity()) : random_rotation(rng);
+    const CubicElastic c{lambda + 2.0 * mu, lambda, mu, Q};
+    Mat3 Si = Mat3::Zero(), Sc = Mat3::Zero(), Qc = Q;
+    double worst = 0;
+    for (int step = 0; step < 200; ++step) {
+      const Mat3 L = random_matrix(rng, 0.05);
+      Si = jaumann_trial(Si, L, mu, 0.001);
+      Sc = cubic_jaumann_trial(Sc, L, c, Qc, 0.001);
+      Qc = rotate_with_spin(Qc, L, 0.001);
+      worst = std::max(worst, rel_diff(Si, Sc));
+    }
+    MESSAGE("isotropic limit, orientation " << trial << ": max relative difference " << worst);
+    CHECK(worst < 1e-13);
+  }
+  // With J2 plasticity: the cubic update of SolidMaterial against the isotropic one.
+  SolidMaterial a, b;
+  a.j2 = saitoh2010();
+  b.j2 = a.j2;
+  b.is_cubic = true;
+  b.cubic = {a.j2.lambda() + 2.0 * a.j2.G(), a.j2.lambda(), a.j2.G(), Mat3::Identity()};
+  std::vector<Sym6> S1(1, Sym6::Zero()), S2(1, Sym6::Zero()), st1(1), st2(1);
+  std::vector<double> e1(1, 0.0), e2(1, 0.0), p1(1), p2(1);
+  std::vector<int> y1(1), y2(1);
+  const SolidFields f1{S1, e1, y1, p1, st1}, f2{S2, e2, y2, p2, st2};
+  Mat3 L = Mat3::Zero();
+  L(0, 0) = 1.0, L(1, 1) = -0.4, L(0, 1) = 0.3;  // 1/ps: yields within 0.1 ps
+  double worst = 0;
+  for (int step = 0; step < 100; ++step) {
+    const Mat3 s1 = a.update(f1, 0, L, 1.6, 1.6, 0.001, true);
+    const Mat3 s2 = b.update_cubic(f2, 0, L, 1.6, 1.6, 0.001, true, Mat3::Identity());
+    worst = std::max(worst, rel_diff(s1, s2));
+    CHECK(std::abs(e1[0] - e2[0]) <= 1e-12 * std::max(e1[0], 1e-12));
+  }
+  CHECK(e1[0] > 0.01);  // it did yield
+  MESSAGE("isotropic limit with J2 return: max relative stress difference " << worst);
+  CHECK(worst < 1e-12);
+}
+
+TEST_CASE("cubic: a rotated crystal under the rotated strain rate gives the rotated stress") {
+  std::mt19937_64 rng(11);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Mat3 Q = random_rotation(rng), R = random_rotation(rng);
+    const CubicElastic c = lj_cubic_elastic(Q);
+    const Mat3 A = random_matrix(rng, 0.01);
+    const Mat3 S = deviator(A + A.transpose());
+    const Mat3 L = random_matrix(rng, 0.1);
+    const Mat3 S1 = cubic_jaumann_trial(S, L, c, Q, 0.001);
+    const Mat3 S2 = cubic_jaumann_trial(R * S * R.transpose(), R * L * R.transpose(), c,
+                                        Q * R.transpose(), 0.001);
+    CHECK(rel_diff(R * S1 * R.transpose(), S2) < 1e-12);
+    // The axes turned by the spin are covariant too.
+    const Mat3 Q1 = rotate_with_spin(Q, L, 0.001);
+    const Mat3 Q2 = rotate_with_spin(Q * R.transpose(), R * L * R.transpose(), 0.001);
+    CHECK(rel_diff(Q1 * R.transpose(), Q2) < 1e-12);
+    CHECK((Q1 * Q1.transpose() - Mat3::Identity()).norm() < 1e-14);
+    // sigma = C : eps maps deviators to deviators and I to 3K I.
+    CHECK(std::abs(cubic_stress(c, Q, S).trace()) < 1e-14 * S.norm() * c.C11);
+    CHECK(rel_diff(cubic_stress(c, Q, Mat3::Identity()), 3.0 * c.K() * Mat3::Identity()) < 1e-14);
+  }
+}
+
+TEST_CASE("cubic: Christoffel wave speeds along [100], [110], [111] are the analytic ones") {
+  std::mt19937_64 rng(3);
+  for (int trial = 0; trial < 2; ++trial) {
+    const Mat3 Q = trial == 0 ? Mat3(Mat3::Identity()) : random_rotation(rng);
+    const CubicElastic c = lj_cubic_elastic(Q);
+    const double C11 = c.C11, C12 = c.C12, C44 = c.C44;
+    auto speeds = [&](Vec3 n_crystal) {  // sorted rho v^2 of the direction (crystal frame)
+      const Vec3 n = Q.transpose() * n_crystal.normalized();  // box frame
+      Eigen::SelfAdjointEigenSolver<Mat3> es(christoffel(c, n));
+      return Vec3(es.eigenvalues());
+    };
+    auto check3 = [&](Vec3 got, Vec3 want) {
+      std::sort(want.data(), want.data() + 3);
+      for (int k = 0; k < 3; ++k) CHECK(got[k] == test::rel(want[k], 1e-13));
+    };
+    check3(speeds({1, 0, 0}), {C11, C44, C44});
+    check3(speeds({1, 1, 0}), {0.5 * (C11 + C12 + 2 * C44), C44, 0.5 * (C11 - C12)});
+    const double t111 = (C11 - C12 + C44) / 3.0;
+    check3(speeds({1, 1, 1}), {(C11 + 2 * C12 + 4 * C44) / 3.0, t111, t111});
+    // The fastest wave of any direction (sampled) is max_longitudinal_modulus, not above it.
+    double best = 0;
+    std::normal_distribution<double> g;
+    for (int k = 0; k < 20000; ++k) best = std::max(best, speeds(Vec3(g(rng), g(rng), g(rng)))[2]);
+    CHECK(best <= c.max_longitudinal_modulus() * (1 + 1e-12));
+    CHECK(best == test::rel(c.max_longitudinal_modulus(), 2e-3));
+  }
+  // The LJ crystal: [111] is the fastest; rho0 = 1.61273 amu/Å³.
+  const CubicElastic c = lj_cubic_elastic();
+  const double rho0 = LJAluminium::rho0();
+  const double v100 = std::sqrt(units::kFtm2v * c.C11 / rho0);
+  const double v111 = std::sqrt(units::kFtm2v * (c.C11 + 2 * c.C12 + 4 * c.C44) / 3.0 / rho0);
+  MESSAGE("LJ Al: v_L[100] = " << v100 << " Å/ps, v_L[111] = " << v111 << " Å/ps, v_T[100] = "
+                               << std::sqrt(units::kFtm2v * c.C44 / rho0) << " Å/ps");
+  CHECK(v100 == test::rel(112.9, 1e-3));  // docs/physics.md: sqrt(C11/rho0) = 112.9 Å/ps
+  CHECK(c.max_longitudinal_modulus() == (c.C11 + 2 * c.C12 + 4 * c.C44) / 3.0);
+}
+
+TEST_CASE("cubic: the time-step wave speed of a cubic material is its fastest wave") {
+  const auto table = [](const std::map<std::string, ParamValue>& given) {
+    return validate_params(SolidMaterial::schema(), given, "test");
+  };
+  const CubicElastic c = lj_cubic_elastic();
+  const SolidMaterial m = SolidMaterial::from_params(
+      table({{"C11", c.C11}, {"C12", c.C12}, {"C44", c.C44}, {"hardening", std::string("none")}}),
+      "test");
+  REQUIRE(m.is_cubic);
+  SPHSettings sph;
+  sph.rho0 = LJAluminium::rho0();
+  m.publish_wave_speeds(sph);
+  CHECK(sph.cL ==
+        test::rel(std::sqrt(units::kFtm2v * c.max_longitudinal_modulus() / sph.rho0), 1e-15));
+  CHECK(sph.c0 == test::rel(std::sqrt(units::kFtm2v * c.K() / sph.rho0), 1e-15));
+  // The isotropic equivalent: K and the Voigt shear modulus.
+  CHECK(m.j2.K() == test::rel(c.K(), 1e-14));
+  CHECK(m.j2.G() == test::rel(c.G_voigt(), 1e-14));
+}
+
+TEST_CASE("cubic: the LJ crystal's 0 K constants from the lattice match finite differences") {
+  const LatticeConstants& lc = lj_aluminium_constants();
+  MESSAGE("lattice: a0 = " << lc.a0 << " Å, C11 = " << lc.C11 / units::kGPa
+                           << " GPa, C12 = " << lc.C12 / units::kGPa
+                           << " GPa, C44 = " << lc.C44 / units::kGPa << " GPa");
+  CHECK(lc.a0 == test::rel(LJAluminium::a0, 2e-6));  // 4.05996 Å (presets.hpp)
+  // docs/physics.md §8: C11 = 2.12976, C12 = C44 = 1.21245 eV/Å³.
+  CHECK(lc.C11 == test::rel(2.12976, 1e-5));
+  CHECK(lc.C12 == test::rel(1.21245, 1e-5));
+  CHECK(lc.C44 == test::rel(1.21245, 1e-5));
+  // Independent: second differences of the lattice energy per volume, W(F) = E(F)/Omega0, with
+  // E(F) = 1/2 sum phi(|F r|) over the sites within the cutoff of the reference lattice.
+  const double eps = LJAluminium::epsilon, sig = LJAluminium::sigma, rc = LJAluminium::cutoff;
+  const double a = lc.a0, omega = a * a * a / 4.0;
+  static const double basis[4][3] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
+  auto W = [&](const Mat3& F) {
+    double e = 0;
+    for (int i = -3; i <= 3; ++i)
+      for (int j = -3; j <= 3; ++j)
+        for (int k = -3; k <= 3; ++k)
+          for (const auto& b : basis) {
+            const Vec3 r = a * Vec3(i + b[0], j + b[1], k + b[2]);
+            const double r0 = r.norm();
+            if (!(r0 > 0) || !(r0 < rc)) continue;
+            const double s6 = std::pow(sig / (F * r).norm(), 6);
+            e += 0.5 * 4.0 * eps * (s6 * s6 - s6);
+          }
+    return e / omega;
+  };
+  const double h = 1e-4;
+  auto F = [](double exx, double eyy, double gxy) {
+    Mat3 m = Mat3::Identity();
+    m(0, 0) += exx, m(1, 1) += eyy, m(0, 1) += gxy;
+    return m;
+  };
+  const double W0 = W(F(0, 0, 0));
+  const double c11 = (W(F(h, 0, 0)) - 2 * W0 + W(F(-h, 0, 0))) / (h * h);
+  const double c12 =
+      (W(F(h, h, 0)) - W(F(h, -h, 0)) - W(F(-h, h, 0)) + W(F(-h, -h, 0))) / (4 * h * h);
+  const double c44 = (W(F(0, 0, h)) - 2 * W0 + W(F(0, 0, -h))) / (h * h);  // simple shear
+  MESSAGE("finite differences: C11 = " << c11 / units::kGPa << ", C12 = " << c12 / units::kGPa
+                                       << ", C44 = " << c44 / units::kGPa << " GPa");
+  CHECK(lc.C11 == test::rel(c11, 1e-5));
+  CHECK(lc.C12 == test::rel(c12, 1e-5));
+  CHECK(lc.C44 == test::rel(c44, 1e-5));
+  // The preset hands these to the prelude (GPa).
+  const auto fields = preset_fields(*find_material_preset("lj_cubic"));
+  REQUIRE(fields.size() == 7);
+  CHECK(fields[0].key == "C11");
+  CHECK(std::get<double>(fields[0].value) == test::rel(lc.C11 / units::kGPa, 1e-15));
+  CHECK(std::get<double>(fields[0].value) == test::rel(341.2, 1e-3));
+  CHECK(std::get<double>(fields[1].value) == test::rel(194.3, 1e-3));
+  CHECK(std::get<double>(fields[2].value) == test::rel(194.3, 1e-3));
+}
+
+TEST_CASE("cubic: bad constants and orientations are ConfigErrors naming the value") {
+  const CubicElastic c = lj_cubic_elastic();
+  auto make = [&](double C11, double C12, double C44, const std::string& orientation) {
+    std::map<std::string, ParamValue> g{
+        {"C11", C11}, {"C12", C12}, {"C44", C44}, {"hardening", std::string("none")}};
+    if (!orientation.empty()) g["orientation"] = orientation;
+    return SolidMaterial::from_params(validate_params(SolidMaterial::schema(), g, "TLSPH"),
+                                      "TLSPH");
+  };
+  CHECK_NOTHROW(make(c.C11, c.C12, c.C44, ""));
+  CHECK_NOTHROW(make(c.C11, c.C12, c.C44, "0 1 0, 0 0 1, 1 0 0"));
+  CHECK_THROWS_WITH_AS(make(c.C12, c.C12, c.C44, ""), doctest::Contains("C11 - C12 = 0 GPa"),
+                       ConfigError);
+  CHECK_THROWS_WITH_AS(make(c.C11, c.C12, 0.0, ""), doctest::Contains("C44 = 0 GPa must be > 0"),
+                       ConfigError);
+  CHECK_THROWS_WITH_AS(make(1.0, -0.6, c.C44, ""), doctest::Contains("C11 + 2 C12 = "),
+                       ConfigError);
+  CHECK_THROWS_WITH_AS(make(c.C11, c.C12, c.C44, "1 0 0, 0 1 0, 0 0 -1"),
+                       doctest::Contains("is not a rotation"), ConfigError);
+  CHECK_THROWS_WITH_AS(make(c.C11, c.C12, c.C44, "1 0 0, 0 1 0, 0 0 2"),
+                       doctest::Contains("is not a rotation"), ConfigError);
+  CHECK_THROWS_WITH_AS(make(c.C11, c.C12, c.C44, "1 0 0, 0 1 0"),
+                       doctest::Contains("not three rows of three numbers"), ConfigError);
+  // Mixed or incomplete tables.
+  const auto tab = [](const std::map<std::string, ParamValue>& g) {
+    return SolidMaterial::from_params(validate_params(SolidMaterial::schema(), g, "SPHStress"),
+                                      "SPHStress");
+  };
+  CHECK_THROWS_WITH_AS(
+      tab({{"E", 1.0}, {"nu", 0.3}, {"C11", 2.0}, {"hardening", std::string("none")}}),
+      doctest::Contains("not both"), ConfigError);
+  CHECK_THROWS_WITH_AS(tab({{"C11", 2.0}, {"C12", 1.0}, {"hardening", std::string("none")}}),
+                       doctest::Contains("C44 is missing"), ConfigError);
+  CHECK_THROWS_WITH_AS(tab({{"nu", 0.3}, {"hardening", std::string("none")}}),
+                       doctest::Contains("parameter 'E' (number) is required"), ConfigError);
+}
+
+TEST_CASE("cubic: an elastic TLSPH block of a turned cubic crystal conserves energy") {
+  // A free 6 x 6 x 6 block, velocity field of standing modes (longitudinal and shear, the free
+  // block's fundamental cos(pi x/L), zero mean), LJ cubic constants in a random orientation, no
+  // hourglass control (its energy is not counted), no viscosity. Energy: kinetic + sum V0 W(E),
+  // W = 1/2 E : C(Q0) : E of the Green-Lagrange strain, the hyperelastic energy that the rate law
+  // (and the linear EOS) match to second order in the strain: the mismatch, relative to the
+  // energy, is of the order of the strain amplitude, so it must fall with the amplitude.
+  std::mt19937_64 rng(5);
+  const Mat3 Q0 = random_rotation(rng);
+  const CubicElastic c = lj_cubic_elastic(Q0);
+  auto run = [&](double amplitude, double& k0, double& kmin) {
+    char v[256];
+    std::snprintf(v, sizeof v,
+                  "set_velocity { fn = function(x, y, z) local k, a = math.pi / 15, %.17g\n"
+                  "  return 0.3 * a * math.cos(k * x), a * (0.2 * math.cos(k * x) + 0.2 * "
+                  "math.cos(k * z)), 0.25 * a * math.cos(k * y) end }\n",
+                  amplitude);
+    const std::string text =
+        "box { lo = {-20, -20, -20}, hi = {40, 40, 40}, periodic = {false, false, false} }\n"
+        "block { lo = {0, 0, 0}, hi = {15, 15, 15}, spacing = 2.5, density = 1.61273 }\n"
+        "sph { spacing = 2.5, h_factor = 1.3, rho0 = 1.61273 }\n"
+        "simulation { dt = 0.001, steps = 400 }\n" +
+        std::string(v) +
+        "engines { ForceReset {},\n"
+        "  TLSPH(with(materials.lj_cubic, { hardening = \"none\", hourglass = 0, orientation = " +
+        orientation_text(Q0) +
+        " })),\n"
+        "  Integrator {} }\n";
+    test::Loaded s = test::load_text("cubic_energy", text);
+    const auto& ps = s.scene.scene->particles;
+    auto energy = [&](double& kin) {
+      const auto& F = ps.get<Mat3>("deformation_gradient");
+      const auto& V0 = ps.get<double>("reference_volume");
+      kin = 0;
+      double pot = 0;
+      for (std::size_t i = 0; i < ps.size(); ++i) {
+        kin += 0.5 * ps.m()[i] * ps.v()[i].squaredNorm() * units::kMvv2e;
+        const Mat3 E = 0.5 * (F[i].transpose() * F[i] - Mat3::Identity());
+        pot += V0[i] * 0.5 * (E.cwiseProduct(cubic_stress(c, Q0, E))).sum();
+      }
+      return kin + pot;
+    };
+    kmin = 1e300;
+    const double e0 = energy(k0);
+    double drift = 0;
+    for (int block = 0; block < 40; ++block) {
+      s.pipeline->run(*s.scene.scene, 10);
+      double k = 0;
+      const double e = energy(k);
+      kmin = std::min(kmin, k);
+      drift = std::max(drift, std::abs(e - e0));
+    }
+    return drift / k0;
+  };
+  double k0 = 0, kmin = 0;
+  const double big = run(1.0, k0, kmin);
+  MESSAGE("cubic TLSPH block, v ~ 0.3 Å/ps: kinetic " << k0 << " eV, min " << kmin
+                                                      << " eV, max |E - E0|/E0 " << big);
+  CHECK(kmin < 0.5 * k0);  // the energy did go into strain (and back)
+  const double small = run(0.1, k0, kmin);
+  MESSAGE("cubic TLSPH block, v ~ 0.03 Å/ps: kinetic " << k0 << " eV, min " << kmin
+                                                       << " eV, max |E - E0|/E0 " << small);
+  CHECK(kmin < 0.5 * k0);
+  CHECK(big < 1e-2);
+  CHECK(small < 1e-3);
+  CHECK(small < 0.2 * big);  // the mismatch is of order of the strain, not a constant drift
+}
