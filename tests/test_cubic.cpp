@@ -2,8 +2,9 @@
 // against exact answers: the isotropic limit equals the Hooke/Jaumann law of the isotropic
 // material, rotation covariance, the Christoffel wave speeds of [100], [110], [111], the LJ
 // crystal's 0 K constants from the lattice against finite differences of the lattice energy, the
-// fastest wave in the time-step speed, energy conservation of an elastic TLSPH block, and the
-// checks of bad constants and orientations.
+// fastest wave in the time-step speed, energy conservation of an elastic TLSPH block, uniaxial
+// strain along [110] and [111] in both engines, and the checks of bad constants and orientations.
+// The front speed of a running column is tests/test_cubic_wave.cpp.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -345,4 +346,73 @@ TEST_CASE("cubic: an elastic TLSPH block of a turned cubic crystal conserves ene
   CHECK(big < 1e-2);
   CHECK(small < 1e-3);
   CHECK(small < 0.2 * big);  // the mismatch is of order of the strain, not a constant drift
+}
+
+TEST_CASE(
+    "cubic: uniaxial strain along [110] and [111] in both formulations gives the analytic "
+    "moduli") {
+  // Periodic in x and z, open in y; v_y = rate (y - 20) prescribed: uniaxial strain 1e-3 along y
+  // after 0.1 ps. Box y is the crystal's [110] (rows [100] = (s, s, 0), [010] = (-s, s, 0)) or
+  // [111]. sigma_yy = rho v_L^2 of that direction times the strain (the Christoffel moduli);
+  // [110]: sigma_xx = (C11 + C12 - 2 C44)/2 eps (x along [1-10]), sigma_zz = C12 eps.
+  const CubicElastic c = lj_cubic_elastic();
+  const double s = 1.0 / std::sqrt(2.0);
+  Mat3 Q110;
+  Q110 << s, s, 0, -s, s, 0, 0, 0, 1;
+  const Vec3 n111 = Vec3(1, 1, 1).normalized(), c1 = Vec3(1, -1, 0).normalized();
+  Mat3 Q111;
+  Q111.col(0) = c1, Q111.col(1) = n111, Q111.col(2) = c1.cross(n111);
+  for (const bool total : {true, false}) {
+    for (int dir = 0; dir < 2; ++dir) {
+      const Mat3& Q = dir == 0 ? Q110 : Q111;
+      const std::string mat =
+          "with(materials.lj_cubic, { hardening = \"none\", orientation = " + orientation_text(Q) +
+          " })";
+      const std::string engines = total ? "  TLSPH(" + mat + "),\n"
+                                        : "  CellBinner {}, SPHDensity {}, SPHStress(with(" + mat +
+                                              ", { correction = true })),\n";
+      const std::string text =
+          "box { lo = {0, -20, 0}, hi = {10, 60, 10}, periodic = {true, false, true} }\n"
+          "block { lo = {0, 0, 0}, hi = {10, 40, 10}, spacing = 2.5, density = 1.61273, group = "
+          "\"all_sph\" }\n"
+          "sph { spacing = 2.5, h_factor = 1.3, rho0 = 1.61273 }\n"
+          "simulation { dt = 0.001, steps = 100 }\n"
+          "set_velocity { fn = function(x, y, z) return 0, 0.01 * (y - 20), 0 end }\n"
+          "engines { ForceReset {},\n" +
+          engines + "  Integrator { moving = {\"all_sph\"} } }\n";
+      test::Loaded sc = test::load_text("cubic_uniaxial", text);
+      sc.pipeline->run(*sc.scene.scene, 100);  // strain 1e-3 (exp(0.001) - 1 = 1.0005e-3)
+      const auto& ps = sc.scene.scene->particles;
+      const double eps = 1e-3;
+      const double Myy =
+          dir == 0 ? 0.5 * (c.C11 + c.C12 + 2 * c.C44) : (c.C11 + 2 * c.C12 + 4 * c.C44) / 3.0;
+      Mat3 e = Mat3::Zero();
+      e(1, 1) = eps;
+      const Mat3 want = cubic_stress(c, Q, e);  // xx, zz of the turned crystal
+      CHECK(want(1, 1) == test::rel(Myy * eps, 1e-13));
+      if (dir == 0) {
+        CHECK(want(0, 0) == test::rel(0.5 * (c.C11 + c.C12 - 2 * c.C44) * eps, 1e-12));
+        CHECK(want(2, 2) == test::rel(c.C12 * eps, 1e-12));
+      }
+      int checked = 0;
+      double worst = 0;
+      for (std::size_t i = 0; i < ps.size(); ++i) {
+        const double y = ps.x()[i][1];
+        if (!total && (y < 10 || y > 30)) continue;  // updated: interior, 2h from the open ends
+        const Sym6& st = ps.get<Sym6>("stress")[i];
+        // Tolerances as the isotropic tests of test_tlsph.cpp / test_sph.cpp (the EOS is linear
+        // in rho/rho0 - 1, the updated density the continuity equation).
+        const double tol = total ? 0.005 : 0.01;
+        CHECK(st[1] == test::rel(want(1, 1), tol));
+        CHECK(st[0] == test::rel(want(0, 0), 3 * tol));
+        CHECK(st[2] == test::rel(want(2, 2), 3 * tol));
+        worst = std::max(worst, std::abs(st[1] / want(1, 1) - 1));
+        ++checked;
+      }
+      MESSAGE(std::string(total ? "TLSPH" : "SPHStress")
+              << (dir == 0 ? " [110]" : " [111]") << ": sigma_yy/expected - 1 at most " << worst
+              << " over " << checked << " particles");
+      CHECK(checked > 10);
+    }
+  }
 }
