@@ -416,3 +416,34 @@ TEST_CASE(
     }
   }
 }
+
+TEST_CASE("cubic: SPHStress turns each particle's crystal axes with the spin") {
+  // A block rotating about z at omega = 0.1 rad/ps (prescribed velocities, kernel-corrected
+  // velocity gradient: L = W (I + W t)^-1, whose skew part is W to O((omega t)^2)); after 0.1 ps
+  // every particle's axes are Q0 R(omega t)^T, R the rotation about z.
+  std::mt19937_64 rng(9);
+  const Mat3 Q0 = random_rotation(rng);
+  const std::string text =
+      "box { lo = {-20, -20, -20}, hi = {40, 40, 40}, periodic = {false, false, false} }\n"
+      "block { lo = {0, 0, 0}, hi = {15, 15, 15}, spacing = 2.5, density = 1.61273, group = "
+      "\"all_sph\" }\n"
+      "sph { spacing = 2.5, h_factor = 1.3, rho0 = 1.61273 }\n"
+      "simulation { dt = 0.001, steps = 100 }\n"
+      "set_velocity { fn = function(x, y, z) return -0.1 * (y - 7.5), 0.1 * (x - 7.5), 0 end }\n"
+      "engines { ForceReset {}, CellBinner {}, SPHDensity {},\n"
+      "  SPHStress(with(materials.lj_cubic, { hardening = \"none\", correction = true, "
+      "orientation = " +
+      orientation_text(Q0) +
+      " })),\n"
+      "  Integrator { moving = {\"all_sph\"} } }\n";
+  test::Loaded s = test::load_text("cubic_spin", text);
+  const auto& Q = s.scene.scene->particles.get<Mat3>("crystal_orientation");
+  for (const Mat3& q : Q) REQUIRE((q - Q0).norm() == 0.0);  // set at setup
+  s.pipeline->run(*s.scene.scene, 100);
+  const Mat3 R = Eigen::AngleAxisd(0.1 * 0.1, Vec3::UnitZ()).toRotationMatrix();
+  double worst = 0;
+  for (const Mat3& q : Q) worst = std::max(worst, (q - Q0 * R.transpose()).cwiseAbs().maxCoeff());
+  MESSAGE("axes after 0.01 rad of spin: max |Q - Q0 R^T| = " << worst);
+  CHECK(worst < 1e-6);  // against a change of 1e-2
+  CHECK((Q[0] - Q0).cwiseAbs().maxCoeff() > 1e-3);
+}
