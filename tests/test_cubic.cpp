@@ -362,12 +362,16 @@ TEST_CASE(
   const Vec3 n111 = Vec3(1, 1, 1).normalized(), c1 = Vec3(1, -1, 0).normalized();
   Mat3 Q111;
   Q111.col(0) = c1, Q111.col(1) = n111, Q111.col(2) = c1.cross(n111);
-  for (const bool total : {true, false}) {
+  // form 0: TLSPH, 1: TLSPH with multiple time stepping (mts_cfl 0.3: 0.3 h/c_L = 7.1 fs with
+  // c_L the fastest, [111], speed, so strides of 4 steps; the [100] speed would give 8.6 fs and
+  // strides of 8; 100 steps end on a due step), 2: SPHStress.
+  for (int form = 0; form < 3; ++form) {
+    const bool total = form < 2;
     for (int dir = 0; dir < 2; ++dir) {
       const Mat3& Q = dir == 0 ? Q110 : Q111;
       const std::string mat =
           "with(materials.lj_cubic, { hardening = \"none\", orientation = " + orientation_text(Q) +
-          " })";
+          (form == 1 ? ", mts = true, mts_cfl = 0.3" : "") + " })";
       const std::string engines = total ? "  TLSPH(" + mat + "),\n"
                                         : "  CellBinner {}, SPHDensity {}, SPHStress(with(" + mat +
                                               ", { correction = true })),\n";
@@ -383,6 +387,8 @@ TEST_CASE(
       test::Loaded sc = test::load_text("cubic_uniaxial", text);
       sc.pipeline->run(*sc.scene.scene, 100);  // strain 1e-3 (exp(0.001) - 1 = 1.0005e-3)
       const auto& ps = sc.scene.scene->particles;
+      if (form == 1)
+        for (int st : ps.get<int>("time_stride")) REQUIRE(st == 4);
       const double eps = 1e-3;
       const double Myy =
           dir == 0 ? 0.5 * (c.C11 + c.C12 + 2 * c.C44) : (c.C11 + 2 * c.C12 + 4 * c.C44) / 3.0;
@@ -409,7 +415,9 @@ TEST_CASE(
         worst = std::max(worst, std::abs(st[1] / want(1, 1) - 1));
         ++checked;
       }
-      MESSAGE(std::string(total ? "TLSPH" : "SPHStress")
+      MESSAGE(std::string(form == 0   ? "TLSPH"
+                          : form == 1 ? "TLSPH mts"
+                                      : "SPHStress")
               << (dir == 0 ? " [110]" : " [111]") << ": sigma_yy/expected - 1 at most " << worst
               << " over " << checked << " particles");
       CHECK(checked > 10);
