@@ -455,3 +455,44 @@ TEST_CASE("cubic: SPHStress turns each particle's crystal axes with the spin") {
   CHECK(worst < 1e-6);  // against a change of 1e-2
   CHECK((Q[0] - Q0).cwiseAbs().maxCoeff() > 1e-3);
 }
+
+TEST_CASE("cubic: J2 on the cubic predictor yields where the cubic deviator reaches sigma_y") {
+  // Uniaxial strain along [100] at 1/ps, steps of 1 fs: sigma_yy - sigma_xx = (C11 - C12) eps, so
+  // first yield at eps = sigma_y/(C11 - C12) (the isotropic equivalent would give sigma_y/(2 G_V)).
+  // After yield the equivalent stress is sigma_f(eps_p) and each increment solves the radial
+  // return with 3 G_V: sbar* - 3 G_V d_eps_p = sigma_f(eps_p_n + d_eps_p).
+  SolidMaterial m;
+  const CubicElastic c = lj_cubic_elastic();
+  m.is_cubic = true;
+  m.cubic = c;
+  m.j2 = lj_consistent();  // Table 1 plastic constants; E, nu replaced by the Voigt equivalent
+  const double K = c.K(), G = c.G_voigt();
+  m.j2.E = 9.0 * K * G / (3.0 * K + G);
+  m.j2.nu = (3.0 * K - 2.0 * G) / (2.0 * (3.0 * K + G));
+  std::vector<Sym6> S(1, Sym6::Zero()), st(1);
+  std::vector<double> ep(1, 0.0), p(1);
+  std::vector<int> y(1, 0);
+  const SolidFields f{S, ep, y, p, st};
+  Mat3 L = Mat3::Zero();
+  L(1, 1) = 1.0;
+  const double dt = 1e-3;
+  double eps = 0, first = -1;
+  for (int k = 0; k < 100; ++k) {
+    const Mat3 Sn = to_mat3(S[0]);
+    const double ep_n = ep[0];
+    const Mat3 trial = cubic_jaumann_trial(Sn, L, c, Mat3::Identity(), dt);
+    const Mat3 s = m.update_cubic(f, 0, L, 1.61273, 1.61273, dt, true, Mat3::Identity());
+    eps += dt;
+    if (y[0] && first < 0) first = eps;
+    if (y[0]) {
+      const double sbar = std::sqrt(1.5 * trial.squaredNorm());
+      CHECK(sbar - 3.0 * m.j2.G() * (ep[0] - ep_n) == test::rel(flow_stress(m.j2, ep[0]), 1e-9));
+      CHECK(von_mises(s) == test::rel(flow_stress(m.j2, ep[0]), 1e-12));
+    }
+  }
+  const double expected = m.j2.sigma_y / (c.C11 - c.C12);  // 0.0476: within the 48th step
+  MESSAGE("first yield at strain " << first << " (sigma_y/(C11 - C12) = " << expected
+                                   << ", sigma_y/(2 G_V) = " << m.j2.sigma_y / (2 * G) << ")");
+  CHECK(first >= expected);
+  CHECK(first < expected + dt + 1e-12);
+}
