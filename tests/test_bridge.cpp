@@ -428,3 +428,47 @@ TEST_CASE("bridge_patch scene: held grips, relaxed column, equal bulk stresses (
   CHECK(std::abs(md - sph) < 0.01 * std::abs(sph));
   CHECK(h.at("kinetic[eV]").back() < 1e-6);
 }
+
+TEST_CASE("bridge_pulse scene, lj_cubic: both polarizations cross with T = 1 (TLSPH within 3 %)") {
+  // scenes/bridge_pulse.lua with material = lj_cubic: the SPH side has the LJ crystal's own C11,
+  // C12, C44, so along [010] both impedances match the MD side's (c_L = sqrt(C11/rho) =
+  // 112.9 Å/ps, c_T = sqrt(C44/rho) = 85.2 Å/ps) and T = 2 Z_MD / (Z_MD + Z_SPH) = 1 for the
+  // compressive (longitudinal, probes' _y columns, 1.1 ps) and the shear pulse (transverse, _x
+  // columns, 1.6 ps). As the pulse study measures it: the peak of the SPH probe over that of the
+  // MD probe, each run minus its v0 = 0 baseline of the same polarization. Measured (B + current,
+  // docs/results.md): TLSPH 0.9762 / 0.9790 (longitudinal / transverse), updated SPH 0.9833 /
+  // 0.9978. The goal of issue 27 (within 2 % of 1) is met by the updated side and missed by
+  // TLSPH by 0.4 % and 0.1 %: the TLSPH bound here is 3 %, what it does, not the goal.
+  struct Case {
+    std::string formulation, polarization;
+    double tolerance;
+  };
+  for (const Case& c : {Case{"total", "longitudinal", 0.03}, Case{"total", "transverse", 0.03},
+                        Case{"updated", "longitudinal", 0.02}, Case{"updated", "transverse", 0.02}}) {
+    const std::vector<std::string> sets = {"material=lj_cubic", "formulation=" + c.formulation,
+                                           "polarization=" + c.polarization};
+    auto with = [&](const std::string& v0) {
+      auto s = sets;
+      s.push_back("v0=" + v0);
+      return test::run_scene("scenes/bridge_pulse.lua", s);
+    };
+    const auto h = with("0.5"), base = with("0.0");
+    const std::string x = c.polarization == "longitudinal" ? "y" : "x";
+    const auto& md = h.at("probe_md_" + x + "[A/ps]");
+    const auto& sph = h.at("probe_sph_" + x + "[A/ps]");
+    const auto& md0 = base.at("probe_md_" + x + "[A/ps]");
+    const auto& sph0 = base.at("probe_sph_" + x + "[A/ps]");
+    REQUIRE(md.size() >= (c.polarization == "longitudinal" ? 1100u : 1600u));
+    REQUIRE(md0.size() == md.size());
+    double peak_md = 0, peak_sph = 0;
+    for (std::size_t k = 0; k < md.size(); ++k) {
+      peak_md = std::min(peak_md, md[k] - md0[k]);
+      peak_sph = std::min(peak_sph, sph[k] - sph0[k]);
+    }
+    INFO(c.formulation << ", " << c.polarization);
+    MESSAGE(c.formulation << ", " << c.polarization << ": incident peak " << peak_md
+                          << " Å/ps, transmitted " << peak_sph << " Å/ps, T = " << peak_sph / peak_md);
+    CHECK(std::abs(peak_md + 0.25) < 0.1 * 0.25);
+    CHECK(std::abs(peak_sph / peak_md - 1.0) < c.tolerance);
+  }
+}
