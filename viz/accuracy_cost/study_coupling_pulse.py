@@ -206,8 +206,10 @@ STUDY = Study(
                     "polarization": "longitudinal", "material": "saitoh2010"}),
     tolerance_note="5 %: the criterion of tests/test_bridge.cpp for the transmitted peak.",
     default_note=("the scene default is the recommended interface of scenes/nanoindent.lua "
-                  "(bridge B, ghost current, TLSPH). Every point does the same work; their "
-                  "wall times differ by the noise of a two-second run, so the cheapest within "
-                  "the tolerance is decided by the noise."),
+                  "(bridge B, ghost current, TLSPH), longitudinal, saitoh2010. Every point of "
+                  "a polarization does the same work (1100 steps longitudinal, 1600 "
+                  "transverse); their wall times differ by the noise of a few-second run, so "
+                  "the cheapest within the tolerance is decided by the noise and the "
+                  "polarization's duration, not by the interface."),
     baseline={"v0": 0.0},
 )
