@@ -19,6 +19,7 @@
 #include "engine/material/presets.hpp"
 #include "engine/material/solid.hpp"
 #include "scene_util.hpp"
+#include "test_util.hpp"
 
 using namespace mdsph;
 using namespace mdsph::material;
@@ -46,20 +47,6 @@ double rel_diff(const Mat3& a, const Mat3& b) {
 CubicElastic lj_cubic_elastic(const Mat3& Q = Mat3::Identity()) {
   const LatticeConstants& c = lj_aluminium_constants();
   return {c.C11, c.C12, c.C44, Q};
-}
-
-std::string orientation_text(const Mat3& Q) {
-  std::string s = "{";
-  char buf[40];
-  for (int a = 0; a < 3; ++a) {
-    s += a ? ", {" : "{";
-    for (int b = 0; b < 3; ++b) {
-      std::snprintf(buf, sizeof buf, "%s%.17g", b ? ", " : "", Q(a, b));
-      s += buf;
-    }
-    s += "}";
-  }
-  return s + "}";
 }
 
 }  // namespace
@@ -305,7 +292,7 @@ TEST_CASE("cubic: an elastic TLSPH block of a turned cubic crystal conserves ene
         std::string(v) +
         "engines { ForceReset {},\n"
         "  TLSPH(with(materials.lj_cubic, { hardening = \"none\", hourglass = 0, orientation = " +
-        orientation_text(Q0) +
+        test::lua_matrix(Q0) +
         " })),\n"
         "  Integrator {} }\n";
     test::Loaded s = test::load_text("cubic_energy", text);
@@ -370,7 +357,7 @@ TEST_CASE(
     for (int dir = 0; dir < 2; ++dir) {
       const Mat3& Q = dir == 0 ? Q110 : Q111;
       const std::string mat =
-          "with(materials.lj_cubic, { hardening = \"none\", orientation = " + orientation_text(Q) +
+          "with(materials.lj_cubic, { hardening = \"none\", orientation = " + test::lua_matrix(Q) +
           (form == 1 ? ", mts = true, mts_cfl = 0.3" : "") + " })";
       const std::string engines = total ? "  TLSPH(" + mat + "),\n"
                                         : "  CellBinner {}, SPHDensity {}, SPHStress(with(" + mat +
@@ -441,7 +428,7 @@ TEST_CASE("cubic: SPHStress turns each particle's crystal axes with the spin") {
       "engines { ForceReset {}, CellBinner {}, SPHDensity {},\n"
       "  SPHStress(with(materials.lj_cubic, { hardening = \"none\", correction = true, "
       "orientation = " +
-      orientation_text(Q0) +
+      test::lua_matrix(Q0) +
       " })),\n"
       "  Integrator { moving = {\"all_sph\"} } }\n";
   test::Loaded s = test::load_text("cubic_spin", text);

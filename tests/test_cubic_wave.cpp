@@ -14,6 +14,7 @@
 #include "engine/material/cubic.hpp"
 #include "engine/material/presets.hpp"
 #include "scene_util.hpp"
+#include "test_util.hpp"
 
 using namespace mdsph;
 using namespace mdsph::material;
@@ -23,20 +24,6 @@ namespace {
 CubicElastic lj_cubic_elastic() {
   const LatticeConstants& c = lj_aluminium_constants();
   return {c.C11, c.C12, c.C44, Mat3::Identity()};
-}
-
-std::string orientation_text(const Mat3& Q) {
-  std::string s = "{";
-  char buf[40];
-  for (int a = 0; a < 3; ++a) {
-    s += a ? ", {" : "{";
-    for (int b = 0; b < 3; ++b) {
-      std::snprintf(buf, sizeof buf, "%s%.17g", b ? ", " : "", Q(a, b));
-      s += buf;
-    }
-    s += "}";
-  }
-  return s + "}";
 }
 
 }  // namespace
@@ -72,7 +59,7 @@ double cubic_front_speed(const std::string& formulation, const Mat3& Q) {
       "sph { spacing = dx, h_factor = 1.3, rho0 = al.rho0 }\n"
       "simulation { dt = 0.001, steps = 1000 }\n"
       "local m = with(materials.lj_cubic, { orientation = " +
-      orientation_text(Q) +
+      test::lua_matrix(Q) +
       " })\n"
       "engines { ForceReset {}, CellBinner { skin = 0.5, sph_pairs = " +
       (formulation == "total" ? "false" : "true") + " },\n  " + solid +

@@ -1,6 +1,7 @@
 // Helpers shared by the tests: build engines and scenes in C++ without a Lua file.
 #pragma once
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -73,6 +74,21 @@ inline std::map<std::string, std::vector<double>> read_csv(const std::filesystem
       cols[names.at(k)].push_back(std::stod(item));
   }
   return cols;
+}
+
+// A 3x3 matrix as a Lua table of rows, {{a, b, c}, {...}, {...}}, each number to the bit (%.17g).
+inline std::string lua_matrix(const Mat3& Q) {
+  std::string s = "{";
+  char buf[40];
+  for (int a = 0; a < 3; ++a) {
+    s += a ? ", {" : "{";
+    for (int b = 0; b < 3; ++b) {
+      std::snprintf(buf, sizeof buf, "%s%.17g", b ? ", " : "", Q(a, b));
+      s += buf;
+    }
+    s += "}";
+  }
+  return s + "}";
 }
 
 }  // namespace mdsph::test

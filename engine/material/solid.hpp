@@ -66,18 +66,9 @@ struct SolidMaterial {
   // updated); then the EOS pressure and sigma = -p I + S. Returns sigma.
   Mat3 update(const SolidFields& f, std::size_t i, const Mat3& L, double rho, double rho0,
               double dt, bool advance) const {
-    Mat3 S = to_mat3(f.S[i]);
-    if (advance) {
-      const ReturnResult r = j2_update(S, f.eps_p[i], L, dt, j2);
-      S = r.S;
-      f.eps_p[i] += r.d_eps_p;
-      f.yielded[i] = r.yielded ? 1 : 0;
-      f.S[i] = to_sym6(S);
-    }
-    f.pressure[i] = pressure(rho, rho0);
-    const Mat3 s = S - f.pressure[i] * Mat3::Identity();
-    f.stress[i] = to_sym6(s);
-    return s;
+    return advance_and_stress(f, i, rho, rho0, advance, [&](const Mat3& S_n, double eps_p_n) {
+      return j2_update(S_n, eps_p_n, L, dt, j2);
+    });
   }
 
   // The same for a cubic crystal whose axes are the rows of Q (the current orientation): the
@@ -85,9 +76,19 @@ struct SolidMaterial {
   // modulus G_V (j2.G()); then the EOS pressure with K = (C11 + 2 C12)/3 and sigma = -p I + S.
   Mat3 update_cubic(const SolidFields& f, std::size_t i, const Mat3& L, double rho, double rho0,
                     double dt, bool advance, const Mat3& Q) const {
+    return advance_and_stress(f, i, rho, rho0, advance, [&](const Mat3& S_n, double eps_p_n) {
+      return j2_return_map(cubic_jaumann_trial(S_n, L, cubic, Q, dt), eps_p_n, j2);
+    });
+  }
+
+  // With `advance`, S, eps_p and yielded from `step(S_n, eps_p_n)` (a predictor and its return);
+  // then the EOS pressure and sigma = -p I + S, stored and returned.
+  template <class Step>
+  Mat3 advance_and_stress(const SolidFields& f, std::size_t i, double rho, double rho0,
+                          bool advance, Step&& step) const {
     Mat3 S = to_mat3(f.S[i]);
     if (advance) {
-      const ReturnResult r = j2_return_map(cubic_jaumann_trial(S, L, cubic, Q, dt), f.eps_p[i], j2);
+      const ReturnResult r = step(S, f.eps_p[i]);
       S = r.S;
       f.eps_p[i] += r.d_eps_p;
       f.yielded[i] = r.yielded ? 1 : 0;
