@@ -26,7 +26,8 @@ skip=(
   "TLSPH scene:*"                           # plate period
   "NVE: LJ crystal at 20 K*"                # 10 ps of NVE
   "NVE: energy fluctuation*"                # the same at three time steps
-  "bridge_pulse scene, lj_cubic*"           # four pulses through the interface (9 min here)
+  "bridge_pulse scene? lj_cubic*"           # four pulses through the interface (9 min here;
+                                            # ? for the name's comma, the list's separator)
   "cubic: a longitudinal front*"            # wave fronts in two SPH columns (4 min here)
 )
 exclude=$(IFS=,; echo "${skip[*]}")
