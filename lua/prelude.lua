@@ -108,6 +108,8 @@ end
 --               gives the atoms their densities)
 --   mts         total only: multiple time stepping, each particle on a power-of-two multiple
 --               of dt from its own CFL limit (TLSPH{mts = true}); mts_cfl its Courant factor
+--   atom_partners total only: TLSPH{atom_partners}, the atoms within 2h of an SPH particle are
+--               neighbours of its deformation gradient (a centred F at the MD-SPH interface)
 --   atom_density total only, with bridge: "all" (default) or "near_sph": only the atoms with
 --               an SPH particle in the neighbour list get a density (the ones the bridge reads)
 -- Keys left out take the engines' own defaults (mdsph engines).
@@ -115,7 +117,7 @@ function sph_solid(o)
   if type(o) ~= "table" then raise("sph_solid expects one table argument: sph_solid { formulation = ..., material = ... }") end
   local keys = { "formulation", "material", "hardening", "correction", "alpha", "beta",
                  "artificial_stress", "hourglass_stiffness", "hourglass_damping", "skin", "bridge",
-                 "mts", "mts_cfl", "atom_density" }
+                 "mts", "mts_cfl", "atom_density", "atom_partners" }
   local known = {}
   for _, k in ipairs(keys) do known[k] = true end
   for k in pairs(o) do
@@ -145,7 +147,7 @@ function sph_solid(o)
       add(SPHDensity { sph = false, near_sph_only = o.atom_density == "near_sph" })
     end
     add(TLSPH(with(mat, { hourglass = o.hourglass_stiffness, alpha = o.alpha, beta = o.beta,
-                          mts = o.mts, mts_cfl = o.mts_cfl })))
+                          mts = o.mts, mts_cfl = o.mts_cfl, atom_partners = o.atom_partners })))
     if o.bridge ~= nil then add(BridgeForce(o.bridge)) end
     return list
   elseif o.formulation ~= "updated" then
@@ -155,6 +157,7 @@ function sph_solid(o)
   only("total", "mts")
   only("total", "mts_cfl")
   only("total", "atom_density")
+  only("total", "atom_partners")
   local corr = o.correction or "gradient"  -- the engines' defaults: SPHStress corrected
   if corr ~= "none" and corr ~= "gradient" and corr ~= "full" then
     raise("sph_solid: correction = " .. tostring(corr) .. " is not valid; valid: none, gradient, full")

@@ -57,6 +57,8 @@ local p = params {
   ghost = { unset, choices = { "none", "initial", "current" }, doc = "ghost-force correction of the bridge: none (the paper's), initial (dead load that balances the unstrained interface) or current (force-based: transition atoms feel the SPH particles as atoms) (scheme: recommended current, paper none)" },
   material = { unset, type = "string", doc = "SPH material: saitoh2010 (the paper's Table 1), lj_consistent (elastically matched to the LJ crystal) or a .lua file from mdsph calibrate (scheme: recommended lj_consistent, paper saitoh2010)" },
   formulation = { unset, choices = { "updated", "total" }, doc = "SPH side: updated (SPHDensity + SPHStress + SPHForce, the paper's) or total (TLSPH, total-Lagrangian with hourglass control) (scheme: recommended total, paper updated)" },
+  plasticity = { true, doc = "J2 plasticity of the SPH side (the material's hardening law); false: the SPH side stays elastic, as the dislocation-free crystal it replaces does until dislocations reach it" },
+  atom_partners = { false, doc = "formulation = total: the SPH particles next to the MD region take the atoms within 2h as neighbours of their deformation gradient (TLSPH{atom_partners}: F at the interface centred, not one-sided)" },
   hourglass_damping = { 0.0, unit = "1/ps", doc = "SPHForce zero-energy-mode damping (formulation = updated; 0 = off, the paper's)" },
   hourglass_stiffness = { 10.0, doc = "TLSPH hourglass-control coefficient (formulation = total)" },
   cv_halfwidth = { 6.0, unit = "Å", doc = "half width in x and z of the control volumes" },
@@ -104,6 +106,9 @@ if layers % 2 ~= 0 or p.md_layers < 0 or p.sph_layers < 0 or layers < 4 then
 end
 if p.levels < 1 or p.levels > 3 then error("levels must be 1, 2 or 3, got " .. p.levels) end
 local graded = p.levels > 1 and p.sph_layers > 0
+if p.atom_partners and p.formulation ~= "total" then
+  error("atom_partners = true needs formulation = total (TLSPH's deformation gradient); got formulation = " .. p.formulation)
+end
 if (graded or p.mts) and p.formulation ~= "total" then
   error("levels > 1 and mts need formulation = total (TLSPH); the updated-Lagrangian engines use one smoothing length")
 end
@@ -177,17 +182,19 @@ simulation { dt = p.dt, steps = math.floor(p.duration / p.dt + 0.5) }
 
 local coupled = {}
 if p.sph_layers > 0 then
+  local hardening = not p.plasticity and "none" or nil
   local bridge = { option = p.bridge, core = p.bridge_core, ghost_correction = p.ghost }
   if p.formulation == "updated" then
-    coupled = sph_solid { formulation = "updated", material = m, correction = "none",
+    coupled = sph_solid { formulation = "updated", material = m, correction = "none", hardening = hardening,
                           hourglass_damping = p.hourglass_damping, bridge = bridge }
   else
     -- TLSPH gives the SPH particles their stress, density and SPH-SPH forces; sph_solid adds
     -- SPHDensity for the atoms' densities (their volumes in the bridge).
-    coupled = sph_solid { formulation = "total", material = m, alpha = 1.0, beta = 1.0,
+    coupled = sph_solid { formulation = "total", material = m, alpha = 1.0, beta = 1.0, hardening = hardening,
                           hourglass_stiffness = p.hourglass_stiffness, bridge = bridge,
                           mts = p.mts, mts_cfl = p.mts and p.mts_cfl or nil,
-                          atom_density = graded and "near_sph" or nil }
+                          atom_density = graded and "near_sph" or nil,
+                          atom_partners = p.atom_partners }
   end
 end
 local every, window = p.history_every, math.min(p.cv_window, p.history_every)

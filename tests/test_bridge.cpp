@@ -21,13 +21,15 @@ namespace {
 // lattice a0, 2 x 2 cells across; `periodic` in x and z or an isolated block.
 std::string column(int md, int sph, bool periodic, const std::string& material,
                    const std::string& bridge = "B", const std::string& viscosity = "",
-                   const std::string& ghost = "none", bool total = false) {
+                   const std::string& ghost = "none", bool total = false,
+                   bool atom_partners = false) {
   const std::string visc = viscosity.empty() ? "" : ", " + viscosity;
   // The SPH side by SPHStress + SPHForce (updated Lagrangian) or by TLSPH (`total`).
   const std::string bridge_engine = "BridgeForce { option = \"" + bridge +
                                     "\", ghost_correction = \"" + ghost + "\"" + visc + " }";
   const std::string sph_side =
-      total ? "  SPHDensity {}, TLSPH(materials." + material + "), " + bridge_engine + " }\n"
+      total ? "  SPHDensity {}, TLSPH(with(materials." + material + ", { atom_partners = " +
+                  (atom_partners ? "true" : "false") + " })), " + bridge_engine + " }\n"
             : "  SPHDensity {}, SPHStress(with(materials." + material +
                   ", { correction = false })), " + bridge_engine + ",\n  SPHForce { " + viscosity +
                   " } }\n";
@@ -137,18 +139,22 @@ TEST_CASE("Bridge patch test: uniform uniaxial strain across the interface (lj_c
   // ghost-force correction (ghost_correction = "initial") takes the atoms from 124 % to 11.5 %,
   // with the ghost force of every step removed ("current", force-based) to 3.2 %. Then a damped
   // dynamic relaxation with the ends held compares the bulk stresses. See docs/results.md.
-  for (const std::string option : {"A", "B", "C", "B+initial", "B+current", "B+current+TL"}) {
+  for (const std::string option :
+       {"A", "B", "C", "B+initial", "B+current", "B+current+TL", "B+current+TL+partners"}) {
     INFO("option " << option);
-    const bool tl = option == "B+current+TL";
+    const bool partners = option == "B+current+TL+partners";
+    const bool tl = option == "B+current+TL" || partners;
     const std::string ghost = tl ? "current" : option.size() > 2 ? option.substr(2) : "none";
     const std::string text =
-        column(12, 12, true, "lj_consistent", option.substr(0, 1), "", ghost, tl) +
+        column(12, 12, true, "lj_consistent", option.substr(0, 1), "", ghost, tl, partners) +
         "select { layers = {0, 23}, group = \"col\" }\n"
         "set_velocity { fn = function(x, y, z) return 0, 0.05 * (y - 23.35), "
         "0 end }\n"
         "engines { engines_list, Integrator { moving = {\"col\"}, "
         "damping = 10, damping_until = 100 } }\n";
-    Loaded s = load_text("bridge_patch_" + option.substr(0, 1) + ghost + (tl ? "_tl" : ""), text);
+    Loaded s = load_text("bridge_patch_" + option.substr(0, 1) + ghost + (tl ? "_tl" : "") +
+                             (partners ? "_partners" : ""),
+                         text);
     Scene& sc = *s.scene.scene;
     auto& ps = sc.particles;
     s.pipeline->run(sc, 100);  // 0.05/ps for 0.1 ps: strain 0.5 % (damping acts on free ones)
@@ -203,6 +209,10 @@ TEST_CASE("Bridge patch test: uniform uniaxial strain across the interface (lj_c
     // one by one (measured r_sph 8.17 on the second layer, where TLSPH's own force is small),
     // though the sums do, and after relaxation the bulk stresses agree within 0.08 % (below).
     if (ghost == "current" && !tl) CHECK(worst[1] < 0.05);
+    // With the atoms as neighbours of the SPH particles' deformation gradient (TLSPH
+    // atom_partners), TLSPH's missing-neighbour force is spread over the three layers as the
+    // bridge's is: measured r_sph 0.225 (8.17 without).
+    if (partners) CHECK(worst[1] < 0.3);
     REQUIRE(c[0] > 0);
     REQUIRE(c[1] > 0);
     // Bulk sigma_yy of the two sides agree (the LJ virial uses the unstrained atomic volume,
@@ -249,7 +259,8 @@ TEST_CASE("Bridge patch test: uniform uniaxial strain across the interface (lj_c
     // strain next to the interface and the bulk, docs/physics.md §7 (b) not met by the paper's
     // bridge); B+initial 1.616 vs 1.689 (4.3 %), B+current 1.603 vs 1.677 (4.5 %). The rest is the
     // SPH lattice sum: a relaxed SPH block carries its stress through a plane ~4 % less
-    // effectively. B+current with the TLSPH side: 1.6420 vs 1.6406 (0.08 %).
+    // effectively. B+current with the TLSPH side: 1.6420 vs 1.6406 (0.08 %); with atom partners
+    // 1.6813 vs 1.6766 (0.28 %), both nearer the unrelaxed 1.68 GPa.
     const double gap = std::abs(md_r - sph_r) / std::abs(sph_r);
     CHECK(gap < (ghost == "none" ? 0.08 : tl ? 0.01 : 0.05));
   }

@@ -53,6 +53,11 @@ ParamSchema TLSPH::schema() {
   s.push_back(p_real("mts_cfl", 0.25, 0.01, 1.0, "",
                      "mts: Courant factor that sets the strides, s_i dt <= mts_cfl h_i / c_L "
                      "(the guard's cfl still checks s_i dt)"));
+  s.push_back(p_bool("atom_partners", false,
+                     "MD-SPH interfaces: the MD atoms within 2h of an SPH particle in the reference "
+                     "configuration are neighbours of its deformation gradient (kinematics only: "
+                     "BridgeForce gives the forces between them), so F next to the atoms is a "
+                     "centred estimate instead of a one-sided one; false: SPH neighbours only"));
   sph::ArtificialTerms::add_viscosity_params(s, 0.0, 0.0);
   sph::TimeStepGuard::add_params(s);
   return s;
@@ -68,6 +73,7 @@ TLSPH::TLSPH(const ParamTable& p)
   mts_ = p.get_bool("mts");
   max_stride_ = p.get_int("max_stride");
   mts_cfl_ = p.get_real("mts_cfl");
+  atom_partners_ = p.get_bool("atom_partners");
   if ((max_stride_ & (max_stride_ - 1)) != 0)
     throw ConfigError("TLSPH: max_stride must be a power of two (1, 2, 4, ...), got " +
                       std::to_string(max_stride_));
@@ -158,6 +164,8 @@ void TLSPH::build_reference(Scene& scene) {
     M[i] += V0[j] * xg;
     M[j] += V0[i] * xg;
   });
+  for (std::size_t p = 0; p < atom_ref_.size(); ++p)
+    M[std::size_t(atom_ref_.i[p])] += atom_volume_[p] * atom_ref_.X[p] * atom_ref_.grad[p].transpose();
   for (std::size_t i = 0; i < n; ++i) {
     B[i] = Mat3::Identity();
     if (kind[i] != int(Kind::SPH)) continue;
@@ -181,6 +189,7 @@ void TLSPH::rebuild_reference_pairs(const Scene& scene) {
     pair_h_.clear();
     build_uniform_pairs(scene);
   }
+  build_atom_pairs(scene);
   // Per-pair constants of the force pass: the hourglass weight W(|X|)/|X|^2 and |grad W|.
   hg_weight_.resize(ref_.size());
   grad_norm_.resize(ref_.size());
@@ -209,6 +218,46 @@ void TLSPH::build_uniform_pairs(const Scene& scene) {
     ref_.add(i, j, X, k.grad(-X, r), k.w(r));  // grad_i W(X_i - X_j)
   });
   index_rows(ps.size());  // the pairs come in list-row order
+}
+
+// atom_partners: the (SPH particle, atom) pairs of the reference configuration within the sph{}
+// kernel support; the SPH particle must be of the finest level (its h the sph{} h).
+void TLSPH::build_atom_pairs(const Scene& scene) {
+  atom_ref_.clear();
+  atom_volume_.clear();
+  if (!atom_partners_) return;
+  const auto& ps = scene.particles;
+  const int* kind = ps.kind().data();
+  const sph::KernelTable k(kernel_);
+  const double rc = k.support();
+  NeighborList list;
+  list.cutoff = rc;
+  list.skin = 1e-6 * rc;
+  std::vector<Vec3> x = ps.get<Vec3>("reference_position");  // a copy: build() wraps it
+  list.build(scene.box, x, omp_get_max_threads());
+  struct Found {
+    std::size_t s, a;
+    Vec3 X;
+  };
+  std::vector<Found> found;
+  for_each_list_entry(list, [&](std::size_t e, std::size_t i, std::size_t j) {
+    const bool si = kind[i] == int(Kind::SPH), sj = kind[j] == int(Kind::SPH);
+    if (si == sj) return;
+    const Vec3 X = x[j] + list.shift[list.image[e]] - x[i];  // from i to j
+    if (!(X.norm() < rc)) return;
+    found.push_back(si ? Found{i, j, X} : Found{j, i, Vec3(-X)});
+  });
+  std::stable_sort(found.begin(), found.end(), [](const Found& u, const Found& v) { return u.s < v.s; });
+  for (const Found& f : found) {
+    if ((*h_)[f.s] != kernel_.h)
+      throw ConfigError(name() + ": atom_partners: SPH particle id " + std::to_string(ps.id()[f.s]) +
+                        " (smoothing length " + std::to_string((*h_)[f.s]) +
+                        " Å) is within 2h of an atom; the atoms must border the finest level, "
+                        "whose h is the sph{} h (" + std::to_string(kernel_.h) + " Å)");
+    const double r = f.X.norm();
+    atom_ref_.add(f.s, f.a, f.X, k.grad(-f.X, r), k.w(r));
+    atom_volume_.push_back(ps.m()[f.a] / scene.sph.rho0);
+  }
 }
 
 // Graded resolution: the particles are grouped by their smoothing length (the levels); for each
@@ -363,6 +412,20 @@ void TLSPH::reordered(Scene& scene, const std::vector<std::int32_t>& new_index_o
   apply(ref_.i), apply(ref_.j), apply(ref_.X), apply(ref_.grad), apply(ref_.w);
   apply(hg_weight_), apply(grad_norm_);
   if (graded_) apply(pair_h_);
+  if (!atom_ref_.empty()) {
+    for (auto& i : atom_ref_.i) i = new_index_of_old[std::size_t(i)];
+    for (auto& j : atom_ref_.j) j = new_index_of_old[std::size_t(j)];
+    std::vector<std::size_t> ao(atom_ref_.size());
+    for (std::size_t p = 0; p < ao.size(); ++p) ao[p] = p;
+    std::stable_sort(ao.begin(), ao.end(),
+                     [&](std::size_t a, std::size_t b) { return atom_ref_.i[a] < atom_ref_.i[b]; });
+    auto apply_a = [&](auto& v) {
+      auto copy = v;
+      for (std::size_t p = 0; p < ao.size(); ++p) v[p] = copy[ao[p]];
+    };
+    apply_a(atom_ref_.i), apply_a(atom_ref_.j), apply_a(atom_ref_.X), apply_a(atom_ref_.grad);
+    apply_a(atom_ref_.w), apply_a(atom_volume_);
+  }
   index_rows(scene.particles.size());
   if (mts_) index_schedule(scene);
 }
@@ -433,6 +496,14 @@ void TLSPH::step(Scene& scene) {
     });
     bf.reduce();
     bd.reduce();
+  }
+  // The atom partners of the SPH particles next to the MD region (atom_partners; few pairs).
+  const CurrentSeparation to_atom{xp, atom_ref_.X.data(), box_len, inv_len, periodic};
+  for (std::size_t p = 0; p < atom_ref_.size(); ++p) {
+    const std::size_t i = std::size_t(atom_ref_.i[p]), a = std::size_t(atom_ref_.j[p]);
+    const Vec3& g = atom_ref_.grad[p];
+    Fraw[i] += atom_volume_[p] * to_atom(p, i, a) * g.transpose();
+    Fdraw[i] += atom_volume_[p] * (vp[a] - vp[i]) * g.transpose();
   }
 
   // Pass 2: per particle, F, L, constitutive update, Cauchy and Piola-Kirchhoff stress.
@@ -577,6 +648,11 @@ void TLSPH::step_mts(Scene& scene) {
       }
     });
     bf.reduce();
+  }
+  const CurrentSeparation to_atom{xp, atom_ref_.X.data(), box_len, inv_len, periodic};
+  for (std::size_t p = 0; p < atom_ref_.size(); ++p) {
+    const std::size_t i = std::size_t(atom_ref_.i[p]), a = std::size_t(atom_ref_.j[p]);
+    if (due(sp[i])) Fraw_[i] += atom_volume_[p] * to_atom(p, i, a) * atom_ref_.grad[p].transpose();
   }
 
   // Pass 2: the due elements' F, the velocity gradient of their interval s_i dt from the change

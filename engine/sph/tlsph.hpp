@@ -77,6 +77,7 @@ class TLSPH : public Engine {
   void index_rows(std::size_t n);
   void build_uniform_pairs(const Scene& scene);  // one neighbour list, the sph{} h
   void build_graded_pairs(const Scene& scene);   // one neighbour list per pair of levels
+  void build_atom_pairs(const Scene& scene);     // atom_partners: the (SPH, atom) pairs
   void choose_strides(Scene& scene);            // mts: the element strides s_i
   void index_schedule(const Scene& scene);      // mts: pair strides, rows sorted by stride
   void step_mts(Scene& scene);
@@ -94,6 +95,14 @@ class TLSPH : public Engine {
   std::vector<std::size_t> ref_row_;  // pairs of particle i: ref_row_[i] .. ref_row_[i + 1]
   std::vector<double> hg_weight_, grad_norm_;  // per reference pair: W/|X|^2 (1/Å⁵), |grad W|
   std::size_t n_ref_ = 0;                      // particle count at setup
+  // atom_partners: the atoms within 2h of an SPH particle in the reference configuration are
+  // neighbours of its deformation gradient (kinematics only: the forces between them are the
+  // bridge's), so that F at an MD-SPH interface is a centred estimate, not a one-sided one.
+  // Pairs (i the SPH particle, j the atom) in row order, X and grad_i W as ref_; atom_volume_
+  // the atom's reference volume m / rho0 (Å³).
+  bool atom_partners_ = false;
+  ReferencePairs atom_ref_;
+  std::vector<double> atom_volume_;
   // Graded resolution: whether any particle's h differs from the sph{} h, and then h_ij per pair.
   bool graded_ = false;
   std::vector<double> pair_h_;

@@ -1,11 +1,16 @@
 #!/usr/bin/env bash
-# The README nanoindentation (10 x 10 cells, R = 20 Å, 0.5 Å/ps, 22 ps) three times: full MD
-# (full_md=true), the recommended hybrid with the isotropic lj_consistent SPH material, and the
-# same with the cubic lj_cubic (docs/physics.md §5.7). Prints, for each, the SPH control volume's
-# sigma_yy [GPa] (in full MD: the same volume of atoms) at indentation depths 1, 2, 3 Å and the
-# first load drop (the first history row whose force is 10 % or more below the previous row's).
+# The README nanoindentation (10 x 10 cells, R = 20 Å, 0.5 Å/ps, 22 ps) in full MD (full_md=true)
+# and in the recommended hybrid with the isotropic lj_consistent or the cubic lj_cubic SPH
+# material (docs/physics.md §5.7), each without and with TLSPH's atom partners (atom_partners=true:
+# the atoms next to the interface are neighbours of the SPH particles' deformation gradient).
+# Prints, for each: C of P = C d^1.5 over 0.5-3 Å (viz/indent_elastic_fit.py), the first load drop
+# (the force maximum before the first row, d >= 0.5 Å, 5 % below the running maximum, as
+# viz/hybrid_payoff.py) and the SPH control volume's sigma_yy [GPa] (in full MD: the same volume
+# of atoms) at d = 1, 2, 3 Å, each against full MD; then the sigma_yy profile along the axis at
+# step 8000 (d = 2 Å) as OUT_DIR/axis_stress.png (viz/plot_axis_stress.py).
 # docs/results.md, "The cubic SPH solid under the indenter", records a run of it.
-# usage: bash tests/validation/cubic_indent.sh [BUILD_DIR] [OUT_DIR]   (about 10 minutes on 2 cores)
+# usage: [CASES="full lj_cubic ..."] bash tests/validation/cubic_indent.sh [BUILD_DIR] [OUT_DIR]
+#        (about 20 minutes on 2 cores for the five cases, one thread each, two at a time)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -13,29 +18,49 @@ build=${1:-$root/build}
 out=${2:-$root/out/cubic_indent}
 mkdir -p "$out"
 declare -A sets=([full]="--set full_md=true" [lj_consistent]="--set material=lj_consistent"
-  [lj_cubic]="--set material=lj_cubic")
-for c in full lj_consistent lj_cubic; do
+  [lj_cubic]="--set material=lj_cubic"
+  [lj_consistent_partners]="--set material=lj_consistent --set atom_partners=true"
+  [lj_cubic_partners]="--set material=lj_cubic --set atom_partners=true")
+cases=${CASES:-full lj_consistent lj_cubic lj_consistent_partners lj_cubic_partners}
+n=0
+for c in $cases; do
+  [[ -v "sets[$c]" ]] || { echo "unknown case '$c'; valid: ${!sets[*]}" >&2; exit 2; }
   # shellcheck disable=SC2086
-  "$build/mdsph" run "$root/scenes/nanoindent.lua" ${sets[$c]} --out "$out/$c" --overwrite >"$out/$c.log" 2>&1
+  "$build/mdsph" run "$root/scenes/nanoindent.lua" ${sets[$c]} --threads 1 --out "$out/$c" --overwrite \
+    >"$out/$c.log" 2>&1 &
+  n=$((n + 1))
+  ((n % 2 == 0)) && wait
 done
-/usr/bin/python3 - "$out" <<'PY'
-import csv, sys
-out = sys.argv[1]
-def col(row, name):
-    return float(next(v for k, v in row.items() if k.startswith(name + "[")))
-for case in ("full", "lj_consistent", "lj_cubic"):
-    rows = list(csv.DictReader(open(f"{out}/{case}/history.csv")))
-    cells = []
-    for d in (1.0, 2.0, 3.0):
-        r = min(rows, key=lambda x: abs(col(x, "indenter_depth") - d))
-        cells.append(f"d = {col(r, 'indenter_depth'):.2f} Å: {col(r, 'cv_sph_yy'):.3f} GPa")
-    drop, prev = None, None
-    for r in rows:
-        f = col(r, "indenter_force")
-        if prev is not None and prev[1] > 50 and f < 0.9 * prev[1]:
-            drop = prev
-            break
-        prev = (col(r, "indenter_depth"), f)
-    first = f"first drop {drop[1]:.1f} eV/Å at {drop[0]:.2f} Å" if drop else "no load drop"
-    print(f"{case:14s} cv_sph_yy " + "; ".join(cells) + f"; {first}")
+wait
+/usr/bin/python3 - "$out" "$root/viz" <<'PY'
+import os, sys
+out, viz = sys.argv[1], sys.argv[2]
+sys.path.insert(0, viz)
+from hybrid_payoff import read_history, first_drop, at_depth
+from indent_elastic_fit import fit
+runs = [c for c in ("full", "lj_consistent", "lj_cubic", "lj_consistent_partners", "lj_cubic_partners")
+        if os.path.isfile(f"{out}/{c}/history.csv")]
+ref = None
+for case in runs:
+    h = read_history(f"{out}/{case}")
+    d, p = h["indenter_depth"], h["indenter_force"]
+    C = fit(d, p, 0.5, 3.0)[0]
+    dr = first_drop(d, p, 0.05, 0.5)
+    drop = (p[dr[0]], d[dr[0]]) if dr else None
+    cv = [at_depth(d, h["cv_sph_yy"], t) for t in (1.0, 2.0, 3.0)]
+    if case == "full":
+        ref = (C, drop, cv)
+    line = f"{case:24s} C {C:7.3f} eV/Å^2.5"
+    if ref and case != "full":
+        line += f" ({100 * (C / ref[0] - 1):+.1f} %)"
+    line += f"; first drop {drop[0]:.1f} eV/Å at {drop[1]:.2f} Å" if drop else "; no load drop"
+    if ref and ref[1] and drop and case != "full":
+        line += f" ({100 * (drop[0] / ref[1][0] - 1):+.1f} %, {drop[1] - ref[1][1]:+.2f} Å)"
+    line += "; cv_sph_yy " + " / ".join("—" if v is None else f"{v:.3f}" for v in cv) + " GPa"
+    if ref and case != "full" and None not in cv:
+        line += " (" + " / ".join(f"{100 * (v / r - 1):+.0f} %" for v, r in zip(cv, ref[2])) + ")"
+    print(line)
 PY
+plots=()
+for c in $cases; do plots+=("$c=$out/$c"); done
+/usr/bin/python3 "$root/viz/plot_axis_stress.py" --step 8000 --out "$out/axis_stress.png" "${plots[@]}" | tail -1
