@@ -28,8 +28,9 @@ std::string column(int md, int sph, bool periodic, const std::string& material,
   const std::string bridge_engine = "BridgeForce { option = \"" + bridge +
                                     "\", ghost_correction = \"" + ghost + "\"" + visc + " }";
   const std::string sph_side =
-      total ? "  SPHDensity {}, TLSPH(with(materials." + material + ", { atom_partners = " +
-                  (atom_partners ? "true" : "false") + " })), " + bridge_engine + " }\n"
+      total ? "  SPHDensity {}, TLSPH(with(materials." + material +
+                  ", { atom_partners = " + (atom_partners ? "true" : "false") + " })), " +
+                  bridge_engine + " }\n"
             : "  SPHDensity {}, SPHStress(with(materials." + material +
                   ", { correction = false })), " + bridge_engine + ",\n  SPHForce { " + viscosity +
                   " } }\n";
@@ -454,8 +455,9 @@ TEST_CASE("bridge_pulse scene, lj_cubic: both polarizations cross with T = 1 (TL
     std::string formulation, polarization;
     double tolerance;
   };
-  for (const Case& c : {Case{"total", "longitudinal", 0.03}, Case{"total", "transverse", 0.03},
-                        Case{"updated", "longitudinal", 0.02}, Case{"updated", "transverse", 0.02}}) {
+  for (const Case& c :
+       {Case{"total", "longitudinal", 0.03}, Case{"total", "transverse", 0.03},
+        Case{"updated", "longitudinal", 0.02}, Case{"updated", "transverse", 0.02}}) {
     const std::vector<std::string> sets = {"material=lj_cubic", "formulation=" + c.formulation,
                                            "polarization=" + c.polarization};
     auto with = [&](const std::string& v0) {
@@ -478,7 +480,8 @@ TEST_CASE("bridge_pulse scene, lj_cubic: both polarizations cross with T = 1 (TL
     }
     INFO(c.formulation << ", " << c.polarization);
     MESSAGE(c.formulation << ", " << c.polarization << ": incident peak " << peak_md
-                          << " Å/ps, transmitted " << peak_sph << " Å/ps, T = " << peak_sph / peak_md);
+                          << " Å/ps, transmitted " << peak_sph
+                          << " Å/ps, T = " << peak_sph / peak_md);
     CHECK(std::abs(peak_md + 0.25) < 0.1 * 0.25);
     CHECK(std::abs(peak_sph / peak_md - 1.0) < c.tolerance);
   }

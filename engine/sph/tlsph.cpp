@@ -53,11 +53,12 @@ ParamSchema TLSPH::schema() {
   s.push_back(p_real("mts_cfl", 0.25, 0.01, 1.0, "",
                      "mts: Courant factor that sets the strides, s_i dt <= mts_cfl h_i / c_L "
                      "(the guard's cfl still checks s_i dt)"));
-  s.push_back(p_bool("atom_partners", false,
-                     "MD-SPH interfaces: the MD atoms within 2h of an SPH particle in the reference "
-                     "configuration are neighbours of its deformation gradient (kinematics only: "
-                     "BridgeForce gives the forces between them), so F next to the atoms is a "
-                     "centred estimate instead of a one-sided one; false: SPH neighbours only"));
+  s.push_back(
+      p_bool("atom_partners", false,
+             "MD-SPH interfaces: the MD atoms within 2h of an SPH particle in the reference "
+             "configuration are neighbours of its deformation gradient (kinematics only: "
+             "BridgeForce gives the forces between them), so F next to the atoms is a "
+             "centred estimate instead of a one-sided one; false: SPH neighbours only"));
   sph::ArtificialTerms::add_viscosity_params(s, 0.0, 0.0);
   sph::TimeStepGuard::add_params(s);
   return s;
@@ -165,7 +166,8 @@ void TLSPH::build_reference(Scene& scene) {
     M[j] += V0[i] * xg;
   });
   for (std::size_t p = 0; p < atom_ref_.size(); ++p)
-    M[std::size_t(atom_ref_.i[p])] += atom_volume_[p] * atom_ref_.X[p] * atom_ref_.grad[p].transpose();
+    M[std::size_t(atom_ref_.i[p])] +=
+        atom_volume_[p] * atom_ref_.X[p] * atom_ref_.grad[p].transpose();
   for (std::size_t i = 0; i < n; ++i) {
     B[i] = Mat3::Identity();
     if (kind[i] != int(Kind::SPH)) continue;
@@ -247,13 +249,16 @@ void TLSPH::build_atom_pairs(const Scene& scene) {
     if (!(X.norm() < rc)) return;
     found.push_back(si ? Found{i, j, X} : Found{j, i, Vec3(-X)});
   });
-  std::stable_sort(found.begin(), found.end(), [](const Found& u, const Found& v) { return u.s < v.s; });
+  std::stable_sort(found.begin(), found.end(),
+                   [](const Found& u, const Found& v) { return u.s < v.s; });
   for (const Found& f : found) {
     if ((*h_)[f.s] != kernel_.h)
-      throw ConfigError(name() + ": atom_partners: SPH particle id " + std::to_string(ps.id()[f.s]) +
-                        " (smoothing length " + std::to_string((*h_)[f.s]) +
+      throw ConfigError(name() + ": atom_partners: SPH particle id " +
+                        std::to_string(ps.id()[f.s]) + " (smoothing length " +
+                        std::to_string((*h_)[f.s]) +
                         " Å) is within 2h of an atom; the atoms must border the finest level, "
-                        "whose h is the sph{} h (" + std::to_string(kernel_.h) + " Å)");
+                        "whose h is the sph{} h (" +
+                        std::to_string(kernel_.h) + " Å)");
     const double r = f.X.norm();
     atom_ref_.add(f.s, f.a, f.X, k.grad(-f.X, r), k.w(r));
     atom_volume_.push_back(ps.m()[f.a] / scene.sph.rho0);

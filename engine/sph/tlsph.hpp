@@ -78,8 +78,8 @@ class TLSPH : public Engine {
   void build_uniform_pairs(const Scene& scene);  // one neighbour list, the sph{} h
   void build_graded_pairs(const Scene& scene);   // one neighbour list per pair of levels
   void build_atom_pairs(const Scene& scene);     // atom_partners: the (SPH, atom) pairs
-  void choose_strides(Scene& scene);            // mts: the element strides s_i
-  void index_schedule(const Scene& scene);      // mts: pair strides, rows sorted by stride
+  void choose_strides(Scene& scene);             // mts: the element strides s_i
+  void index_schedule(const Scene& scene);       // mts: pair strides, rows sorted by stride
   void step_mts(Scene& scene);
 
   material::SolidMaterial solid_;
