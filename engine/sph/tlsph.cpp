@@ -33,6 +33,14 @@ struct CurrentSeparation {
     return Vec3(X0[p] + d);
   }
 };
+// A one-off neighbour list of the reference positions x (wrapped by the build) within rc.
+NeighborList reference_list(const Scene& scene, std::vector<Vec3>& x, double rc) {
+  NeighborList list;
+  list.cutoff = rc;
+  list.skin = 1e-6 * rc;
+  list.build(scene.box, x, omp_get_max_threads());
+  return list;
+}
 }  // namespace
 
 ParamSchema TLSPH::schema() {
@@ -206,11 +214,8 @@ void TLSPH::build_uniform_pairs(const Scene& scene) {
   const int* kind = ps.kind().data();
   const sph::KernelTable k(kernel_);
   const double rc = k.support();
-  NeighborList list;
-  list.cutoff = rc;
-  list.skin = 1e-6 * rc;
   std::vector<Vec3> x = ps.get<Vec3>("reference_position");  // a copy: build() wraps it
-  list.build(scene.box, x, omp_get_max_threads());
+  const NeighborList list = reference_list(scene, x, rc);
   ref_.clear();
   for_each_list_entry(list, [&](std::size_t e, std::size_t i, std::size_t j) {
     if (kind[i] != int(Kind::SPH) || kind[j] != int(Kind::SPH)) return;
@@ -232,11 +237,8 @@ void TLSPH::build_atom_pairs(const Scene& scene) {
   const int* kind = ps.kind().data();
   const sph::KernelTable k(kernel_);
   const double rc = k.support();
-  NeighborList list;
-  list.cutoff = rc;
-  list.skin = 1e-6 * rc;
   std::vector<Vec3> x = ps.get<Vec3>("reference_position");  // a copy: build() wraps it
-  list.build(scene.box, x, omp_get_max_threads());
+  const NeighborList list = reference_list(scene, x, rc);
   struct Found {
     std::size_t s, a;
     Vec3 X;
