@@ -10,6 +10,6 @@ bash .ci/deps.sh
 bash .ci/build.sh
 ./build/mdsph run scenes/nanoindent.lua --out out/nanoindent --overwrite
 /usr/bin/python3 viz/check_vtu.py out/nanoindent/particles.pvd
-scheme="scheme=recommended: bridge B + ghost=current, TLSPH side, lj_consistent"
+scheme="scheme=recommended: bridge B + ghost=current, TLSPH side with atom partners, lj_cubic"
 /usr/bin/python3 viz/plot_von_mises_map.py out/nanoindent out/nanoindent/von_mises.png --label "$scheme"
 /usr/bin/python3 viz/plot_indent_history.py out/nanoindent out/nanoindent/figures --label "$scheme"

@@ -19,11 +19,12 @@
 --         (the free surface and the interface settle before contact); minutes on 2 cores.
 --         run = paper: the paper's run, 20 x 20 cells, 5 m/s, 10 Å gap, 600 ps (hours).
 --   scheme = recommended (default): the force-based ghost correction (ghost = current), the
---         total-Lagrangian SPH side (formulation = total) and the SPH material matched to the LJ
---         crystal (lj_consistent): it follows full MD within 5 % in the elastic branch on the demo
---         slab and on a 20 x 20 slab under R = 30 Å, and stays a clean continuum under deep
---         indentation (docs/results.md). scheme = paper: the paper's options exactly (bridge B,
---         no ghost correction, updated-Lagrangian SPH, Table 1 material saitoh2010).
+--         total-Lagrangian SPH side (formulation = total) with the atoms next to the interface
+--         in its deformation gradient (atom_partners), and the cubic SPH material of the LJ
+--         crystal (lj_cubic): it follows full MD within 5 % in the elastic branch, and carries
+--         full MD's stress below the interface (docs/results.md, "The cubic SPH solid under the
+--         indenter"). scheme = paper: the paper's options exactly (bridge B, no ghost
+--         correction, updated-Lagrangian SPH, Table 1 material saitoh2010, no atom partners).
 --
 -- History: indenter_y, indenter_depth [A], indenter_force [eV/A]; control volumes under the
 -- axis, 3 layers thick, above (MD) and below (SPH) the interface: cv_md_*, cv_sph_* [GPa]
@@ -31,7 +32,7 @@
 local al = lj_aluminium
 local p = params {
   run = { "demo", choices = { "demo", "paper" }, doc = "problem size: demo (minutes) or paper (the paper's run, hours)" },
-  scheme = { "recommended", choices = { "recommended", "paper" }, doc = "recommended (ghost = current, formulation = total, material = lj_consistent) or paper (bridge B, ghost none, updated SPH, saitoh2010)" },
+  scheme = { "recommended", choices = { "recommended", "paper" }, doc = "recommended (ghost = current, formulation = total with atom partners, material = lj_cubic) or paper (bridge B, ghost none, updated SPH, saitoh2010)" },
   cells_x = { unset, type = "integer", doc = "fcc cells along x (run: demo 10, paper 20)" },
   cells_z = { unset, type = "integer", doc = "fcc cells along z (run: demo 10, paper 20)" },
   md_layers = { 8, doc = "(010) atomic layers of MD atoms on top" },
@@ -55,10 +56,10 @@ local p = params {
   bridge = { unset, choices = { "A", "B", "C" }, doc = "MD-SPH bridging option: A (LJ across), B (SPH form), C (mean) (scheme: B)" },
   bridge_core = { 0.0, unit = "Å", doc = "hard core of MD-SPH pairs (0 = off, the paper's B; 2.5 lets the deep updated-SPH run to 40 ps finish, docs/results.md)" },
   ghost = { unset, choices = { "none", "initial", "current" }, doc = "ghost-force correction of the bridge: none (the paper's), initial (dead load that balances the unstrained interface) or current (force-based: transition atoms feel the SPH particles as atoms) (scheme: recommended current, paper none)" },
-  material = { unset, type = "string", doc = "SPH material: saitoh2010 (the paper's Table 1), lj_consistent (elastically matched to the LJ crystal) or a .lua file from mdsph calibrate (scheme: recommended lj_consistent, paper saitoh2010)" },
+  material = { unset, type = "string", doc = "SPH material: saitoh2010 (the paper's Table 1), lj_consistent (isotropic, elastically matched to the LJ crystal along [010]), lj_cubic (cubic: the LJ crystal's C11, C12, C44) or a .lua file from mdsph calibrate (scheme: recommended lj_cubic, paper saitoh2010)" },
   formulation = { unset, choices = { "updated", "total" }, doc = "SPH side: updated (SPHDensity + SPHStress + SPHForce, the paper's) or total (TLSPH, total-Lagrangian with hourglass control) (scheme: recommended total, paper updated)" },
   plasticity = { true, doc = "J2 plasticity of the SPH side (the material's hardening law); false: the SPH side stays elastic, as the dislocation-free crystal it replaces does until dislocations reach it" },
-  atom_partners = { false, doc = "formulation = total: the SPH particles next to the MD region take the atoms within 2h as neighbours of their deformation gradient (TLSPH{atom_partners}: F at the interface centred, not one-sided)" },
+  atom_partners = { unset, type = "boolean", doc = "formulation = total: the SPH particles next to the MD region take the atoms within 2h as neighbours of their deformation gradient (TLSPH{atom_partners}: F at the interface centred, not one-sided) (unset: true under scheme = recommended with formulation = total, false otherwise)" },
   hourglass_damping = { 0.0, unit = "1/ps", doc = "SPHForce zero-energy-mode damping (formulation = updated; 0 = off, the paper's)" },
   hourglass_stiffness = { 10.0, doc = "TLSPH hourglass-control coefficient (formulation = total)" },
   cv_halfwidth = { 6.0, unit = "Å", doc = "half width in x and z of the control volumes" },
@@ -75,7 +76,7 @@ local p = params {
                 vtk_every = 20000, history_every = 1000, map_average = 1000, relax = 150.0 },
     },
     scheme = {
-      recommended = { bridge = "B", ghost = "current", formulation = "total", material = "lj_consistent" },
+      recommended = { bridge = "B", ghost = "current", formulation = "total", material = "lj_cubic" },
       paper = { bridge = "B", ghost = "none", formulation = "updated", material = "saitoh2010" },
     },
   },
@@ -85,6 +86,7 @@ local p = params {
   },
 }
 p.cv_window = p.cv_window or p.history_every
+if p.atom_partners == nil then p.atom_partners = p.scheme == "recommended" and p.formulation == "total" end
 if p.xyz_every < 0 then error("xyz_every must be >= 0 steps (0 = no XYZ files), got " .. p.xyz_every) end
 if p.relax * p.speed >= p.gap then
   error(string.format("relax = %g ps must end before contact (gap / speed = %g ps)", p.relax, p.gap / p.speed))

@@ -166,7 +166,8 @@ print(f"| {name} | {cell(what)} | `{cell(cmd)}` | {outcome} | {rc} | {secs} | {c
 PY
 }
 
-# Nanoindentation (scenes/nanoindent.lua, scheme recommended: TLSPH + bridge B + ghost current),
+# Nanoindentation (scenes/nanoindent.lua, scheme recommended: TLSPH + bridge B + ghost current;
+# since 2026-12-22 with lj_cubic and atom partners, docs/hard-cases.md is of the scheme before),
 # an 8 x 8-cell slab. The indenter moves from t = 0; the damped relaxation ends before contact.
 nano="scenes/nanoindent.lua --set cells_x=8 --set cells_z=8"
 # 500 m/s (5 Å/ps) to 8 Å below the surface (contact at 0.6 ps); the last VTU file holds the

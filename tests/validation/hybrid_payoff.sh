@@ -28,6 +28,10 @@
 #     CASES="md graded_mts graded" bash tests/validation/hybrid_payoff.sh build out/hybrid_payoff
 #   SIZE=scale CASES="md graded_mts" bash tests/validation/hybrid_payoff.sh build \
 #     out/hybrid_payoff_scale --steps 300
+# Those runs used the recommended scheme of that date, lj_consistent without atom partners; to
+# repeat them now, add --set material=lj_consistent --set atom_partners=false (the scheme since
+# 2026-12-22 is lj_cubic with atom partners: docs/results.md, "The cubic SPH solid under the
+# indenter").
 # usage: [THREADS=2] [CASES="md l1 graded graded_mts"] [SIZE=paper20|scale|demo] [DURATION=20]
 #        [MD_STEPS=200] [VTK_EVERY=0] [REPORT=...] [PLOT=...] (CASES="" only redoes the report)
 #        bash tests/validation/hybrid_payoff.sh [BUILD_DIR] [OUT_DIR] [--set k=v ...]

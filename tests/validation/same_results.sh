@@ -26,7 +26,8 @@ export OMP_NUM_THREADS=${THREADS:-1}
 cases=(
   "lj_crystal|scenes/lj_crystal.lua --steps 100 --set cells=3 --set vtk_every=50"
   "nanoindent_paper|scenes/nanoindent.lua --steps 300 --set cells_x=4 --set cells_z=4 --set formulation=updated --set ghost=none --set material=saitoh2010 --set bridge=B --set vtk_every=150"
-  "nanoindent_recommended|scenes/nanoindent.lua --steps 300 --set cells_x=4 --set cells_z=4 --set formulation=total --set ghost=current --set material=lj_consistent --set bridge=B --set vtk_every=150"
+  "nanoindent_tl_consistent|scenes/nanoindent.lua --steps 300 --set cells_x=4 --set cells_z=4 --set formulation=total --set ghost=current --set material=lj_consistent --set atom_partners=false --set bridge=B --set vtk_every=150"
+  "nanoindent_recommended|scenes/nanoindent.lua --steps 300 --set cells_x=4 --set cells_z=4 --set formulation=total --set ghost=current --set material=lj_cubic --set atom_partners=true --set bridge=B --set vtk_every=150"
   "nanoindent_initial_c|scenes/nanoindent.lua --steps 200 --set cells_x=4 --set cells_z=4 --set formulation=updated --set ghost=initial --set material=saitoh2010 --set bridge=C --set vtk_every=100"
   "nanoindent_paper_flag|scenes/nanoindent.lua --steps 300 --set cells_x=4 --set cells_z=4 --set vtk_every=150 --set scheme=paper"
   "nanoindent_full_md|scenes/nanoindent.lua --steps 200 --set cells_x=4 --set cells_z=4 --set sph_layers=0 --set md_layers=26 --set vtk_every=100"

@@ -2,8 +2,8 @@
 none, initial, current) on the nanoindentation, against full MD of the same slab.
 
 scenes/nanoindent.lua, the same slab and indenter in every run; the runs differ only in
-`bridge` and `ghost` (the SPH side is the recommended scheme's: formulation = total (TLSPH),
-material = lj_consistent, set explicitly so that the rows do not depend on the scene's preset).
+`bridge` and `ghost` (the SPH side: formulation = total (TLSPH), material = lj_consistent, no
+atom partners, set explicitly so that the rows do not depend on the scene's preset).
 The reference is mdsph's own full MD of the same atoms (`full_md = true`, series full_md, listed
 first so that it has run before the hybrid rows are measured). The error is the relative
 deviation of the elastic-branch stiffness: |C / C_md - 1| with C of P = C d^1.5 fitted over
@@ -33,8 +33,8 @@ layers stays in tests/test_bridge.cpp (docs/results.md, "Bridging tests").
 import indentation as ind
 from common import Study
 
-COMMON = {"formulation": "total", "material": "lj_consistent", "vtk_every": 0,
-          "history_every": 50, "speed": 0.5, "K": 10.0}
+COMMON = {"formulation": "total", "material": "lj_consistent", "atom_partners": False,
+          "vtk_every": 0, "history_every": 50, "speed": 0.5, "K": 10.0}
 QUICK = dict(cells_x=4, cells_z=4, md_layers=8, sph_layers=6, radius=8.0, gap=0.5, relax=0.5,
              duration=6.0)
 FULL = dict(cells_x=10, cells_z=10, md_layers=8, sph_layers=18, radius=20.0, gap=1.0, relax=1.0,

@@ -1,8 +1,8 @@
 """The hybrid's own knobs: SPH resolution levels (1, 2, 3), multiple time stepping (mts) and the
 depth of the MD region (md_layers), on the nanoindentation, against full MD of the same slab.
 
-scenes/nanoindent.lua with the recommended scheme (bridge B, ghost current, formulation total,
-lj_consistent), the slab given by `thickness` so that every model is the same physical slab
+scenes/nanoindent.lua with bridge B, ghost current, formulation total, lj_consistent and no atom
+partners (set explicitly; series material: lj_cubic, without and with atom partners), the slab given by `thickness` so that every model is the same physical slab
 (as tests/validation/hybrid_payoff.sh). The reference is mdsph's full MD of that slab
 (`full_md = true`, series full_md, listed first). The error is |C / C_md - 1|, C of
 P = C d^1.5 fitted over 0.5 <= d <= 2.5 Å (indentation.py, as viz/indent_elastic_fit.py);
@@ -13,7 +13,9 @@ it, viz/hybrid_payoff.py) where the run reaches one (— where it does not). Cos
 
 Series: full_md; one_step (levels 1, 2, 3, every SPH particle on dt); mts (graded levels with
 each level on its own multiple of dt); md_layers (levels = the deepest grading of the mode, mts,
-with the MD region 6 or 12 layers deep; its 8-layer point is the mts series' point).
+with the MD region 6 or 12 layers deep; its 8-layer point is the mts series' point); material
+(full mode: the same graded mts hybrid with the cubic SPH material lj_cubic, without and with
+TLSPH's atom partners, atom_partners = true; its lj_consistent point is the mts series' point).
 
 Sizes. Quick: 4 x 4 cells, 60 Å thick (30 layers), R = 8 Å, 1 Å gap, 1 ps relaxation, 7.5 ps
 (d = 2.75 Å at the end, the elastic branch only): full MD, levels = 1 and levels = 2 with mts.
@@ -35,10 +37,12 @@ import indentation as ind
 from common import Study
 
 COMMON = {"bridge": "B", "ghost": "current", "formulation": "total", "material": "lj_consistent",
+          "atom_partners": False,
           "vtk_every": 0, "history_every": 50, "speed": 0.5, "K": 10.0}
 QUICK = dict(cells_x=4, cells_z=4, thickness=60.0, radius=8.0, gap=1.0, relax=1.0, duration=7.5)
 FULL = dict(cells_x=8, cells_z=8, thickness=94.0, radius=15.0, gap=1.0, relax=1.0, duration=22.0)
 MD_LAYERS = 8  # the scene default
+MATERIAL = COMMON["material"]  # the points of the series other than `material`
 
 
 def tables(quick):
@@ -53,6 +57,8 @@ def tables(quick):
         out.append(("one_step", dict(f, mts=False), ["levels"], [[1], [2], [3]]))
         out.append(("mts", dict(f, mts=True), ["levels"], [[2], [3]]))
         out.append(("md_layers", dict(fixed, levels=3, mts=True), ["md_layers"], [[6], [12]]))
+        out.append(("material", dict(f, levels=3, mts=True), ["material", "atom_partners"],
+                    [["lj_cubic", False], ["lj_cubic", True]]))
     return out
 
 
@@ -79,7 +85,15 @@ def label(params):
     s = f"L{params['levels']}" + (" mts" if params.get("mts") else "")
     if params.get("md_layers", MD_LAYERS) != MD_LAYERS:
         s += f" md{params['md_layers']}"
+    if params.get("material", MATERIAL) != MATERIAL:
+        s += f" {params['material']}"
+    if params.get("atom_partners"):
+        s += " partners"
     return s
+
+
+def _same_material(params):
+    return params.get("material", MATERIAL) == MATERIAL and not params.get("atom_partners")
 
 
 def _find(points, levels=None, mts=None, md_layers=MD_LAYERS, md=False):
@@ -91,7 +105,7 @@ def _find(points, levels=None, mts=None, md_layers=MD_LAYERS, md=False):
         if _is_md(p.params):
             continue
         if p.params.get("levels") == levels and bool(p.params.get("mts")) == mts \
-                and p.params.get("md_layers", MD_LAYERS) == md_layers:
+                and p.params.get("md_layers", MD_LAYERS) == md_layers and _same_material(p.params):
             return p
     return None
 
@@ -120,7 +134,8 @@ def checks(points):
     pairs = [(a, b) for a in points for b in points
              if not _is_md(a.params) and not _is_md(b.params) and not a.params.get("mts")
              and b.params.get("mts") and a.params.get("levels") == b.params.get("levels")
-             and a.params.get("md_layers", MD_LAYERS) == b.params.get("md_layers", MD_LAYERS)]
+             and a.params.get("md_layers", MD_LAYERS) == b.params.get("md_layers", MD_LAYERS)
+             and _same_material(a.params) and _same_material(b.params)]
     if pairs:
         out.append(("multiple time stepping changes C by less than 0.5 % against the same "
                     "grading on one step ("
@@ -183,7 +198,7 @@ def describe(points, study):
 
 STUDY = Study(
     name="hybrid",
-    title="The hybrid's knobs: SPH levels, multiple time stepping, MD region depth",
+    title="The hybrid's knobs: SPH levels, multiple time stepping, MD region depth, SPH material",
     scene="scenes/nanoindent.lua",
     error_name="elastic-branch deviation from full MD |C/C_md - 1|",
     error_unit="1",
@@ -195,7 +210,9 @@ STUDY = Study(
                "cells, 60 Å thick, R = 8 Å, 7.5 ps (elastic branch only); full: 8 x 8 cells, 94 Å "
                "thick, R = 15 Å, 22 ps (9.5 Å deep, past the first load drop; the "
                "hybrid_payoff.sh sizes do not fit the report's time: study_hybrid.py). "
-               "drop_dP, drop_dd: the drop's force (relative) and depth (Å) against full MD's. Scheme: bridge B, ghost current, TLSPH, lj_consistent."),
+               "drop_dP, drop_dd: the drop's force (relative) and depth (Å) against full MD's. "
+               "Scheme: bridge B, ghost current, TLSPH, lj_consistent (series material: "
+               "lj_cubic, without and with atom partners)."),
     tables=tables,
     error=ind.error,
     extras=extras,
@@ -205,7 +222,7 @@ STUDY = Study(
     checks=checks,
     describe=describe,
     default={"levels": 1, "mts": False, "md_layers": MD_LAYERS},
-    recommend_series=["one_step", "mts", "md_layers"],
+    recommend_series=["one_step", "mts", "md_layers", "material"],
     recommend_note=("full MD is the reference (error 0 by definition); the recommendation is "
                     "taken among the hybrids."),
     tolerance=0.05,
