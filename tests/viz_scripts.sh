@@ -128,6 +128,23 @@ expect_ok "plot_calibration.py" \
   "$py" "$src/viz/plot_calibration.py" "$cal/md" "$cal/sph" "$d/cal.png" --material "$cal/m.lua"
 check_png "$d/cal.png"
 
+# The indentation modulus (viz/indentation_modulus.py, docs/physics.md §11.4): the script checks
+# its isotropic limit (M = E/(1 - nu^2) to 1e-7, exit 1 otherwise); the LJ crystal's value on
+# (010), 334.40 GPa, must be the same on (001) (cubic symmetry) and 377.24 GPa on (111).
+expect_output "indentation_modulus.py (010)" "M = 334.40 GPa" "$py" "$src/viz/indentation_modulus.py"
+expect_output "indentation_modulus.py (001)" "M = 334.40 GPa" "$py" "$src/viz/indentation_modulus.py" \
+  --normal 0 0 1
+expect_output "indentation_modulus.py (111)" "M = 377.24 GPa" "$py" "$src/viz/indentation_modulus.py" \
+  --normal 1 1 1
+# viz/plot_hertz.py on a tiny graded Hertz run (its surface column axis_y).
+hz=$d/hertz
+"$mdsph" run "$src/scenes/hertz.lua" --out "$hz" --set levels=2 --set band_layers=2 --set width=8 \
+  --set depth_particles=8 --set radius=20 --set gap=0.1 --set speed=2 --set max_depth=0.9 \
+  --set history_every=5 >"$d/hertz.log" 2>&1 || { echo "FAIL: hertz run:"; tail -5 "$d/hertz.log"; fail=1; }
+expect_output "plot_hertz.py" "surface approach at the axis" "$py" "$src/viz/plot_hertz.py" "$hz" \
+  "$d/hertz.png" --R 20 --fit 0.2 0.8
+check_png "$d/hertz.png"
+
 # Compile only (ParaView is not importable here); the byte code goes to the temp dir.
 expect_ok "paraview_von_mises.py compiles" "$py" -c \
   'import py_compile, sys; py_compile.compile(sys.argv[1], cfile=sys.argv[2], doraise=True)' \

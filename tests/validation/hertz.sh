@@ -1,8 +1,21 @@
 #!/usr/bin/env bash
-# Hertz contact validation run (docs/physics.md §11.4): scenes/hertz.lua, then the force-depth
-# curve against P = (4/3) E* R^(1/2) d^(3/2) as a table and a PNG.
-# usage: [THREADS=2] bash tests/validation/hertz.sh [BUILD_DIR] [OUT_DIR] [--set k=v ...]
-# Takes ~4 minutes on 2 cores at the scene's defaults. Writes OUT_DIR/hertz.png.
+# Hertz contact (docs/physics.md §11.4, docs/results.md "Hertz contact"): a rigid sphere (R = 205 Å,
+# wall K = 1000 eV/Å³) pressed 2.1 Å deep at 0.1 Å/ps (quasi-static: 0.5 Å/ps adds 15-20 %) into
+# an elastic SPH slab graded in depth (scenes/hertz.lua levels = 4: 4 layers at the spacing
+# 5.115 Å, 4 at 2x, 4 at 4x, the rest at 8x; 40 x 40 particles across the top, W = 205 Å = 10 a
+# at d = 2 Å; TLSPH with mts), its bottom layer fixed. The cases differ in the slab's depth H, its
+# sides (periodic or free) and the material:
+#   iso_p225 iso_p429 iso_p838   saitoh2010 (E* = 357.7 GPa), periodic sides, H = 225/429/838 Å
+#   iso_f225 iso_f429            the same with free sides
+#   cubic_p429                   lj_cubic ((010) surface, M = 334.4 GPa, viz/indentation_modulus.py)
+#   consistent_p429              lj_consistent (E* = 230.7 GPa)
+# Prints for each the fit of C in P = C d^1.5 over 1-2 Å (d: the surface approach at the axis)
+# against Hertz's (4/3) M sqrt(R) (viz/plot_hertz.py, OUT_DIR/CASE.png), and for the materials the
+# ratio of their C to iso_p429's against the ratio of their M to saitoh2010's E*. This is not a
+# pass/fail validation: a W = 10 a slab is not a half-space (docs/results.md says by how much), and
+# a wider one needs lateral grading.
+# usage: [CASES="iso_p429 ..."] bash tests/validation/hertz.sh [BUILD_DIR] [OUT_DIR] [--set k=v ...]
+#        (about 3 minutes per case on one core, two at a time: 10-12 minutes for all seven)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -11,5 +24,54 @@ out=${2:-$root/out/hertz}
 shift $(($# > 2 ? 2 : $#))
 mdsph="$build/mdsph"
 [[ -x $mdsph ]] || { echo "no mdsph in $build: build it first (bash .ci/build.sh)" >&2; exit 1; }
-"$mdsph" run "$root/scenes/hertz.lua" --out "$out" --overwrite --threads "${THREADS:-2}" "$@"
-/usr/bin/python3 "$root/viz/plot_hertz.py" "$out" "$out/hertz.png"
+mkdir -p "$out"
+R=205 dx=5.1152
+size=(--set levels=4 --set band_layers=4 --set spacing=$dx --set width=40 --set radius=$R
+  --set mts=true --set dt=0.001 --set speed=0.1 --set gap=0.25 --set max_depth=2.1
+  --set history_every=250 --set K=1000)
+declare -A sets=(
+  [iso_p225]="--set material=saitoh2010 --set depth_particles=44"
+  [iso_p429]="--set material=saitoh2010 --set depth_particles=84"
+  [iso_p838]="--set material=saitoh2010 --set depth_particles=164"
+  [iso_f225]="--set material=saitoh2010 --set depth_particles=44 --set sides=free"
+  [iso_f429]="--set material=saitoh2010 --set depth_particles=84 --set sides=free"
+  [cubic_p429]="--set material=lj_cubic --set depth_particles=84"
+  [consistent_p429]="--set material=lj_consistent --set depth_particles=84")
+declare -A plot=([cubic_p429]="--cubic 341.23 194.26 194.26" [consistent_p429]="--E 1.25017 --nu 0.363")
+all="iso_p225 iso_p429 iso_p838 iso_f225 iso_f429 cubic_p429 consistent_p429"
+cases=${CASES-$all}  # CASES="" runs nothing: only the summary of the runs in OUT_DIR
+n=0
+for c in $cases; do
+  [[ -v "sets[$c]" ]] || { echo "unknown case '$c'; valid: ${!sets[*]}" >&2; exit 2; }
+  # shellcheck disable=SC2086
+  "$mdsph" run "$root/scenes/hertz.lua" "${size[@]}" ${sets[$c]} "$@" --out "$out/$c" --overwrite \
+    --threads 1 >"$out/$c.log" 2>&1 &
+  n=$((n + 1))
+  ((n % 2 == 0)) && wait
+done
+wait
+declare -A C
+for c in $all; do
+  [[ -f $out/$c/history.csv ]] || continue
+  # shellcheck disable=SC2086
+  line=$(/usr/bin/python3 "$root/viz/plot_hertz.py" "$out/$c" "$out/$c.png" --R $R --spacing $dx \
+    ${plot[$c]:---E 1.94173 --nu 0.361} --fit 1.0 2.0 | grep "^fit")
+  C[$c]=$(sed -E 's/.*C = ([0-9.]+) .*/\1/' <<<"$line")
+  printf '%-16s %s\n' "$c" "$line"
+done
+if [[ -v "C[iso_p429]" ]]; then
+  for c in cubic_p429 consistent_p429; do
+    [[ -v "C[$c]" ]] || continue
+    /usr/bin/python3 - "$c" "${C[$c]}" "${C[iso_p429]}" "$root/viz" <<'PY'
+import sys
+sys.path.insert(0, sys.argv[4])
+from indentation_modulus import cubic_tensor, indentation_modulus
+case, c, ci = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
+M = indentation_modulus(cubic_tensor(341.23, 194.26, 194.26), [0, 1, 0])[0] if case.startswith("cubic") \
+    else 200.3 / (1 - 0.363 ** 2)
+Mi = 311.1 / (1 - 0.361 ** 2)
+print(f"{case}: C / C(iso_p429) = {c / ci:.4f} against M / E*(saitoh2010) = {M / Mi:.4f} "
+      f"({100 * (c / ci / (M / Mi) - 1):+.1f} %)")
+PY
+  done
+fi
