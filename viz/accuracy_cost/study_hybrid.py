@@ -57,7 +57,8 @@ def tables(quick):
         out.append(("one_step", dict(f, mts=False), ["levels"], [[1], [2], [3]]))
         out.append(("mts", dict(f, mts=True), ["levels"], [[2], [3]]))
         out.append(("md_layers", dict(fixed, levels=3, mts=True), ["md_layers"], [[6], [12]]))
-        out.append(("material", dict(f, levels=3, mts=True), ["material", "atom_partners"],
+        g = {k: v for k, v in f.items() if k not in ("material", "atom_partners")}
+        out.append(("material", dict(g, levels=3, mts=True), ["material", "atom_partners"],
                     [["lj_cubic", False], ["lj_cubic", True]]))
     return out
 
