@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libvtk9-dev libboost-program-options-dev liblua5.4-dev doctest-dev
-  python3-vtk9 python3-numpy python3-matplotlib
+  python3-vtk9 python3-numpy python3-matplotlib python3-scipy
   clang libclang-rt-dev libomp-dev llvm # the sanitizer stage (.ci/sanitize.sh) and tests/fuzz
 )
 missing=()

@@ -2,7 +2,8 @@
 # The visualisation scripts on tiny runs: viz/plot_von_mises_map.py and viz/plot_indent_history.py
 # (scenes/nanoindent.lua), viz/plot_rotation.py (scenes/rotating_cylinder.lua) and
 # viz/plot_calibration.py (tension_md, mdsph calibrate, tension_sph) must write non-empty PNG files;
-# viz/indent_elastic_fit.py, viz/lobe_angle.py and viz/nonaffine.py must print their tables;
+# viz/indent_elastic_fit.py, viz/lobe_angle.py, viz/nonaffine.py and viz/slip_zone.py must print their
+# tables;
 # viz/paraview_von_mises.py must at least compile (ParaView conflicts with the build packages;
 # it was run by hand with ParaView 5.11, docs/results.md).
 # usage: viz_scripts.sh PATH/TO/mdsph SOURCE_DIR      (Python: $PYTHON, default /usr/bin/python3,
@@ -84,6 +85,7 @@ check_png "$d/map_t.png"
 expect_output "indent_elastic_fit.py" "^run  *C\[eV/A^2.5\]" \
   "$py" "$src/viz/indent_elastic_fit.py" "$run" "$run" --dmin 0 --dmax 1
 expect_output "nonaffine.py" "layer alternation" "$py" "$src/viz/nonaffine.py" "$run" --y 0 8
+expect_output "slip_zone.py" "step  d\[A\]  slipped" "$py" "$src/viz/slip_zone.py" "$run"
 for mode in section cross axisymmetric; do
   expect_output "lobe_angle.py --mode $mode" "largest mean von Mises at" \
     "$py" "$src/viz/lobe_angle.py" "$run" --mode "$mode" --radius 6 --r 0 6
