@@ -21,10 +21,11 @@
 --   scheme = recommended (default): the force-based ghost correction (ghost = current), the
 --         total-Lagrangian SPH side (formulation = total) with the atoms next to the interface
 --         in its deformation gradient (atom_partners), and the cubic SPH material of the LJ
---         crystal (lj_cubic): it follows full MD within 5 % in the elastic branch, and carries
---         full MD's stress below the interface (docs/results.md, "The cubic SPH solid under the
---         indenter"). scheme = paper: the paper's options exactly (bridge B, no ghost
---         correction, updated-Lagrangian SPH, Table 1 material saitoh2010, no atom partners).
+--         crystal (lj_cubic): it follows full MD within 5 % in the elastic branch and carries
+--         full MD's stress below the interface within 10 % at d = 1 and 2 Å (at 3 Å too with
+--         md_layers = 12; docs/results.md, "The cubic SPH solid under the indenter").
+--         scheme = paper: the paper's options exactly (bridge B, no ghost correction,
+--         updated-Lagrangian SPH, Table 1 material saitoh2010, no atom partners).
 --
 -- History: indenter_y, indenter_depth [A], indenter_force [eV/A]; control volumes under the
 -- axis, 3 layers thick, above (MD) and below (SPH) the interface: cv_md_*, cv_sph_* [GPa]
