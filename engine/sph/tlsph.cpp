@@ -405,33 +405,41 @@ void TLSPH::index_schedule(const Scene& scene) {
 
 // After a spatial sort: the reference pairs get the new indices, keep their orientation and data,
 // and are regrouped by row (stable: a row keeps its pairs' order).
-void TLSPH::reordered(Scene& scene, const std::vector<std::int32_t>& new_index_of_old) {
-  for (auto& i : ref_.i) i = new_index_of_old[std::size_t(i)];
-  for (auto& j : ref_.j) j = new_index_of_old[std::size_t(j)];
-  std::vector<std::size_t> order(ref_.size());
+namespace {
+
+// Renumbers a pair list's partners after a particle reorder and returns the permutation that
+// puts its pairs back in row order (stable: a row's pairs keep their order).
+template <class Pairs>
+std::vector<std::size_t> renumber_rows(Pairs& pairs,
+                                       const std::vector<std::int32_t>& new_index_of_old) {
+  for (auto& i : pairs.i) i = new_index_of_old[std::size_t(i)];
+  for (auto& j : pairs.j) j = new_index_of_old[std::size_t(j)];
+  std::vector<std::size_t> order(pairs.size());
   for (std::size_t p = 0; p < order.size(); ++p) order[p] = p;
   std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return ref_.i[a] < ref_.i[b]; });
-  auto apply = [&](auto& v) {
-    auto copy = v;
-    for (std::size_t p = 0; p < order.size(); ++p) v[p] = copy[order[p]];
-  };
-  apply(ref_.i), apply(ref_.j), apply(ref_.X), apply(ref_.grad), apply(ref_.w);
-  apply(hg_weight_), apply(grad_norm_);
-  if (graded_) apply(pair_h_);
+                   [&](std::size_t a, std::size_t b) { return pairs.i[a] < pairs.i[b]; });
+  return order;
+}
+
+// v[p] = v_before[order[p]].
+template <class Vec>
+void permute(Vec& v, const std::vector<std::size_t>& order) {
+  const Vec copy = v;
+  for (std::size_t p = 0; p < order.size(); ++p) v[p] = copy[order[p]];
+}
+
+}  // namespace
+
+void TLSPH::reordered(Scene& scene, const std::vector<std::int32_t>& new_index_of_old) {
+  const std::vector<std::size_t> order = renumber_rows(ref_, new_index_of_old);
+  permute(ref_.i, order), permute(ref_.j, order), permute(ref_.X, order);
+  permute(ref_.grad, order), permute(ref_.w, order);
+  permute(hg_weight_, order), permute(grad_norm_, order);
+  if (graded_) permute(pair_h_, order);
   if (!atom_ref_.empty()) {
-    for (auto& i : atom_ref_.i) i = new_index_of_old[std::size_t(i)];
-    for (auto& j : atom_ref_.j) j = new_index_of_old[std::size_t(j)];
-    std::vector<std::size_t> ao(atom_ref_.size());
-    for (std::size_t p = 0; p < ao.size(); ++p) ao[p] = p;
-    std::stable_sort(ao.begin(), ao.end(),
-                     [&](std::size_t a, std::size_t b) { return atom_ref_.i[a] < atom_ref_.i[b]; });
-    auto apply_a = [&](auto& v) {
-      auto copy = v;
-      for (std::size_t p = 0; p < ao.size(); ++p) v[p] = copy[ao[p]];
-    };
-    apply_a(atom_ref_.i), apply_a(atom_ref_.j), apply_a(atom_ref_.X), apply_a(atom_ref_.grad);
-    apply_a(atom_ref_.w), apply_a(atom_volume_);
+    const std::vector<std::size_t> ao = renumber_rows(atom_ref_, new_index_of_old);
+    permute(atom_ref_.i, ao), permute(atom_ref_.j, ao), permute(atom_ref_.X, ao);
+    permute(atom_ref_.grad, ao), permute(atom_ref_.w, ao), permute(atom_volume_, ao);
   }
   index_rows(scene.particles.size());
   if (mts_) index_schedule(scene);
