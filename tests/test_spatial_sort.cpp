@@ -257,10 +257,12 @@ TEST_CASE("CellBinner sort: an LJ run with rebuilds and re-sorts follows the uns
   CHECK(worst_v < 1e-10 * vscale);
 }
 
-TEST_CASE("CellBinner sort: a TLSPH block with the sort equals the one without") {
-  // 10^3 particles compressed along y (yields), 150 steps; TLSPH's reference pairs are built
-  // after the setup sort (so in Morton order), and remapped at every later sort.
-  auto scene = [](int sort_every) {
+// 10^3 particles compressed along y (yields), 150 steps, with and without CellBinner's sort;
+// TLSPH's reference pairs are built after the setup sort (so in Morton order), and remapped at
+// every later sort. mts: TLSPH{mts = true} (its stride schedule is rebuilt at every sort; the
+// setup sort comes before TLSPH's own setup, which once crashed there).
+static void check_tlsph_sort(bool mts) {
+  auto scene = [mts](int sort_every) {
     return "local al = lj_aluminium\n"
            "local L = 10 * al.spacing\n"
            "box { lo = {-L, -L, -L}, hi = {2 * L, 2 * L, 2 * L}, periodic = {false, false, false} "
@@ -271,10 +273,13 @@ TEST_CASE("CellBinner sort: a TLSPH block with the sort equals the one without")
            "sph { spacing = al.spacing, h_factor = 1.3, rho0 = al.rho0 }\n"
            "simulation { dt = 0.001, steps = 1 }\n"
            "engines { ForceReset {}, CellBinner { skin = 0.2, sort_every = " +
-           std::to_string(sort_every) + " }, TLSPH(materials.saitoh2010), Integrator {} }\n";
+           std::to_string(sort_every) +
+           " }, TLSPH(with(materials.saitoh2010, { mts = " + (mts ? "true" : "false") +
+           " })), Integrator {} }\n";
   };
-  Loaded off = load_text("sort_tl_off", scene(0));
-  Loaded on = load_text("sort_tl_on", scene(1));
+  const std::string tag = mts ? "sort_tl_mts" : "sort_tl";
+  Loaded off = load_text(tag + "_off", scene(0));
+  Loaded on = load_text(tag + "_on", scene(1));
   Scene &a = *off.scene.scene, &b = *on.scene.scene;
   off.pipeline->run(a, 150);
   on.pipeline->run(b, 150);
@@ -296,15 +301,23 @@ TEST_CASE("CellBinner sort: a TLSPH block with the sort equals the one without")
     smax = std::max(smax, sa[i].norm());
     pmax = std::max(pmax, pa[i]);
   }
-  MESSAGE("TLSPH sort on/off, 150 steps: |dx| " << worst_x << " Å, |dv|/vmax " << worst_v / vmax
-                                                << ", |dsigma|/max " << worst_s / smax
-                                                << ", |deps_p|/max " << worst_p / pmax);
+  MESSAGE("TLSPH" << std::string(mts ? " mts" : "") << " sort on/off, 150 steps: |dx| " << worst_x
+                  << " Å, |dv|/vmax " << worst_v / vmax << ", |dsigma|/max " << worst_s / smax
+                  << ", |deps_p|/max " << worst_p / pmax);
   CHECK(pmax > 0);  // it yielded
   // Rounding differences only (the reference sums run in another order).
   CHECK(worst_x < 1e-11);
   CHECK(worst_v < 1e-10 * vmax);
   CHECK(worst_s < 1e-10 * smax);
   CHECK(worst_p < 1e-10 * pmax);
+}
+
+TEST_CASE("CellBinner sort: a TLSPH block with the sort equals the one without") {
+  check_tlsph_sort(false);
+}
+
+TEST_CASE("CellBinner sort: a TLSPH block with multiple time stepping, sorted and not") {
+  check_tlsph_sort(true);
 }
 
 TEST_CASE("CellBinner sort: VTKWriter's stress average follows the particles through sorts") {

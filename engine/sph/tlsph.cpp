@@ -431,6 +431,9 @@ void permute(Vec& v, const std::vector<std::size_t>& order) {
 }  // namespace
 
 void TLSPH::reordered(Scene& scene, const std::vector<std::int32_t>& new_index_of_old) {
+  // A reorder before this engine's setup (CellBinner{sort_every} sorts at its own setup, which
+  // comes first): the reference is built afterwards from the sorted particles.
+  if (n_ref_ == 0) return;
   const std::vector<std::size_t> order = renumber_rows(ref_, new_index_of_old);
   permute(ref_.i, order), permute(ref_.j, order), permute(ref_.X, order);
   permute(ref_.grad, order), permute(ref_.w, order);
