@@ -159,7 +159,9 @@ SceneFunction fn_fcc() {
            p_list("group", {}, "groups the particles join"),
            p_real("h", 0.0, 0.0, {}, "Å",
                   "smoothing length of these SPH particles (graded resolution, TLSPH); 0 = the "
-                  "sph{} h")}};
+                  "sph{} h"),
+           p_lua("exclude", "",
+                 "{ lo = {x, y, z}, hi = {x, y, z} } in Å: the sites inside are left out", true)}};
 }
 SceneFunction fn_sph() {
   return {
@@ -374,8 +376,16 @@ int l_fcc(lua_State* L) {
     s.mass = a.real("mass");
     s.kind = kind_of(a.string("kind"));
     s.groups = group_bits(*ld.out->scene, a.strings("group"));
+    if (const LValue* r = a.lua("exclude")) {
+      if (r->type != LValue::Table || !r->fields.count("lo") || !r->fields.count("hi"))
+        throw ConfigError("fcc: exclude must be { lo = {x, y, z}, hi = {x, y, z} } (Å)");
+      auto lo = a.numbers_of(r->fields.at("lo"), "exclude.lo", 3, "Å");
+      auto hi = a.numbers_of(r->fields.at("hi"), "exclude.hi", 3, "Å");
+      s.exclude = std::array<Vec3, 2>{Vec3(lo[0], lo[1], lo[2]), Vec3(hi[0], hi[1], hi[2])};
+    }
     const std::size_t first = ld.out->scene->particles.size();
     const std::size_t count = build_fcc(*ld.out->scene, s);
+    if (count == 0) throw ConfigError("fcc: exclude left out every site");
     set_smoothing_length(*ld.out->scene, first, a.real("h"), "fcc", s.kind);
     record_built(L, first, "fcc{}");
     ld.layer_spacing = Vec3::Constant(0.5 * s.a);
@@ -613,6 +623,17 @@ int l_shuffle(lua_State* L) {
   });
 }
 
+// note("text"): a line for `mdsph plan` (what the scene derived from its parameters).
+int l_note(lua_State* L) {
+  return guarded(L, [&] {
+    Loader& ld = loader(L);
+    if (lua_gettop(L) != 1 || lua_type(L, 1) != LUA_TSTRING)
+      throw ConfigError("note expects one string: note(\"what the scene derived\")");
+    ld.out->notes.emplace_back(lua_tostring(L, 1));
+    return 0;
+  });
+}
+
 int l_read_xyz(lua_State* L) {
   return guarded(L, [&] {
     Loader& ld = loader(L);
@@ -703,6 +724,7 @@ void register_builders(lua_State* L) {
       {"set_velocity", l_set_velocity},
       {"shuffle", l_shuffle},
       {"read_lammps_data", l_read_lammps_data},
+      {"note", l_note},
   };
   for (const auto& [name, fn] : functions) {
     lua_pushcfunction(L, fn);

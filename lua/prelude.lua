@@ -341,3 +341,153 @@ function sph_block(o)
   end
   return added
 end
+
+-- A block of SPH particles in nested shells of resolution around a core box (graded SPH in all
+-- three directions: the MD region of an adaptive hybrid sits in the core, docs/user-guide.md "An
+-- adaptive hybrid slab"):
+--   sph_shells { lo = {x, y, z}, hi = {x, y, z}, core = { lo = {x, y, z}, hi = {x, y, z} },
+--                fill_core = false, anchor = { "lo", "hi", "lo" }, lattice = "fcc",
+--                density = rho0, h_factor = 1.3, group = { ... },
+--                levels = { { spacing = dx, width = 12 }, { spacing = 2 * dx, width = 40 },
+--                           { spacing = 4 * dx } } }
+-- Level 1 fills box 1, the core grown by levels[1].width (Å) on every side, less the core
+-- (fill_core = true: with it); level k fills box k, box k-1 grown by levels[k].width, less box
+-- k-1; the last level fills the rest of the block. Every box is clipped to the block, and each
+-- face of box k not on the block's face moves outward to the next whole lattice cell of level
+-- k+1, so that the coarser level around it holds whole cells. The lattices are counted from the
+-- block's faces named by anchor (per axis, "lo" or "hi"); the core's faces must lie on whole
+-- cells of level 1 and the block must hold whole cells of the last level along every axis.
+-- spacing, lattice, density, h_factor and group as sph_block. Returns the number of particles
+-- added and a list, per level, of { lo = {...}, hi = {...}, count = n } (its box, Å, and its
+-- particle count).
+function sph_shells(o)
+  if type(o) ~= "table" then raise("sph_shells expects one table argument: sph_shells { lo = ..., hi = ..., core = ..., levels = ... }") end
+  local keys = { lo = true, hi = true, core = true, fill_core = true, anchor = true, lattice = true,
+                 density = true, h_factor = true, group = true, levels = true }
+  for k in pairs(o) do
+    if not keys[k] then
+      local valid = {}
+      for name in pairs(keys) do valid[#valid + 1] = name end
+      table.sort(valid)
+      raise("sph_shells: unknown key '" .. tostring(k) .. "'; valid keys: " .. table.concat(valid, ", "))
+    end
+  end
+  local names = { "x", "y", "z" }
+  local function vec(v, what)
+    if type(v) ~= "table" or #v ~= 3 or type(v[1]) ~= "number" or type(v[2]) ~= "number" or type(v[3]) ~= "number" then
+      raise("sph_shells: " .. what .. " must be {x, y, z} (Å)")
+    end
+    return { v[1], v[2], v[3] }
+  end
+  local lo, hi = vec(o.lo, "lo"), vec(o.hi, "hi")
+  if type(o.core) ~= "table" then raise("sph_shells: core must be { lo = {x, y, z}, hi = {x, y, z} } (Å)") end
+  local clo, chi = vec(o.core.lo, "core.lo"), vec(o.core.hi, "core.hi")
+  for d = 1, 3 do
+    if not (lo[d] < hi[d]) then raise("sph_shells: lo must be below hi along " .. names[d]) end
+    if not (lo[d] <= clo[d] and clo[d] < chi[d] and chi[d] <= hi[d]) then
+      raise(string.format("sph_shells: the core (%g .. %g Å along %s) must lie inside the block (%g .. %g Å)",
+                          clo[d], chi[d], names[d], lo[d], hi[d]))
+    end
+  end
+  local anchor = o.anchor or { "lo", "lo", "lo" }
+  if type(anchor) ~= "table" or #anchor ~= 3 then raise("sph_shells: anchor must be three of \"lo\" | \"hi\"") end
+  for d = 1, 3 do
+    if anchor[d] ~= "lo" and anchor[d] ~= "hi" then
+      raise("sph_shells: anchor[" .. d .. "] must be \"lo\" or \"hi\", got " .. tostring(anchor[d]))
+    end
+  end
+  local lattice = o.lattice or "sc"
+  if lattice ~= "sc" and lattice ~= "fcc" then
+    raise("sph_shells: lattice must be \"sc\" or \"fcc\", got " .. tostring(lattice))
+  end
+  if type(o.density) ~= "number" or not (o.density > 0) then
+    raise("sph_shells: density must be a positive number (amu/Å³)")
+  end
+  local hf = o.h_factor or 1.3
+  if type(o.levels) ~= "table" or #o.levels < 1 then
+    raise("sph_shells: levels must be a list of { spacing = Å, width = Å } (the last width may be left out)")
+  end
+  local cells = {}
+  for k, lv in ipairs(o.levels) do
+    if type(lv.spacing) ~= "number" or not (lv.spacing > 0) then
+      raise("sph_shells: levels[" .. k .. "].spacing must be a positive number (Å)")
+    end
+    if k < #o.levels and (type(lv.width) ~= "number" or not (lv.width >= 0)) then
+      raise("sph_shells: levels[" .. k .. "].width must be a number >= 0 (Å)")
+    end
+    cells[k] = lattice == "fcc" and lv.spacing * 4 ^ (1 / 3) or lv.spacing
+  end
+  -- Position of a face in cells of size c from the anchor face along d.
+  local function in_cells(x, d, c)
+    local from = anchor[d] == "lo" and lo[d] or hi[d]
+    return math.abs(x - from) / c
+  end
+  local function whole(x, d, c) local n = in_cells(x, d, c); return math.abs(n - math.floor(n + 0.5)) < 1e-6 end
+  -- Snap a face outward (side -1: a lo face, +1: a hi face) to whole cells c from the anchor.
+  local function snap(x, d, c, side)
+    local from = anchor[d] == "lo" and lo[d] or hi[d]
+    local n = (x - from) / c
+    local m = side < 0 and math.floor(n + 1e-6) or math.ceil(n - 1e-6)
+    return math.max(lo[d], math.min(hi[d], from + m * c))
+  end
+  for d = 1, 3 do
+    for _, x in ipairs({ clo[d], chi[d] }) do
+      if not whole(x, d, cells[1]) then
+        raise(string.format("sph_shells: the core's face at %g Å along %s is not on a whole cell (%g Å) of level 1 counted from the block's %s face",
+                            x, names[d], cells[1], anchor[d]))
+      end
+    end
+    local last = cells[#o.levels]
+    if not whole(anchor[d] == "lo" and hi[d] or lo[d], d, last) then
+      raise(string.format("sph_shells: the block (%g Å along %s) is not a whole number of the last level's cells (%g Å)",
+                          hi[d] - lo[d], names[d], last))
+    end
+  end
+  local added, info = 0, {}
+  local plo, phi = clo, chi
+  for k, lv in ipairs(o.levels) do
+    local blo, bhi = {}, {}
+    for d = 1, 3 do
+      if k == #o.levels then
+        blo[d], bhi[d] = lo[d], hi[d]
+      else
+        local c = cells[k + 1]
+        blo[d] = plo[d] <= lo[d] and lo[d] or snap(plo[d] - lv.width, d, c, -1)
+        bhi[d] = phi[d] >= hi[d] and hi[d] or snap(phi[d] + lv.width, d, c, 1)
+      end
+    end
+    local s, cell, h = lv.spacing, cells[k], hf * lv.spacing
+    local hole = (k > 1 or not o.fill_core) and { lo = plo, hi = phi } or nil
+    local empty = hole ~= nil
+    for d = 1, 3 do empty = empty and hole.lo[d] <= blo[d] and hole.hi[d] >= bhi[d] end
+    if empty then
+      raise(string.format("sph_shells: level %d (spacing %g Å) has no room: the box of level %d already fills the block; give fewer levels or a larger block",
+                          k, s, k - 1))
+    end
+    local n
+    if lattice == "fcc" then
+      local nc = {}
+      for d = 1, 3 do nc[d] = math.floor((bhi[d] - blo[d]) / cell + 0.5) end
+      n = fcc { a = cell, cells = nc, mass = o.density * s ^ 3, kind = "sph", h = h,
+                origin = { blo[1] + cell / 4, blo[2] + cell / 4, blo[3] + cell / 4 },
+                group = o.group, exclude = hole }
+    else
+      local where = nil
+      if hole ~= nil then
+        where = function(x, y, z)
+          local p = { x, y, z }
+          for d = 1, 3 do
+            if p[d] < hole.lo[d] or p[d] >= hole.hi[d] then return true end
+          end
+          return false
+        end
+      end
+      n = block { lo = blo, hi = bhi, spacing = s, density = o.density, kind = "sph", h = h,
+                  group = o.group, where = where }
+    end
+    info[k] = { lo = blo, hi = bhi, count = n }
+    added = added + n
+    plo, phi = blo, bhi
+  end
+  return added, info
+end

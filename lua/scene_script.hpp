@@ -59,6 +59,9 @@ struct LoadedScene {
   // Warnings of the builder calls ("path:line: skipped the Pair Coeffs section ..."), which the
   // commands print (run: on stderr, plan: in its listing).
   std::vector<std::string> warnings;
+  // Lines the scene reported with note("...") (what it derived: an adaptive model's MD region and
+  // levels), which `mdsph plan` prints.
+  std::vector<std::string> notes;
 };
 
 LoadedScene load_scene(const std::string& path, const SceneOptions& options);

@@ -12,6 +12,9 @@
 -- band of fine_layers atomic-spacing SPH layers under the MD region, then SPH at 2x the spacing
 -- to the bottom) or 3 (2x to mid_depth, then 4x), and mts = true (each SPH level on its own
 -- power-of-two multiple of dt, TLSPH{mts}). levels > 1 and mts need formulation = total.
+-- adaptive = true (docs/user-guide.md, "An adaptive hybrid slab") bounds the MD region in x and z
+-- too, around the contact at the deepest indentation, with SPH shells of levels on every side
+-- but the top (levels 3 and mts by default); `mdsph plan` prints what it derived.
 --
 -- Two presets, each filling only the parameters not given with --set (`mdsph plan` shows the
 -- values a run uses and where each came from):
@@ -40,10 +43,13 @@ local p = params {
   sph_layers = { 18, doc = "(010) layers of SPH particles below (0 = full MD); thickness, when set, replaces it" },
   thickness = { unset, type = "number", unit = "Å", doc = "the whole slab's thickness, rounded to whole fcc cells (unset: md_layers + sph_layers layers)" },
   full_md = { false, doc = "true: the same slab with every particle an MD atom" },
-  levels = { 1, type = "integer", doc = "SPH resolution levels: 1 = one SPH particle per atom (the paper's), 2 adds a level at 2x the spacing below fine_layers, 3 also a 4x level below mid_depth (formulation = total)" },
-  fine_layers = { 6, type = "integer", doc = "levels >= 2: (010) layers of SPH at the atomic spacing under the MD region (even; 6 and 10 gave the same elastic branch within 0.1 %, docs/results.md)" },
+  adaptive = { false, doc = "true: the MD region bounded in x and z as well, around the contact (radius at the deepest indentation + md_margin), inside shells of graded SPH (levels, fine_layers, mid_depth) on every side (formulation = total; docs/user-guide.md, \"An adaptive hybrid slab\")" },
+  md_margin = { 8.0, unit = "Å", doc = "adaptive: the MD region's half width in x and z beyond the contact radius sqrt(R d) at the deepest indentation d (rounded up to whole cells)" },
+  md_halfwidth = { unset, type = "number", unit = "Å", doc = "adaptive: the MD region's half width in x and z (unset: contact radius at the deepest indentation + md_margin)" },
+  levels = { unset, type = "integer", doc = "SPH resolution levels: 1 = one SPH particle per atom (the paper's), 2 adds a level at 2x the spacing beyond fine_layers, 3 also a 4x level beyond mid_depth (formulation = total) (unset: 3 with adaptive, 1 otherwise)" },
+  fine_layers = { unset, type = "integer", doc = "levels >= 2: (010) layers of SPH at the atomic spacing under (adaptive: around) the MD region (even; unset: 6, 4 with adaptive; 6 and 10 gave the same elastic branch within 0.1 %, and adaptive 4 and 6 within 0.2 %, docs/results.md)" },
   mid_depth = { 40.0, unit = "Å", doc = "levels = 3: depth of the 2x level (rounded to whole 2x cells)" },
-  mts = { false, doc = "multiple time stepping: each SPH level on its own power-of-two multiple of dt (TLSPH{mts}, formulation = total)" },
+  mts = { unset, type = "boolean", doc = "multiple time stepping: each SPH level on its own power-of-two multiple of dt (TLSPH{mts}, formulation = total) (unset: true with adaptive, false otherwise)" },
   mts_cfl = { 0.3, doc = "mts: Courant factor that sets each level's step (TLSPH{mts_cfl}; 0.3: 8 dt at the atomic spacing, 16 dt at 2x and 4x (max_stride); 0.25 gives 4, 8, 16 dt at the same elastic branch, docs/results.md)" },
   fixed_layers = { 4, doc = "bottom layers held fixed" },
   radius = { 20.0, unit = "Å", doc = "indenter radius R" },
@@ -87,6 +93,9 @@ local p = params {
   },
 }
 p.cv_window = p.cv_window or p.history_every
+if p.levels == nil then p.levels = p.adaptive and 3 or 1 end
+if p.fine_layers == nil then p.fine_layers = p.adaptive and 4 or 6 end
+if p.mts == nil then p.mts = p.adaptive end
 if p.atom_partners == nil then p.atom_partners = p.scheme == "recommended" and p.formulation == "total" end
 if p.xyz_every < 0 then error("xyz_every must be >= 0 steps (0 = no XYZ files), got " .. p.xyz_every) end
 if p.relax * p.speed >= p.gap then
@@ -107,8 +116,14 @@ p.sph_layers = layers - p.md_layers
 if layers % 2 ~= 0 or p.md_layers < 0 or p.sph_layers < 0 or layers < 4 then
   error("md_layers + sph_layers must be even and >= 4 (whole fcc cells), got " .. layers)
 end
-if p.levels < 1 or p.levels > 3 then error("levels must be 1, 2 or 3, got " .. p.levels) end
+if p.levels < 1 or p.levels > (p.adaptive and 4 or 3) then
+  error("levels must be 1, 2 or 3 (4 with adaptive = true: an 8x level beyond 2 mid_depth), got " .. p.levels)
+end
 local graded = p.levels > 1 and p.sph_layers > 0
+local adaptive = p.adaptive and not p.full_md
+if p.adaptive and p.formulation ~= "total" then
+  error("adaptive = true needs formulation = total (TLSPH: the graded shells around the MD region); got formulation = " .. p.formulation)
+end
 if p.atom_partners and p.formulation ~= "total" then
   error("atom_partners = true needs formulation = total (TLSPH's deformation gradient); got formulation = " .. p.formulation)
 end
@@ -123,7 +138,80 @@ local W, D = p.cells_x * a, p.cells_z * a
 local top = (layers - 1) * dl       -- y of the surface layer (the lowest layer is at y = 0)
 local yc = top + p.radius + p.gap   -- initial indenter centre
 box { lo = { 0, -a, 0 }, hi = { W, yc + p.radius + a, D }, periodic = { true, false, true } }
-if not graded then
+if adaptive then
+  -- Adaptive: the MD region is a box of whole cells around the axis, md_layers deep, wide enough
+  -- for the contact at the deepest indentation plus md_margin; SPH shells around it on every
+  -- side but the top (docs/user-guide.md, "An adaptive hybrid slab"): fine_layers layers at the
+  -- atomic spacing, then mid_depth at 2x, then 4x to the slab's sides and bottom (levels = 3).
+  -- The lattices are counted from the surface; the cells the coarsest level cannot fill at the
+  -- bottom (the slab is whole atomic cells) are a band of finer cells there.
+  if p.md_layers % 2 ~= 0 or p.md_layers < 2 or p.fine_layers % 2 ~= 0 or p.fine_layers < 4 then
+    error("adaptive: md_layers (>= 2) and fine_layers (>= 4) must be even (whole cells), got " .. p.md_layers .. " and " .. p.fine_layers)
+  end
+  local f = 2 ^ (p.levels - 1)                  -- the coarsest cell, in atomic cells
+  if p.cells_x % f ~= 0 or p.cells_z % f ~= 0 then
+    error(string.format("adaptive, levels = %d: cells_x and cells_z must be multiples of %d (whole cells of the coarsest level), got %d x %d",
+                        p.levels, f, p.cells_x, p.cells_z))
+  end
+  local dmax = p.speed * p.duration - p.gap     -- the deepest indentation (Å)
+  local ac = 0.0                                -- its contact radius (Hertz: a² = R d)
+  if dmax > 0 then ac = math.sqrt(p.radius * math.min(dmax, p.radius)) end
+  local hw = p.md_halfwidth or ac + p.md_margin
+  if hw < ac + al.cutoff then
+    error(string.format("adaptive: md_halfwidth = %g Å leaves less than an LJ cutoff (%g Å) between the contact (radius %.3g Å at the deepest indentation d = %.3g Å) and the SPH; give md_halfwidth >= %.3g",
+                        hw, al.cutoff, ac, dmax, ac + al.cutoff))
+  end
+  if dmax + al.cutoff > p.md_layers * dl then
+    error(string.format("adaptive: the indenter reaches d = %.3g Å (speed x duration - gap), within an LJ cutoff (%g Å) of the SPH below the %d MD layers (%.3g Å); give md_layers >= %d or a shorter run",
+                        dmax, al.cutoff, p.md_layers, p.md_layers * dl, 2 * math.ceil((dmax + al.cutoff) / a)))
+  end
+  local nx, ny, nz = p.cells_x, layers // 2, p.cells_z
+  local i0 = math.floor((W / 2 - hw) / a)       -- the MD region's first cell along x (and z)
+  local k0 = math.floor((D / 2 - hw) / a)
+  if i0 < 1 or k0 < 1 then
+    error(string.format("adaptive: the MD region (half width %.3g Å = contact radius %.3g Å + md_margin) does not fit in the slab (%g x %g Å) with SPH beside it; give cells_x and cells_z >= %d, or a smaller md_margin, radius or indentation",
+                        hw, ac, W, D, f * math.ceil(2 * (math.ceil(hw / a) + 1) / f)))
+  end
+  local y_md = (layers - p.md_layers) * dl      -- the lowest MD layer
+  local md = fcc { a = a, cells = { nx - 2 * i0, p.md_layers / 2, nz - 2 * k0 }, mass = al.mass,
+                   origin = { i0 * a, y_md, k0 * a } }
+  local core = { lo = { i0 * a - a / 4, y_md - dl / 2, k0 * a - a / 4 },
+                 hi = { (nx - i0) * a - a / 4, top + dl / 2, (nz - k0) * a - a / 4 } }
+  local lv = { { spacing = al.spacing, width = p.fine_layers * dl } }
+  if p.levels >= 2 then lv[2] = { spacing = 2 * al.spacing, width = p.mid_depth } end
+  if p.levels >= 3 then lv[3] = { spacing = 4 * al.spacing, width = 2 * p.mid_depth } end
+  if p.levels >= 4 then lv[4] = { spacing = 8 * al.spacing } end
+  lv[#lv].width = nil
+  local r = ny % f                              -- bottom cells left over by the coarsest level
+  local bottom = -dl / 2 + r * a
+  if r > 0 then
+    local band, c = {}, f // 2
+    while c >= 1 do                              -- the larger cells on top, next to the coarsest level
+      if r & c ~= 0 then band[#band + 1] = { spacing = c * al.spacing, depth = c * a } end
+      c = c // 2
+    end
+    sph_block { lo = { -a / 4, -dl / 2, -a / 4 }, hi = { W - a / 4, bottom, D - a / 4 }, lattice = "fcc",
+                density = al.rho0, h_factor = 1.3, levels = band }
+  end
+  local ok, n, info = pcall(sph_shells, { lo = { -a / 4, bottom, -a / 4 }, hi = { W - a / 4, top + dl / 2, D - a / 4 },
+                                          core = core, anchor = { "lo", "hi", "lo" }, lattice = "fcc",
+                                          density = al.rho0, h_factor = 1.3, levels = lv })
+  if not ok then
+    error(string.format("adaptive: the slab (%d x %d cells, %.4g Å thick) cannot hold levels = %d around the MD region (fine_layers = %d, mid_depth = %g Å): %s; give a larger slab or fewer levels",
+                        nx, nz, layers * dl, p.levels, p.fine_layers, p.mid_depth, (tostring(n):gsub("^.-sph_shells: ", ""):gsub("; give fewer levels or a larger block$", ""))))
+  end
+  note(string.format("adaptive: deepest indentation %.3g Å (speed x duration - gap), contact radius %.3g Å", dmax, ac))
+  note(string.format("MD region: x %.4g .. %.4g, y %.4g .. %.4g, z %.4g .. %.4g Å (%d x %d cells, %d layers): %d atoms",
+                     core.lo[1], core.hi[1], core.lo[2], core.hi[2], core.lo[3], core.hi[3], nx - 2 * i0, nz - 2 * k0, p.md_layers, md))
+  for k, l in ipairs(info) do
+    note(string.format("SPH level %d (spacing %.4g Å): box x %.4g .. %.4g, y %.4g .. %.4g, z %.4g .. %.4g Å less level %d's: %d particles",
+                       k, lv[k].spacing, l.lo[1], l.hi[1], l.lo[2], l.hi[2], l.lo[3], l.hi[3], k - 1, l.count))
+  end
+  if r > 0 then note(string.format("bottom band (%d atomic cells of finer SPH under the coarsest level): y %.4g .. %.4g Å", r, -dl / 2, bottom)) end
+  if p.fixed_layers > 0 then
+    select { region = { lo = { -a, -a, -a }, hi = { W + a, (p.fixed_layers - 0.5) * dl, D + a } }, group = "fixed" }
+  end
+elseif not graded then
   fcc { a = a, cells = { p.cells_x, layers / 2, p.cells_z }, mass = al.mass }
   if p.sph_layers > 0 then
     select { layers = { 0, p.sph_layers - 1 }, kind = "sph" }
@@ -196,7 +284,7 @@ if p.sph_layers > 0 then
     coupled = sph_solid { formulation = "total", material = m, alpha = 1.0, beta = 1.0, hardening = hardening,
                           hourglass_stiffness = p.hourglass_stiffness, bridge = bridge,
                           mts = p.mts, mts_cfl = p.mts and p.mts_cfl or nil,
-                          atom_density = graded and "near_sph" or nil,
+                          atom_density = (graded or adaptive) and "near_sph" or nil,
                           atom_partners = p.atom_partners }
   end
 end

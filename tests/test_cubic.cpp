@@ -11,6 +11,9 @@
 #include <cstdio>
 #include <random>
 
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+
 #include "approx.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/core/units.hpp"
@@ -482,4 +485,34 @@ TEST_CASE("cubic: J2 on the cubic predictor yields where the cubic deviator reac
                                    << ", sigma_y/(2 G_V) = " << m.j2.sigma_y / (2 * G) << ")");
   CHECK(first >= expected);
   CHECK(first < expected + dt + 1e-12);
+}
+
+TEST_CASE(
+    "cubic: the polar rotation of F is the SVD's, to round-off, near and far from a rotation") {
+  // F = R U with a random rotation R and a random symmetric positive U: small strains (a solid's),
+  // 30 % strains, and a strongly sheared F. polar_rotation (Newton's iteration) against U V^T of
+  // the SVD, and its orthogonality.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  double worst = 0, worst_orth = 0;
+  for (const double strain : {1e-6, 1e-3, 0.3, 2.0}) {
+    for (int k = 0; k < 200; ++k) {
+      const Vec3 axis = Vec3(u(rng), u(rng), u(rng)).normalized();
+      const Mat3 R = Eigen::AngleAxisd(3.0 * u(rng), axis).toRotationMatrix();
+      Mat3 S;
+      S << u(rng), u(rng), u(rng), u(rng), u(rng), u(rng), u(rng), u(rng), u(rng);
+      const Mat3 E = 0.5 * strain * (S + S.transpose());
+      const Mat3 U = (E + Mat3::Identity() * (1.0 + 2.0 * strain)).eval();  // positive definite
+      const Mat3 F = R * U;
+      const Eigen::JacobiSVD<Mat3> svd(F, Eigen::ComputeFullU | Eigen::ComputeFullV);
+      const Mat3 ref = svd.matrixU() * svd.matrixV().transpose();
+      const Mat3 got = material::polar_rotation(F);
+      worst = std::max(worst, (got - ref).lpNorm<Eigen::Infinity>());
+      worst_orth = std::max(worst_orth,
+                            (got * got.transpose() - Mat3::Identity()).lpNorm<Eigen::Infinity>());
+    }
+  }
+  MESSAGE("polar rotation: largest |R - R_svd| " << worst << ", |R R^T - I| " << worst_orth);
+  CHECK(worst < 1e-13);
+  CHECK(worst_orth < 1e-14);
 }

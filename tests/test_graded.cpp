@@ -6,9 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <iomanip>
-#include <sstream>
 #include <random>
+#include <sstream>
 
 #include "approx.hpp"
 #include "engine/core/units.hpp"
@@ -107,7 +108,8 @@ TEST_CASE("graded SPH: a uniform strain gives every particle the same stress acr
     // The expected stress: Hooke on the small strain eps = sym(F - I).
     const auto& m = tl(s).material();
     const Mat3 eps = 0.5 * (L0 + L0.transpose()) * (steps * scene.dt);
-    const Mat3 hooke = (m.K() - 2.0 * m.G() / 3.0) * eps.trace() * Mat3::Identity() + 2.0 * m.G() * eps;
+    const Mat3 hooke =
+        (m.K() - 2.0 * m.G() / 3.0) * eps.trace() * Mat3::Identity() + 2.0 * m.G() * eps;
     const double scale = hooke.norm();
     double worst = 0;
     for (std::size_t i = 0; i < ps.size(); ++i) {
@@ -154,8 +156,9 @@ TEST_CASE("graded SPH: an elastic graded block conserves energy with and without
   // small-strain elastic energy at the steps where every level is in step, over 4000 steps.
   double drift[2];
   for (const bool mts : {false, true}) {
-    Loaded s = load_text(mts ? "graded_energy_mts" : "graded_energy",
-                         graded_block(mts ? ", mts = true, hourglass = 0" : ", hourglass = 0", 0.001));
+    Loaded s =
+        load_text(mts ? "graded_energy_mts" : "graded_energy",
+                  graded_block(mts ? ", mts = true, hourglass = 0" : ", hourglass = 0", 0.001));
     auto& scene = *s.scene.scene;
     auto& ps = scene.particles;
     for (std::size_t i = 0; i < ps.size(); ++i)
@@ -209,13 +212,14 @@ TEST_CASE("graded SPH: a longitudinal pulse passes a level step with its energy"
     s.pipeline->run(scene, steps);
     double coarse = 0, between = 0;
     for (std::size_t i = 0; i < ps.size(); ++i) {
-      const double e = 0.5 * ps.m()[i] * ps.v()[i].squaredNorm() * units::kMvv2e + strain_energy(ps, i);
+      const double e =
+          0.5 * ps.m()[i] * ps.v()[i].squaredNorm() * units::kMvv2e + strain_energy(ps, i);
       const double y = ps.get<Vec3>("reference_position")[i].y();
       if (y > 400) coarse += e;
       if (y > 250 && y < 400) between += e;
     }
-    MESSAGE(std::string(mts ? "mts: " : "one step: ") << "transmitted " << coarse / half << ", reflected "
-                                           << between / half);
+    MESSAGE(std::string(mts ? "mts: " : "one step: ")
+            << "transmitted " << coarse / half << ", reflected " << between / half);
     CHECK(coarse / half == doctest::Approx(1.0).epsilon(0.02));
   }
 }
@@ -227,8 +231,9 @@ TEST_CASE("graded SPH: the graded plate keeps the Euler-Bernoulli period with fe
   // (docs/results.md, "Plate convergence"); the graded one measured +2.5 % with 2317.
   std::ostringstream dx;
   dx << std::setprecision(17) << 20.0 / 14.0;
-  const auto h = test::run_scene("scenes/plate.lua", {"spacing=" + dx.str(), "dt=0.0035", "levels=2",
-                                                      "mts=true", "periods=0.6", "history_every=10"});
+  const auto h =
+      test::run_scene("scenes/plate.lua", {"spacing=" + dx.str(), "dt=0.0035", "levels=2",
+                                           "mts=true", "periods=0.6", "history_every=10"});
   // Particle counts of the graded plate and of the uniform one at the fine spacing.
   auto particles = [&](const std::string& levels) {
     SceneOptions o;
@@ -245,4 +250,222 @@ TEST_CASE("graded SPH: the graded plate keeps the Euler-Bernoulli period with fe
   MESSAGE("graded plate: T = " << period << " ps, " << 100 * (period / euler_bernoulli - 1)
                                << " % from Euler-Bernoulli");
   CHECK(period == doctest::Approx(euler_bernoulli).epsilon(0.03));
+}
+
+// ---- Graded in all three directions: sph_shells (nested boxes of resolution around a core) ----
+
+namespace {
+
+// A free block 32 Å on a side: level 1 (spacing 2 Å) fills the core 12..20 grown by 4 Å (8..24 on
+// every axis, whole 4 Å cells of level 2), level 2 (4 Å) the rest, so every face of the fine cube
+// is a level step, edges and corners included. fill_core: level 1 fills the core as well.
+std::string shell_block(const std::string& tlsph, bool fill_core = true) {
+  return std::string(
+             "box { lo = {-30, -30, -30}, hi = {60, 60, 60}, periodic = {false, false, false} "
+             "}\n") +
+         "n, info = sph_shells { lo = {0, 0, 0}, hi = {32, 32, 32}, core = { lo = {12, 12, 12}, hi "
+         "= {20, 20, 20} },\n"
+         "             fill_core = " +
+         (fill_core ? "true" : "false") +
+         ", density = 1.6, h_factor = 1.3,\n"
+         "             levels = { { spacing = 2, width = 4 }, { spacing = 4 } } }\n"
+         "sph { spacing = 2, h_factor = 1.3, rho0 = 1.6 }\n"
+         "simulation { dt = 0.001, steps = 1 }\n"
+         "engines { ForceReset {}, TLSPH(with(materials.saitoh2010, { hardening = \"none\"" +
+         tlsph + " })), Integrator {} }\n";
+}
+
+bool inside(const Vec3& x, double lo, double hi) {
+  return (x.array() >= lo).all() && (x.array() < hi).all();
+}
+
+}  // namespace
+
+TEST_CASE(
+    "graded SPH in 3-D: sph_shells builds nested levels with their mass and smoothing length") {
+  for (const bool fill : {true, false}) {
+    CAPTURE(fill);
+    Loaded s = load_text(fill ? "shells_build" : "shells_build_hole", shell_block("", fill));
+    const auto& ps = s.scene.scene->particles;
+    const auto& h = ps.get<double>("smoothing_length");
+    std::size_t fine = 0, coarse = 0, in_core = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      const Vec3 x = ps.x()[i];
+      CHECK(inside(x, 0, 32));
+      if (inside(x, 12, 20)) ++in_core;
+      if (inside(x, 8, 24)) {
+        ++fine;
+        CHECK(h[i] == doctest::Approx(2.6).epsilon(1e-12));
+        CHECK(ps.m()[i] == doctest::Approx(1.6 * 8).epsilon(1e-12));
+      } else {
+        ++coarse;
+        CHECK(h[i] == doctest::Approx(5.2).epsilon(1e-12));
+        CHECK(ps.m()[i] == doctest::Approx(1.6 * 64).epsilon(1e-12));
+      }
+    }
+    // Level 1: 8³ sites in the 16 Å cube (less the 4³ of the core when it is a hole); level 2:
+    // 8³ sites of the block less the 4³ of the fine cube.
+    CHECK(fine == (fill ? 512u : 512u - 64u));
+    CHECK(in_core == (fill ? 64u : 0u));
+    CHECK(coarse == 512u - 64u);
+    // The mass is the block's, less the hole.
+    double mass = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) mass += ps.m()[i];
+    CHECK(mass == doctest::Approx(1.6 * (32.0 * 32 * 32 - (fill ? 0.0 : 512.0))).epsilon(1e-12));
+  }
+}
+
+TEST_CASE(
+    "graded SPH in 3-D: a uniform strain gives every particle the same stress across every face, "
+    "edge and corner of a level step") {
+  // The patch test of the one-axis case above on the nested cube: x = c + F(t) (X - c) on every
+  // particle; the corrected deformation gradient is F everywhere, the fine cube's faces, edges and
+  // corners and the block's surface included, with and without multiple time stepping.
+  for (const bool mts : {false, true}) {
+    CAPTURE(mts);
+    Loaded s = load_text(mts ? "shells_patch_mts" : "shells_patch",
+                         shell_block(mts ? ", mts = true" : ""));
+    auto& scene = *s.scene.scene;
+    auto& ps = scene.particles;
+    const std::vector<Vec3> X = ps.get<Vec3>("reference_position");
+    const Vec3 c(16, 16, 16);
+    Mat3 L0;
+    L0 << 0.004, 0.005, 0.0, 0.005, 0.02, -0.002, 0.0, -0.002, -0.003;  // 1/ps
+    const int steps = 32;
+    for (int k = 1; k <= steps; ++k) {
+      scene.step = k;
+      const Mat3 F = Mat3::Identity() + k * scene.dt * L0;
+      for (std::size_t i = 0; i < ps.size(); ++i) {
+        ps.x()[i] = c + F * (X[i] - c);
+        ps.v()[i] = L0 * (X[i] - c);
+      }
+      for (auto& e : s.pipeline->engines())
+        if (e->name() != "Integrator") e->step(scene);
+    }
+    const auto& m = tl(s).material();
+    const Mat3 eps = 0.5 * (L0 + L0.transpose()) * (steps * scene.dt);
+    const Mat3 hooke =
+        (m.K() - 2.0 * m.G() / 3.0) * eps.trace() * Mat3::Identity() + 2.0 * m.G() * eps;
+    double worst = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      const Mat3 sigma = to_mat3(ps.get<Sym6>("stress")[i]);
+      worst = std::max(worst, (sigma - hooke).norm() / hooke.norm());
+    }
+    MESSAGE("3-D shells: largest relative deviation of a particle's stress from Hooke: " << worst);
+    CHECK(worst < 0.01);
+  }
+}
+
+TEST_CASE("graded SPH in 3-D: every pair force across the shells is equal and opposite") {
+  // Random velocities, viscosity and hourglass control on, 4000 steps with the fine cube on 4 dt
+  // and the shell around it on 8 dt: the momentum of the isolated block stays exact.
+  Loaded s = load_text("shells_momentum",
+                       shell_block(", mts = true, alpha = 1, beta = 1, hourglass = 20"));
+  auto& ps = s.scene.scene->particles;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (std::size_t i = 0; i < ps.size(); ++i) ps.v()[i] = 0.3 * Vec3(u(rng), u(rng), u(rng));
+  auto momentum = [&] {
+    Vec3 p = Vec3::Zero();
+    double scale = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      p += ps.m()[i] * ps.v()[i];
+      scale += ps.m()[i] * ps.v()[i].norm();
+    }
+    return std::make_pair(p, scale);
+  };
+  const auto [p0, scale0] = momentum();
+  s.pipeline->run(*s.scene.scene, 4000);
+  const auto [p1, scale1] = momentum();
+  const auto& stride = ps.get<int>("time_stride");
+  CHECK(*std::max_element(stride.begin(), stride.end()) >
+        *std::min_element(stride.begin(), stride.end()));
+  REQUIRE(scale1 > 0.01 * scale0);
+  MESSAGE("3-D shells: momentum change / sum m|v|: " << (p1 - p0).norm() / scale0);
+  CHECK((p1 - p0).norm() < 1e-12 * scale0);
+}
+
+TEST_CASE("graded SPH in 3-D: sph_shells refuses what cannot nest, naming the value") {
+  const std::string head =
+      "box { lo = {-30, -30, -30}, hi = {60, 60, 60}, periodic = {false, false, false} }\n";
+  const auto dir = test::temp_dir("shells_bad");
+  auto fails = [&](const std::string& call, const std::string& expected) {
+    CAPTURE(call);
+    const auto path = (dir / "shells.lua").string();
+    std::ofstream(path) << head << call << "\nsph { spacing = 2, rho0 = 1.6 }\n";
+    std::string msg;
+    try {
+      load_scene(path, SceneOptions{});
+    } catch (const ConfigError& e) {
+      msg = e.message();
+    }
+    CAPTURE(msg);
+    CHECK(msg.find("shells.lua:2: sph_shells: " + expected) != std::string::npos);
+  };
+  fails(
+      "sph_shells { lo = {0, 0, 0}, hi = {32, 32, 32}, core = { lo = {12, 12, 12}, hi = {40, 20, "
+      "20} }, density = 1.6,"
+      " levels = { { spacing = 2, width = 4 }, { spacing = 4 } } }",
+      "the core (12 .. 40 Å along x) must lie inside the block (0 .. 32 Å)");
+  fails(
+      "sph_shells { lo = {0, 0, 0}, hi = {32, 32, 32}, core = { lo = {13, 12, 12}, hi = {20, 20, "
+      "20} }, density = 1.6,"
+      " levels = { { spacing = 2, width = 4 }, { spacing = 4 } } }",
+      "the core's face at 13 Å along x is not on a whole cell (2 Å) of level 1");
+  fails(
+      "sph_shells { lo = {0, 0, 0}, hi = {30, 32, 32}, core = { lo = {12, 12, 12}, hi = {20, 20, "
+      "20} }, density = 1.6,"
+      " levels = { { spacing = 2, width = 4 }, { spacing = 4 } } }",
+      "the block (30 Å along x) is not a whole number of the last level's cells (4 Å)");
+  fails(
+      "sph_shells { lo = {0, 0, 0}, hi = {32, 32, 32}, core = { lo = {12, 12, 12}, hi = {20, 20, "
+      "20} }, density = 1.6,"
+      " levels = { { spacing = 2, width = 20 }, { spacing = 4 } } }",
+      "level 2 (spacing 4 Å) has no room");
+  fails(
+      "sph_shells { lo = {0, 0, 0}, hi = {32, 32, 32}, core = { lo = {12, 12, 12}, hi = {20, 20, "
+      "20} }, density = 1.6,"
+      " levels = { { spacing = 2 }, { spacing = 4 } } }",
+      "levels[1].width must be a number >= 0 (Å)");
+}
+
+TEST_CASE(
+    "adaptive nanoindentation: the bounded MD region and its shells are the same slab as full MD") {
+  // scenes/nanoindent.lua --set adaptive=true on the 20 x 20 cell, 150 Å slab: the atoms lie in a
+  // box around the indenter axis (contact radius sqrt(R d) + md_margin), the SPH levels fill the
+  // rest of the slab, and the mass is full MD's to round-off (every SPH particle carries its
+  // volume's mass, the shells tile the slab without gaps or overlaps).
+  auto load = [](const std::vector<std::pair<std::string, std::string>>& extra) {
+    SceneOptions o;
+    o.sets = {{"cells_x", "20"}, {"cells_z", "20"},  {"thickness", "150"},
+              {"radius", "30"},  {"duration", "12"}, {"vtk_every", "0"}};
+    for (const auto& e : extra) o.sets.insert(e);
+    return load_scene(test::source_path("scenes/nanoindent.lua"), o);
+  };
+  const LoadedScene adaptive = load({{"adaptive", "true"}});
+  const LoadedScene full = load({{"full_md", "true"}});
+  const auto& pa = adaptive.scene->particles;
+  const auto& pf = full.scene->particles;
+  double ma = 0, mf = 0;
+  std::size_t atoms = 0;
+  const double a = 4.05996, cx = 10 * a;
+  const double hw = std::sqrt(30.0 * 4.0) + 8.0;  // contact radius at d = 4 Å + md_margin
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    ma += pa.m()[i];
+    if (pa.kind()[i] != int(Kind::MD)) continue;
+    ++atoms;
+    CHECK(std::abs(pa.x()[i].x() - cx) < hw + a);
+    CHECK(std::abs(pa.x()[i].z() - cx) < hw + a);
+    CHECK(pa.x()[i].y() > (74 - 8 - 0.5) * a / 2);
+  }
+  for (std::size_t i = 0; i < pf.size(); ++i) mf += pf.m()[i];
+  MESSAGE("adaptive: " << pa.size() << " particles (" << atoms << " atoms) against " << pf.size()
+                       << " atoms; mass " << ma << " against " << mf << " amu");
+  CHECK(atoms == 10u * 10u * 4u * 4u);  // 10 x 10 cells, 8 layers
+  CHECK(pa.size() < pf.size() / 3);
+  CHECK(ma == doctest::Approx(mf).epsilon(1e-12));
+  // The plan's notes name the MD region and every level.
+  REQUIRE(adaptive.notes.size() >= 5);
+  CHECK(adaptive.notes[1].find("MD region") == 0);
+  CHECK(adaptive.notes[4].find("SPH level 3") == 0);
 }

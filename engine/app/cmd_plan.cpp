@@ -33,6 +33,8 @@ int plan_command(const SceneArgs& args, std::ostream& out) {
     out << "\n";
   }
 
+  if (!loaded.notes.empty()) out << "the scene derived:\n";
+  for (const auto& n : loaded.notes) out << "  " << n << "\n";
   const Box& b = scene.box;
   out << "box: lo (" << b.lo.transpose() << ") hi (" << b.hi.transpose() << ") Å, periodic "
       << b.periodic[0] << b.periodic[1] << b.periodic[2] << "\n";

@@ -29,6 +29,9 @@ std::size_t build_fcc(Scene& scene, const FccSpec& s) {
       for (int k = 0; k < s.cells[2]; ++k)
         for (const auto& b : kBasis) {
           const Vec3 x = s.origin + s.a * Vec3(i + b[0], j + b[1], k + b[2]);
+          if (s.exclude && ((*s.exclude)[0].array() <= x.array()).all() &&
+              (x.array() < (*s.exclude)[1].array()).all())
+            continue;
           scene.particles.add(s.kind, x, s.mass, s.groups);
           ++count;
         }

@@ -18,6 +18,9 @@ struct FccSpec {
   double mass = 26.9815;              // amu
   Kind kind = Kind::MD;
   std::uint32_t groups = 0;
+  // Sites inside this box (lo inclusive, hi exclusive, Å) are left out: the hole a finer level
+  // or the MD region fills (nested shells of graded SPH).
+  std::optional<std::array<Vec3, 2>> exclude;
 };
 // x[100] y[010] z[001]; atoms at (0,0,0), (½,½,0), (½,0,½), (0,½,½)·a per cell, cells in x-y-z
 // order. Returns the number of particles created.

@@ -174,6 +174,9 @@ class Engine {
   // setup() and after reordered() gave the setup-time data the checkpoint's particle order.
   // Caches derived from the store or the neighbour list need not be listed.
   virtual void persist(Scene&, StateIO&) {}
+  // Lines `mdsph plan` prints under the engine after setup: what it derived (TLSPH's time
+  // strides per level, ...). Nothing by default.
+  virtual std::vector<std::string> plan_notes(const Scene&) const { return {}; }
 
   const Trigger& trigger() const { return trigger_; }
   const ParamTable& params() const { return params_; }

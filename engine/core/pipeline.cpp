@@ -390,6 +390,7 @@ void Pipeline::print_plan(std::ostream& os, const Scene& scene) const {
       os << "\n";
     }
     if (a.neighbor_cutoff() > 0) os << "     neighbour cutoff: " << a.neighbor_cutoff() << " Å\n";
+    for (const auto& line : engines_[k]->plan_notes(scene)) os << "     " << line << "\n";
   }
   if (scene.neighbors.cutoff > 0)
     os << "neighbour list: cutoff " << scene.neighbors.cutoff << " Å + skin "

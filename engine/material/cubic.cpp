@@ -57,7 +57,22 @@ Mat3 rotate_with_spin(const Mat3& Q, const Mat3& L, double dt) {
   return Q * R.transpose();
 }
 
+// Newton's iteration for the orthogonal polar factor, X <- (z X + X^-T / z) / 2 with the
+// determinant scaling z = |det X|^(-1/3) (Higham 1986): quadratic convergence, 3-5 iterations
+// for the near-rotations of a solid (stopped when a step changes X by <= 1e-9: its error is then
+// ~1e-18), several times cheaper than an SVD. The SVD remains for
+// the rare F on which it does not converge.
 Mat3 polar_rotation(const Mat3& F) {
+  Mat3 X = F;
+  for (int k = 0; k < 30; ++k) {
+    const double det = X.determinant();
+    if (!(det > 0.0) || !std::isfinite(det)) break;
+    const double z = k < 6 ? std::cbrt(1.0 / det) : 1.0;
+    const Mat3 next = 0.5 * (z * X + X.inverse().transpose() / z);
+    const double change = (next - X).lpNorm<Eigen::Infinity>();
+    X = next;
+    if (change <= 1e-9) return X;  // the next step would change X by ~change², below round-off
+  }
   const Eigen::JacobiSVD<Mat3> svd(F, Eigen::ComputeFullU | Eigen::ComputeFullV);
   return svd.matrixU() * svd.matrixV().transpose();
 }

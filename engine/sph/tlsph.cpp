@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -28,8 +29,10 @@ struct CurrentSeparation {
   std::array<bool, 3> periodic;
   Vec3 operator()(std::size_t p, std::size_t i, std::size_t j) const {
     Vec3 d = x[j] - x[i] - X0[p];
+    // nearbyint(d inv_len) is 0 for |d| < half the box: skip the rounding call there (same value).
     for (int a = 0; a < 3; ++a)
-      if (periodic[a]) d[a] -= box_len[a] * std::nearbyint(d[a] * inv_len[a]);
+      if (periodic[a] && std::abs(d[a] * inv_len[a]) >= 0.5)
+        d[a] -= box_len[a] * std::nearbyint(d[a] * inv_len[a]);
     return Vec3(X0[p] + d);
   }
 };
@@ -370,6 +373,22 @@ void TLSPH::choose_strides(Scene& scene) {
   }
 }
 
+std::vector<std::string> TLSPH::plan_notes(const Scene& scene) const {
+  if (!mts_ || stride_ == nullptr) return {};
+  // Particles per (smoothing length, element stride): each level and the strides it runs on.
+  std::map<std::pair<double, int>, std::size_t> count;
+  const auto& ps = scene.particles;
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (ps.kind()[i] == int(Kind::SPH)) ++count[{(*h_)[i], (*stride_)[i]}];
+  std::vector<std::string> out{"mts strides (particles at h, element stride):"};
+  for (const auto& [key, c] : count) {
+    std::ostringstream os;
+    os << "  h " << key.first << " Å: " << c << " at " << key.second << " dt";
+    out.push_back(os.str());
+  }
+  return out;
+}
+
 void TLSPH::index_schedule(const Scene& scene) {
   const std::size_t n = scene.particles.size();
   const int* kind = scene.particles.kind().data();
@@ -643,7 +662,8 @@ void TLSPH::step_mts(Scene& scene) {
   const std::int32_t *pj = ref_.j.data(), *rowo = row_order_.data(), *elo = elem_order_.data();
   const int *sp = stride_->data(), *psp = pair_stride_.data();
   const CurrentSeparation current{xp, X0p, box_len, inv_len, periodic};
-  const auto due = [step](int s) { return step % s == 0; };
+  // Strides are powers of two (max_stride is checked to be one): due when step is a multiple of s.
+  const auto due = [step](int s) { return (step & long(s - 1)) == 0; };
 
   // Pass 1: raw deformation gradient of the due elements (pairs with a due partner).
   Fraw_.resize(n);

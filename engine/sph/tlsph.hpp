@@ -59,6 +59,7 @@ class TLSPH : public Engine {
   // Renumbers the partners of the reference pairs; the pairs keep their order and per-pair data,
   // so every sum runs in the same order as without the reorder.
   void reordered(Scene& scene, const std::vector<std::int32_t>& new_index_of_old) override;
+  std::vector<std::string> plan_notes(const Scene& scene) const override;
 
   const material::J2Material& material() const { return solid_.j2; }
   // Deformation gradient and velocity gradient (1/ps) of each particle at the last step: the
