@@ -117,7 +117,7 @@ function sph_solid(o)
   if type(o) ~= "table" then raise("sph_solid expects one table argument: sph_solid { formulation = ..., material = ... }") end
   local keys = { "formulation", "material", "hardening", "correction", "alpha", "beta",
                  "artificial_stress", "hourglass_stiffness", "hourglass_damping", "skin", "bridge",
-                 "mts", "mts_cfl", "atom_density", "atom_partners" }
+                 "mts", "mts_cfl", "cfl", "atom_density", "atom_partners" }
   local known = {}
   for _, k in ipairs(keys) do known[k] = true end
   for k in pairs(o) do
@@ -147,7 +147,7 @@ function sph_solid(o)
       add(SPHDensity { sph = false, near_sph_only = o.atom_density == "near_sph" })
     end
     add(TLSPH(with(mat, { hourglass = o.hourglass_stiffness, alpha = o.alpha, beta = o.beta,
-                          mts = o.mts, mts_cfl = o.mts_cfl, atom_partners = o.atom_partners })))
+                          mts = o.mts, mts_cfl = o.mts_cfl, cfl = o.cfl, atom_partners = o.atom_partners })))
     if o.bridge ~= nil then add(BridgeForce(o.bridge)) end
     return list
   elseif o.formulation ~= "updated" then
@@ -156,6 +156,7 @@ function sph_solid(o)
   only("total", "hourglass_stiffness")
   only("total", "mts")
   only("total", "mts_cfl")
+  only("total", "cfl")
   only("total", "atom_density")
   only("total", "atom_partners")
   local corr = o.correction or "gradient"  -- the engines' defaults: SPHStress corrected

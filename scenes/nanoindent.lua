@@ -50,7 +50,8 @@ local p = params {
   fine_layers = { unset, type = "integer", doc = "levels >= 2: (010) layers of SPH at the atomic spacing under (adaptive: around) the MD region (even; unset: 6, 4 with adaptive; 6 and 10 gave the same elastic branch within 0.1 %, and adaptive 4 and 6 within 0.2 %, docs/results.md)" },
   mid_depth = { 40.0, unit = "Å", doc = "levels = 3: depth of the 2x level (rounded to whole 2x cells)" },
   mts = { unset, type = "boolean", doc = "multiple time stepping: each SPH level on its own power-of-two multiple of dt (TLSPH{mts}, formulation = total) (unset: true with adaptive, false otherwise)" },
-  mts_cfl = { 0.3, doc = "mts: Courant factor that sets each level's step (TLSPH{mts_cfl}; 0.3: 8 dt at the atomic spacing, 16 dt at 2x and 4x (max_stride); 0.25 gives 4, 8, 16 dt at the same elastic branch, docs/results.md)" },
+  mts_cfl = { unset, type = "number", doc = "mts: Courant factor that sets each level's step, s dt <= mts_cfl h / c_L with c_L the material's fastest wave (TLSPH{mts_cfl}; 0.3: with lj_consistent 8 dt at the atomic spacing, 16 dt at 2x and 4x (max_stride), with lj_cubic 4, 8, 16 dt; 0.36: with lj_cubic 8, 16, 16 dt at the same elastic branch within 0.1 %, docs/results.md) (unset: 0.36 with adaptive, 0.3 otherwise)" },
+  cfl = { unset, type = "number", doc = "formulation = total: TLSPH's time-step guard, exit 3 when a particle's step (s dt with mts) exceeds cfl h / (c_L + |v|); at least mts_cfl (unset: the larger of 0.3 and mts_cfl)" },
   fixed_layers = { 4, doc = "bottom layers held fixed" },
   radius = { 20.0, unit = "Å", doc = "indenter radius R" },
   speed = { unset, type = "number", unit = "Å/ps", doc = "indenter speed (run: demo 0.5, paper 0.05 = 5 m/s)" },
@@ -95,6 +96,8 @@ local p = params {
 p.cv_window = p.cv_window or p.history_every
 if p.levels == nil then p.levels = p.adaptive and 3 or 1 end
 if p.fine_layers == nil then p.fine_layers = p.adaptive and 4 or 6 end
+if p.mts_cfl == nil then p.mts_cfl = p.adaptive and 0.36 or 0.3 end
+if p.cfl == nil then p.cfl = math.max(0.3, p.mts_cfl) end
 if p.mts == nil then p.mts = p.adaptive end
 if p.atom_partners == nil then p.atom_partners = p.scheme == "recommended" and p.formulation == "total" end
 if p.xyz_every < 0 then error("xyz_every must be >= 0 steps (0 = no XYZ files), got " .. p.xyz_every) end
@@ -102,6 +105,9 @@ if p.relax * p.speed >= p.gap then
   error(string.format("relax = %g ps must end before contact (gap / speed = %g ps)", p.relax, p.gap / p.speed))
 end
 local m = load_material(p.material)
+if p.mts and p.mts_cfl > p.cfl then
+  error(string.format("mts_cfl = %g exceeds cfl = %g: TLSPH's guard would stop the run at its first step; give cfl >= %g", p.mts_cfl, p.cfl, p.mts_cfl))
+end
 if p.formulation == "total" and p.hourglass_damping > 0 then
   error("hourglass_damping (SPHForce) applies to formulation = updated; TLSPH takes hourglass_stiffness")
 end
@@ -283,7 +289,7 @@ if p.sph_layers > 0 then
     -- SPHDensity for the atoms' densities (their volumes in the bridge).
     coupled = sph_solid { formulation = "total", material = m, alpha = 1.0, beta = 1.0, hardening = hardening,
                           hourglass_stiffness = p.hourglass_stiffness, bridge = bridge,
-                          mts = p.mts, mts_cfl = p.mts and p.mts_cfl or nil,
+                          mts = p.mts, mts_cfl = p.mts and p.mts_cfl or nil, cfl = p.cfl,
                           atom_density = (graded or adaptive) and "near_sph" or nil,
                           atom_partners = p.atom_partners }
   end

@@ -516,3 +516,86 @@ TEST_CASE(
   CHECK(worst < 1e-13);
   CHECK(worst_orth < 1e-14);
 }
+
+TEST_CASE(
+    "cubic: the LJ cubic block on 8 dt (mts_cfl = 0.36, the adaptive hybrid's) keeps a bounded "
+    "energy error") {
+  // The free block of the case above at the atomic spacing of the LJ crystal (2.558 Å, as the
+  // nanoindentation slab's finest SPH level), identity orientation, every particle on the stride
+  // that mts_cfl gives the fastest wave (c_L[111] = 137 Å/ps) at dt = 1 fs: 4 dt at 0.3, 8 dt at
+  // 0.36. Kinetic + strain energy at the steps where the strides close, against the block on every
+  // step. The error of the larger step is that of a second-order scheme (about 4x the 4 dt one's)
+  // and bounded: over 3200 steps (8 periods of the fundamental modes) it does not grow.
+  const CubicElastic c = lj_cubic_elastic(Mat3::Identity());
+  auto run = [&](const std::string& tlsph, int steps, int& max_stride) {
+    const double dx = 2.5576;
+    char v[256];
+    std::snprintf(v, sizeof v,
+                  "set_velocity { fn = function(x, y, z) local k, a = math.pi / %.17g, 0.1\n"
+                  "  return 0.3 * a * math.cos(k * x), a * (0.2 * math.cos(k * x) + 0.2 * "
+                  "math.cos(k * z)), 0.25 * a * math.cos(k * y) end }\n",
+                  6 * dx);
+    char geo[400];
+    std::snprintf(
+        geo, sizeof geo,
+        "block { lo = {0, 0, 0}, hi = {%.17g, %.17g, %.17g}, spacing = %.17g, density = 1.61273 }\n"
+        "sph { spacing = %.17g, h_factor = 1.3, rho0 = 1.61273 }\n",
+        6 * dx, 6 * dx, 6 * dx, dx, dx);
+    const std::string text =
+        "box { lo = {-20, -20, -20}, hi = {40, 40, 40}, periodic = {false, false, false} }\n" +
+        std::string(geo) + "simulation { dt = 0.001, steps = 1 }\n" + std::string(v) +
+        "engines { ForceReset {},\n"
+        "  TLSPH(with(materials.lj_cubic, { hardening = \"none\", hourglass = 0" +
+        tlsph +
+        " })),\n"
+        "  Integrator {} }\n";
+    test::Loaded s = test::load_text("cubic_energy_stride", text);
+    const auto& ps = s.scene.scene->particles;
+    auto energy = [&](double& kin) {
+      const auto& F = ps.get<Mat3>("deformation_gradient");
+      const auto& V0 = ps.get<double>("reference_volume");
+      kin = 0;
+      double pot = 0;
+      for (std::size_t i = 0; i < ps.size(); ++i) {
+        kin += 0.5 * ps.m()[i] * ps.v()[i].squaredNorm() * units::kMvv2e;
+        const Mat3 E = 0.5 * (F[i].transpose() * F[i] - Mat3::Identity());
+        pot += V0[i] * 0.5 * (E.cwiseProduct(cubic_stress(c, Mat3::Identity(), E))).sum();
+      }
+      return kin + pot;
+    };
+    double k0 = 0, kmin = 1e300;
+    const double e0 = energy(k0);
+    std::vector<double> err;  // |E - E0| / E0 every 16 steps
+    for (int block = 0; block < steps / 16; ++block) {
+      s.pipeline->run(*s.scene.scene, 16);
+      double k = 0;
+      err.push_back(std::abs(energy(k) - e0) / k0);
+      kmin = std::min(kmin, k);
+    }
+    max_stride = 1;
+    if (ps.has("time_stride"))
+      for (int st : ps.get<int>("time_stride")) max_stride = std::max(max_stride, st);
+    CHECK(kmin < 0.5 * k0);  // the energy went into strain and back
+    return err;
+  };
+  auto largest = [](const std::vector<double>& e, std::size_t from, std::size_t to) {
+    return *std::max_element(e.begin() + long(from), e.begin() + long(to));
+  };
+  int s1 = 0, s4 = 0, s8 = 0;
+  const auto every = run("", 800, s1);
+  const auto four = run(", mts = true, mts_cfl = 0.3", 800, s4);
+  const auto eight = run(", mts = true, mts_cfl = 0.36, cfl = 0.36", 3200, s8);
+  const double e1 = largest(every, 0, 50), e4 = largest(four, 0, 50), e8 = largest(eight, 0, 50);
+  const double late = largest(eight, 150, 200);
+  MESSAGE("LJ cubic block, max |E - E0|/E0 over 800 steps: "
+          << e1 << " on every step, " << e4 << " on " << s4 << " dt, " << e8 << " on " << s8
+          << " dt; steps "
+             "2400-3200 on 8 dt: "
+          << late);
+  CHECK(s4 == 4);
+  CHECK(s8 == 8);
+  CHECK(e8 < 1e-2);
+  CHECK(e8 / e4 > 2.0);  // second order in the step: about 4
+  CHECK(e8 / e4 < 8.0);
+  CHECK(late < 1.5 * e8);  // bounded, no drift
+}

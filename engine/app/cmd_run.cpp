@@ -271,6 +271,7 @@ int run_command(const SceneArgs& args, std::ostream& out, std::ostream& err) {
   RunRecord record(args);  // the start time and CPU time count from here
   LoadedScene loaded = load_scene(args);
   for (const auto& w : loaded.warnings) err << "mdsph: warning: " << w << "\n";
+  for (const auto& n : loaded.notes) err << "mdsph: scene: " << n << "\n";
   Pipeline pipeline(std::move(loaded.engines));
   pipeline.reserve_files(reserved_output_names());
   const RunIdentity id = identity(args, loaded);

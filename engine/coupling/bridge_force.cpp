@@ -195,27 +195,36 @@ void BridgeForce::step(Scene& scene) {
 
   // Pass 2: stress of the transition atoms (tension positive, eV/Å³).
   std::vector<Mat3>& acc = acc_;
+  std::vector<Sym6>& acc6 = acc6_;
   std::vector<double>& wsum = wsum_;
-  acc.resize(n);
   if (virtual_sites_) {
+    acc6.resize(n);
     // W_i = sum_j x_ij (x) f_ij over LJ neighbours: atoms (pair loop) and SPH particles as
     // virtual atoms (the cached pairs). sigma_i = -W_i / (2 Omega_i).
-    ScatterBuffer<Mat3> w_acc(acc, threads, scratch_mat_, kZeroTarget);
+    // Symmetric: 6 components per pair (the same values as the full outer product's).
+    ScatterBuffer<Sym6> w_acc(acc6, threads, scratch_sym_, kZeroTarget);
+    const auto outer = [](double f, const Vec3& d) {
+      Sym6 w;
+      w << f * (d.x() * d.x()), f * (d.y() * d.y()), f * (d.z() * d.z()), f * (d.x() * d.y()),
+          f * (d.y() * d.z()), f * (d.x() * d.z());
+      return w;
+    };
     for_each_pair_in(md_md_, threads, [&](int t, std::size_t c, std::size_t i, std::size_t j) {
       if (!(transition[i] || transition[j])) return;
       const Vec3 d = md_md_.separation(c, x, shift);
       const double r2 = d.squaredNorm();
       if (r2 >= rc2) return;
-      const Mat3 w = lj_.fpair(r2) * (d * d.transpose());
-      Mat3* a = w_acc.for_thread(t);
+      const Sym6 w = outer(lj_.fpair(r2), d);
+      Sym6* a = w_acc.for_thread(t);
       if (transition[i]) a[i] += w;
       if (transition[j]) a[j] += w;
     });
     for_each_pair_in(pairs_, threads, [&](int t, std::size_t p, std::size_t a, std::size_t) {
-      if (r2p[p] < rc2) w_acc.for_thread(t)[a] += lj_.fpair(r2p[p]) * (dxp[p] * dxp[p].transpose());
+      if (r2p[p] < rc2) w_acc.for_thread(t)[a] += outer(lj_.fpair(r2p[p]), dxp[p]);
     });
     w_acc.reduce();
   } else {
+    acc.resize(n);
     wsum.resize(n);
     parallel_for(n, threads, [&](std::size_t i) { acc[i] = Mat3::Zero(), wsum[i] = 0.0; });
     for_each_pair_in(pairs_, [&](std::size_t p, std::size_t a, std::size_t s) {
@@ -237,7 +246,8 @@ void BridgeForce::step(Scene& scene) {
   parallel_for(n, threads, [&](std::size_t i) {
     if (!transition[i]) return;
     const double rho_i = density_volume_ ? rho[i] : rho0;
-    const Mat3 s = virtual_sites_ ? Mat3(-acc[i] * (rho_i / (2.0 * m[i]))) : Mat3(acc[i] / wsum[i]);
+    const Mat3 s =
+        virtual_sites_ ? Mat3(-to_mat3(acc6[i]) * (rho_i / (2.0 * m[i]))) : Mat3(acc[i] / wsum[i]);
     sigma[i] = to_sym6(s);
     a_over[i] = s / (rho_i * rho_i);
     if (as) R[i] = art.stress_tensor(s, rho_i);

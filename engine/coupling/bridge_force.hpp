@@ -80,11 +80,12 @@ class BridgeForce : public Engine {
   std::vector<SeparatedPairs> pairs_part_;  // per thread, concatenated in thread order
   // Per-step scratch, kept so that a step allocates nothing once sized.
   std::vector<Mat3> acc_, a_over_, R_;
+  std::vector<Sym6> acc6_;  // virtual_sites: the transition atoms' virial sum_j x_ij (x) f_ij
   std::vector<double> wsum_;
   std::vector<char> partner_;
   std::vector<Vec3> before_, imbalance_;
   ScatterScratch<Vec3> scratch_;
-  ScatterScratch<Mat3> scratch_mat_;
+  ScatterScratch<Sym6> scratch_sym_;
   ImagePairs mixed_, md_md_;
   long built_ = -1;  // NeighborList::builds() the candidates were taken from
   // The field `transition`: 1 for an atom with an SPH particle within 2h (this step), else 0.

@@ -24,6 +24,10 @@ inline double monaghan_viscosity(const Vec3& vij, const Vec3& xij, double r2, do
 // Gray–Monaghan artificial stress R_i (eV·Å³/amu²): −ε σ̄_a/ρ² on the tensile principal
 // directions of σ, zero on compressive ones.
 inline Mat3 artificial_stress(const Mat3& sigma, double rho, double eps) {
+  // No principal stress is tensile when -sigma is positive definite (Sylvester: its leading
+  // minors are positive): R = 0 without the eigen-decomposition (most of a compressed solid).
+  const double m2 = sigma(0, 0) * sigma(1, 1) - sigma(0, 1) * sigma(1, 0);
+  if (sigma(0, 0) < 0.0 && m2 > 0.0 && sigma.determinant() < 0.0) return Mat3::Zero();
   Eigen::SelfAdjointEigenSolver<Mat3> es;
   es.computeDirect(sigma);
   Eigen::Vector3d r = es.eigenvalues();

@@ -9,11 +9,15 @@
 #   iso_f225 iso_f429            the same with free sides
 #   cubic_p429                   lj_cubic ((010) surface, M = 334.4 GPa, viz/indentation_modulus.py)
 #   consistent_p429              lj_consistent (E* = 230.7 GPa)
+#   iso_s818 cubic_s818          graded sideways as well (grading = shells: a fine box 32 x 32 x 12
+#                                spacings under the indenter, shells of 4 layers at 2x and 4x, 8x to
+#                                the sides and bottom), a free block W = H = 818 Å = 40 a:
+#                                saitoh2010 and lj_cubic
 # Prints for each the fit of C in P = C d^1.5 over 1-2 Å (d: the surface approach at the axis)
 # against Hertz's (4/3) M sqrt(R) (viz/plot_hertz.py, OUT_DIR/CASE.png), and for the materials the
-# ratio of their C to iso_p429's against the ratio of their M to saitoh2010's E*. This is not a
-# pass/fail validation: a W = 10 a slab is not a half-space (docs/results.md says by how much), and
-# a wider one needs lateral grading.
+# ratio of their C to iso_p429's against the ratio of their M to saitoh2010's E*. The W = 10 a
+# slabs are not half-spaces (docs/results.md says by how much); the shell-graded W = 40 a blocks
+# are the Hertz check (within 5 % of Hertz's C, printed as PASS or FAIL).
 # usage: [CASES="iso_p429 ..."] bash tests/validation/hertz.sh [BUILD_DIR] [OUT_DIR] [--set k=v ...]
 #        (about 3 minutes per case on one core, two at a time: 10-12 minutes for all seven)
 set -euo pipefail
@@ -36,9 +40,12 @@ declare -A sets=(
   [iso_f225]="--set material=saitoh2010 --set depth_particles=44 --set sides=free"
   [iso_f429]="--set material=saitoh2010 --set depth_particles=84 --set sides=free"
   [cubic_p429]="--set material=lj_cubic --set depth_particles=84"
-  [consistent_p429]="--set material=lj_consistent --set depth_particles=84")
-declare -A plot=([cubic_p429]="--cubic 341.23 194.26 194.26" [consistent_p429]="--E 1.25017 --nu 0.363")
-all="iso_p225 iso_p429 iso_p838 iso_f225 iso_f429 cubic_p429 consistent_p429"
+  [consistent_p429]="--set material=lj_consistent --set depth_particles=84"
+  [iso_s818]="--set material=saitoh2010 --set grading=shells --set width=160 --set depth_particles=160 --set fine_halfwidth=16 --set fine_depth=12 --set sides=free"
+  [cubic_s818]="--set material=lj_cubic --set grading=shells --set width=160 --set depth_particles=160 --set fine_halfwidth=16 --set fine_depth=12 --set sides=free")
+declare -A plot=([cubic_p429]="--cubic 341.23 194.26 194.26" [consistent_p429]="--E 1.25017 --nu 0.363"
+  [cubic_s818]="--cubic 341.23 194.26 194.26")
+all="iso_p225 iso_p429 iso_p838 iso_f225 iso_f429 cubic_p429 consistent_p429 iso_s818 cubic_s818"
 cases=${CASES-$all}  # CASES="" runs nothing: only the summary of the runs in OUT_DIR
 n=0
 for c in $cases; do
@@ -54,10 +61,14 @@ declare -A C
 for c in $all; do
   [[ -f $out/$c/history.csv ]] || continue
   # shellcheck disable=SC2086
-  line=$(/usr/bin/python3 "$root/viz/plot_hertz.py" "$out/$c" "$out/$c.png" --R $R --spacing $dx \
-    ${plot[$c]:---E 1.94173 --nu 0.361} --fit 1.0 2.0 | grep "^fit")
+  check=()
+  [[ $c == *_s818 ]] && check=(--check 0.05)  # the half-space cases: Hertz within 5 %
+  result=$(/usr/bin/python3 "$root/viz/plot_hertz.py" "$out/$c" "$out/$c.png" --R $R --spacing $dx \
+    ${plot[$c]:---E 1.94173 --nu 0.361} --fit 1.0 2.0 "${check[@]}" || true)
+  line=$(grep "^fit" <<<"$result" || true)
   C[$c]=$(sed -E 's/.*C = ([0-9.]+) .*/\1/' <<<"$line")
   printf '%-16s %s\n' "$c" "$line"
+  grep -E "^(PASS|FAIL)" <<<"$result" | sed "s/^/                 /" || true
 done
 if [[ -v "C[iso_p429]" ]]; then
   for c in cubic_p429 consistent_p429; do

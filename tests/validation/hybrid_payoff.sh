@@ -32,7 +32,18 @@
 # repeat them now, add --set material=lj_consistent --set atom_partners=false (the scheme since
 # 2026-12-22 is lj_cubic with atom partners: docs/results.md, "The cubic SPH solid under the
 # indenter").
-# usage: [THREADS=2] [CASES="md l1 graded graded_mts"] [SIZE=paper20|scale|demo] [DURATION=20]
+#   adaptive    the adaptive hybrid (adaptive=true: the MD region bounded in x and z too, SPH
+#               shells graded in all three directions, mts; docs/user-guide.md "An adaptive
+#               hybrid slab")
+# SIZE=sweep measures cost against size instead: full MD and the adaptive hybrid at four sizes
+# (20 x 20 cells / 150 Å / R = 30 Å, 40 x 40 / 200 / 50, 60 x 60 / 250 / 75, 80 x 80 / 300 / 100),
+# each model timed over STEPS steps (default 300; the first steps of the run, before contact: a
+# model's cost per step does not depend on the contact) with the MD region sized for the whole
+# DURATION, the two models alternating, ROUNDS rounds (default 2, the best round counts), then
+# viz/payoff_scaling.py writes the table and the log-log plot of cost against size with the
+# fitted growth exponents (REPORT, PLOT: default OUT_DIR/payoff-scaling.md, .png). SIZES="..."
+# picks sizes by index (1-4).
+# usage: [THREADS=2] [CASES="md l1 graded graded_mts adaptive"] [SIZE=paper20|scale|demo|sweep] [DURATION=20]
 #        [MD_STEPS=200] [VTK_EVERY=0] [REPORT=...] [PLOT=...] (CASES="" only redoes the report)
 #        bash tests/validation/hybrid_payoff.sh [BUILD_DIR] [OUT_DIR] [--set k=v ...]
 set -euo pipefail
@@ -40,7 +51,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 # The command that regenerates the report: the variables set here, the script and its arguments.
 invocation=""
-for v in THREADS CASES SIZE DURATION MD_STEPS VTK_EVERY REPORT PLOT; do
+for v in THREADS CASES SIZE DURATION MD_STEPS VTK_EVERY REPORT PLOT STEPS ROUNDS SIZES; do
   [[ -v $v ]] && invocation+="$v=$(printf %q "${!v}") "
 done
 invocation+=$(printf '%q ' bash "$0" "$@")
@@ -72,14 +83,48 @@ declare -A model=(
   [l1]="levels=1"
   [graded]="levels=3"
   [graded_mts]="levels=3 mts=true"
+  [adaptive]="adaptive=true"
 )
 common="K=10 speed=0.5 duration=$duration vtk_every=${VTK_EVERY:-0}"
 case $size in
   paper20) common="cells_x=20 cells_z=20 thickness=150 radius=30 $common" ;;
   scale) common="cells_x=80 cells_z=80 thickness=300 radius=100 $common" ;;
-  demo) ;;
-  *) echo "unknown SIZE '$size'; valid: paper20 scale demo" >&2; exit 2 ;;
+  demo | sweep) ;;
+  *) echo "unknown SIZE '$size'; valid: paper20 scale demo sweep" >&2; exit 2 ;;
 esac
+
+if [[ $size == sweep ]]; then
+  sizes=("20 150 30" "40 200 50" "60 250 75" "80 300 100")
+  steps=${STEPS:-300}
+  rounds=${ROUNDS:-2}
+  report=${REPORT:-$out/payoff-scaling.md}
+  plot=${PLOT:-$out/payoff_scaling.png}
+  picks=${SIZES:-1 2 3 4}
+  runs=()
+  for k in $picks; do
+    read -r cells thick radius <<<"${sizes[$((k - 1))]}"
+    for ((r = 1; r <= rounds; r++)); do
+      for c in md adaptive; do
+        name="s${cells}_${c}_r$r"
+        args=(run "$scene" --out "$out/$name" --overwrite --threads "$threads" --steps "$steps")
+        for kv in cells_x=$cells cells_z=$cells thickness=$thick radius=$radius $common ${model[$c]}; do
+          args+=(--set "$kv")
+        done
+        args+=("$@")
+        printf '%q ' "$mdsph" "${args[@]}" >"$out/$name.cmd"; echo >>"$out/$name.cmd"
+        cat /proc/loadavg >"$out/$name.loadavg"
+        "$mdsph" "${args[@]}" >"$out/$name.log" 2>&1 || { echo "$name failed: see $out/$name.log"; exit 1; }
+        cat /proc/loadavg >>"$out/$name.loadavg"
+        echo "$name: $(grep -E '^loop time' "$out/$name.log")"
+        runs+=("$out/$name")
+      done
+    done
+  done
+  mkdir -p "$(dirname "$report")" "$(dirname "$plot")"
+  /usr/bin/python3 "$root/viz/payoff_scaling.py" "${runs[@]}" --out "$report" --plot "$plot" \
+    --command "$invocation"
+  exit
+fi
 
 for c in $cases; do
   [[ -v "model[$c]" ]] || { echo "unknown case '$c'; valid: ${!model[*]}" >&2; exit 2; }
