@@ -246,6 +246,35 @@ function read_atoms_md_engines(p, more)
   return list
 end
 
+-- Refuses a key of table o that is not in `keys` (a set), listing the valid ones.
+local function only_keys(fname, o, keys)
+  for k in pairs(o) do
+    if not keys[k] then
+      local valid = {}
+      for name in pairs(keys) do valid[#valid + 1] = name end
+      table.sort(valid)
+      raise(fname .. ": unknown key '" .. tostring(k) .. "'; valid keys: " .. table.concat(valid, ", "))
+    end
+  end
+end
+
+-- The keys sph_block and sph_shells share: lattice ("sc" | "fcc", default sc), density (> 0),
+-- levels (a non-empty list of { spacing = Å, <extent> = Å }); returns lattice and h_factor.
+local function lattice_density_levels(fname, o, extent)
+  local lattice = o.lattice or "sc"
+  if lattice ~= "sc" and lattice ~= "fcc" then
+    raise(fname .. ": lattice must be \"sc\" or \"fcc\", got " .. tostring(lattice))
+  end
+  if type(o.density) ~= "number" or not (o.density > 0) then
+    raise(fname .. ": density must be a positive number (amu/Å³)")
+  end
+  if type(o.levels) ~= "table" or #o.levels < 1 then
+    raise(string.format("%s: levels must be a list of { spacing = Å, %s = Å } (the last %s may be left out)",
+                        fname, extent, extent))
+  end
+  return lattice, o.h_factor or 1.3
+end
+
 -- A block of SPH particles in levels of resolution (graded SPH; TLSPH handles the level steps,
 -- docs/physics.md "Graded resolution"). The levels are stacked along `axis` from the `from` side
 -- ("hi": the first level at hi, "lo": at lo); level k fills a band `depth` (Å) deep, the last
@@ -262,35 +291,17 @@ end
 -- particles added.
 function sph_block(o)
   if type(o) ~= "table" then raise("sph_block expects one table argument: sph_block { lo = ..., hi = ..., levels = ... }") end
-  local keys = { lo = true, hi = true, axis = true, from = true, lattice = true, density = true,
-                 h_factor = true, group = true, levels = true }
-  for k in pairs(o) do
-    if not keys[k] then
-      local valid = {}
-      for name in pairs(keys) do valid[#valid + 1] = name end
-      table.sort(valid)
-      raise("sph_block: unknown key '" .. tostring(k) .. "'; valid keys: " .. table.concat(valid, ", "))
-    end
-  end
+  only_keys("sph_block", o, { lo = true, hi = true, axis = true, from = true, lattice = true, density = true,
+                              h_factor = true, group = true, levels = true })
   local axes = { x = 1, y = 2, z = 3 }
   local ax = axes[o.axis or "y"]
   if ax == nil then raise("sph_block: axis must be \"x\", \"y\" or \"z\", got " .. tostring(o.axis)) end
   local from = o.from or "hi"
   if from ~= "hi" and from ~= "lo" then raise("sph_block: from must be \"hi\" or \"lo\", got " .. tostring(from)) end
-  local lattice = o.lattice or "sc"
-  if lattice ~= "sc" and lattice ~= "fcc" then
-    raise("sph_block: lattice must be \"sc\" or \"fcc\", got " .. tostring(lattice))
-  end
   if type(o.lo) ~= "table" or type(o.hi) ~= "table" or #o.lo ~= 3 or #o.hi ~= 3 then
     raise("sph_block: lo and hi must be {x, y, z} (Å)")
   end
-  if type(o.density) ~= "number" or not (o.density > 0) then
-    raise("sph_block: density must be a positive number (amu/Å³)")
-  end
-  local hf = o.h_factor or 1.3
-  if type(o.levels) ~= "table" or #o.levels < 1 then
-    raise("sph_block: levels must be a list of { spacing = Å, depth = Å } (the last depth may be left out)")
-  end
+  local lattice, hf = lattice_density_levels("sph_block", o, "depth")
   local extent = o.hi[ax] - o.lo[ax]
   local used, added = 0.0, 0
   for k, lv in ipairs(o.levels) do
@@ -363,16 +374,8 @@ end
 -- particle count).
 function sph_shells(o)
   if type(o) ~= "table" then raise("sph_shells expects one table argument: sph_shells { lo = ..., hi = ..., core = ..., levels = ... }") end
-  local keys = { lo = true, hi = true, core = true, fill_core = true, anchor = true, lattice = true,
-                 density = true, h_factor = true, group = true, levels = true }
-  for k in pairs(o) do
-    if not keys[k] then
-      local valid = {}
-      for name in pairs(keys) do valid[#valid + 1] = name end
-      table.sort(valid)
-      raise("sph_shells: unknown key '" .. tostring(k) .. "'; valid keys: " .. table.concat(valid, ", "))
-    end
-  end
+  only_keys("sph_shells", o, { lo = true, hi = true, core = true, fill_core = true, anchor = true, lattice = true,
+                               density = true, h_factor = true, group = true, levels = true })
   local names = { "x", "y", "z" }
   local function vec(v, what)
     if type(v) ~= "table" or #v ~= 3 or type(v[1]) ~= "number" or type(v[2]) ~= "number" or type(v[3]) ~= "number" then
@@ -397,17 +400,7 @@ function sph_shells(o)
       raise("sph_shells: anchor[" .. d .. "] must be \"lo\" or \"hi\", got " .. tostring(anchor[d]))
     end
   end
-  local lattice = o.lattice or "sc"
-  if lattice ~= "sc" and lattice ~= "fcc" then
-    raise("sph_shells: lattice must be \"sc\" or \"fcc\", got " .. tostring(lattice))
-  end
-  if type(o.density) ~= "number" or not (o.density > 0) then
-    raise("sph_shells: density must be a positive number (amu/Å³)")
-  end
-  local hf = o.h_factor or 1.3
-  if type(o.levels) ~= "table" or #o.levels < 1 then
-    raise("sph_shells: levels must be a list of { spacing = Å, width = Å } (the last width may be left out)")
-  end
+  local lattice, hf = lattice_density_levels("sph_shells", o, "width")
   local cells = {}
   for k, lv in ipairs(o.levels) do
     if type(lv.spacing) ~= "number" or not (lv.spacing > 0) then

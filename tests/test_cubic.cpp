@@ -52,6 +52,21 @@ CubicElastic lj_cubic_elastic(const Mat3& Q = Mat3::Identity()) {
   return {c.C11, c.C12, c.C44, Q};
 }
 
+// Kinetic + hyperelastic energy of a TLSPH block of cubic material c (axes Q0), eV: sum m v²/2 +
+// V0 W(E), W = 1/2 E : C(Q0) : E of the Green-Lagrange strain E; `kin` gets the kinetic part.
+double cubic_block_energy(const ParticleStore& ps, const CubicElastic& c, const Mat3& Q0,
+                          double& kin) {
+  const auto& F = ps.get<Mat3>("deformation_gradient");
+  const auto& V0 = ps.get<double>("reference_volume");
+  kin = 0;
+  double pot = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    kin += 0.5 * ps.m()[i] * ps.v()[i].squaredNorm() * units::kMvv2e;
+    const Mat3 E = 0.5 * (F[i].transpose() * F[i] - Mat3::Identity());
+    pot += V0[i] * 0.5 * (E.cwiseProduct(cubic_stress(c, Q0, E))).sum();
+  }
+  return kin + pot;
+}
 }  // namespace
 
 TEST_CASE("cubic: the isotropic limit equals the Jaumann Hooke law over a strain history") {
@@ -300,18 +315,7 @@ TEST_CASE("cubic: an elastic TLSPH block of a turned cubic crystal conserves ene
         "  Integrator {} }\n";
     test::Loaded s = test::load_text("cubic_energy", text);
     const auto& ps = s.scene.scene->particles;
-    auto energy = [&](double& kin) {
-      const auto& F = ps.get<Mat3>("deformation_gradient");
-      const auto& V0 = ps.get<double>("reference_volume");
-      kin = 0;
-      double pot = 0;
-      for (std::size_t i = 0; i < ps.size(); ++i) {
-        kin += 0.5 * ps.m()[i] * ps.v()[i].squaredNorm() * units::kMvv2e;
-        const Mat3 E = 0.5 * (F[i].transpose() * F[i] - Mat3::Identity());
-        pot += V0[i] * 0.5 * (E.cwiseProduct(cubic_stress(c, Q0, E))).sum();
-      }
-      return kin + pot;
-    };
+    auto energy = [&](double& kin) { return cubic_block_energy(ps, c, Q0, kin); };
     kmin = 1e300;
     const double e0 = energy(k0);
     double drift = 0;
@@ -551,18 +555,7 @@ TEST_CASE(
         "  Integrator {} }\n";
     test::Loaded s = test::load_text("cubic_energy_stride", text);
     const auto& ps = s.scene.scene->particles;
-    auto energy = [&](double& kin) {
-      const auto& F = ps.get<Mat3>("deformation_gradient");
-      const auto& V0 = ps.get<double>("reference_volume");
-      kin = 0;
-      double pot = 0;
-      for (std::size_t i = 0; i < ps.size(); ++i) {
-        kin += 0.5 * ps.m()[i] * ps.v()[i].squaredNorm() * units::kMvv2e;
-        const Mat3 E = 0.5 * (F[i].transpose() * F[i] - Mat3::Identity());
-        pot += V0[i] * 0.5 * (E.cwiseProduct(cubic_stress(c, Mat3::Identity(), E))).sum();
-      }
-      return kin + pot;
-    };
+    auto energy = [&](double& kin) { return cubic_block_energy(ps, c, Mat3::Identity(), kin); };
     double k0 = 0, kmin = 1e300;
     const double e0 = energy(k0);
     std::vector<double> err;  // |E - E0| / E0 every 16 steps

@@ -53,81 +53,52 @@ double strain_energy(const ParticleStore& ps, std::size_t i) {
   return 0.5 * ps.get<double>("reference_volume")[i] * (sigma.cwiseProduct(eps)).sum();
 }
 
-}  // namespace
-
-TEST_CASE("graded SPH: sph_block builds the levels with their mass and smoothing length") {
-  Loaded s = load_text("graded_build", graded_block("", 0.001));
-  const auto& ps = s.scene.scene->particles;
+// The two levels of the test blocks (spacing 2 and 4 Å, density 1.6 amu/Å³, h = 1.3 spacing):
+// checks particle i's smoothing length and mass against its level's and counts it.
+void check_level(const ParticleStore& ps, std::size_t i, bool fine, std::size_t& fine_count,
+                 std::size_t& coarse_count) {
   const auto& h = ps.get<double>("smoothing_length");
-  std::size_t fine = 0, coarse = 0;
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    if (ps.x()[i].y() > 16) {
-      ++fine;
-      CHECK(h[i] == doctest::Approx(2.6).epsilon(1e-12));
-      CHECK(ps.m()[i] == doctest::Approx(1.6 * 8).epsilon(1e-12));
-    } else {
-      ++coarse;
-      CHECK(h[i] == doctest::Approx(5.2).epsilon(1e-12));
-      CHECK(ps.m()[i] == doctest::Approx(1.6 * 64).epsilon(1e-12));
-    }
-  }
-  CHECK(fine == 8 * 8 * 8);
-  CHECK(coarse == 4 * 4 * 4);
+  CHECK(h[i] == doctest::Approx(fine ? 2.6 : 5.2).epsilon(1e-12));
+  CHECK(ps.m()[i] == doctest::Approx(1.6 * (fine ? 8 : 64)).epsilon(1e-12));
+  ++(fine ? fine_count : coarse_count);
 }
 
-TEST_CASE("graded SPH: a uniform strain gives every particle the same stress across a level step") {
-  // Patch test: every particle moves with the same linear field x = c + F(t) (X - c), F = I + t L0
-  // (uniaxial 0.2 % plus a shear), so the corrected deformation gradient is F on every particle,
-  // the fine, the coarse and the ones whose neighbours are in both levels, surface included.
-  for (const bool mts : {false, true}) {
-    CAPTURE(mts);
-    Loaded s = load_text(mts ? "graded_patch_mts" : "graded_patch",
-                         graded_block(mts ? ", mts = true" : "", 0.001));
-    auto& scene = *s.scene.scene;
-    auto& ps = scene.particles;
-    const std::vector<Vec3> X = ps.get<Vec3>("reference_position");
-    const Vec3 c(8, 16, 8);
-    Mat3 L0;
-    L0 << 0.0, 0.005, 0.0, 0.005, 0.02, 0.0, 0.0, 0.0, -0.003;  // 1/ps: 0.064 % yy in 32 fs
-    const int steps = 32;
-    for (int k = 1; k <= steps; ++k) {
-      scene.step = k;
-      const Mat3 F = Mat3::Identity() + k * scene.dt * L0;
-      for (std::size_t i = 0; i < ps.size(); ++i) {
-        ps.x()[i] = c + F * (X[i] - c);
-        ps.v()[i] = L0 * (X[i] - c);
-      }
-      for (auto& e : s.pipeline->engines())
-        if (e->name() != "Integrator") e->step(scene);
-    }
-    if (mts) {
-      const auto& stride = ps.get<int>("time_stride");
-      CHECK(*std::max_element(stride.begin(), stride.end()) >
-            *std::min_element(stride.begin(), stride.end()));
-    }
-    // The expected stress: Hooke on the small strain eps = sym(F - I).
-    const auto& m = tl(s).material();
-    const Mat3 eps = 0.5 * (L0 + L0.transpose()) * (steps * scene.dt);
-    const Mat3 hooke =
-        (m.K() - 2.0 * m.G() / 3.0) * eps.trace() * Mat3::Identity() + 2.0 * m.G() * eps;
-    const double scale = hooke.norm();
-    double worst = 0;
+// The patch test: every particle moves with the linear field x = c + F(t) (X - c), F = I + t L0,
+// for 32 steps (the engines but the Integrator run on the prescribed motion); returns the largest
+// deviation of a particle's stress from Hooke's on the small strain sym(F - I), relative.
+double patch_test_worst(Loaded& s, const Vec3& c, const Mat3& L0) {
+  auto& scene = *s.scene.scene;
+  auto& ps = scene.particles;
+  const std::vector<Vec3> X = ps.get<Vec3>("reference_position");
+  const int steps = 32;
+  for (int k = 1; k <= steps; ++k) {
+    scene.step = k;
+    const Mat3 F = Mat3::Identity() + k * scene.dt * L0;
     for (std::size_t i = 0; i < ps.size(); ++i) {
-      const Mat3 sigma = to_mat3(ps.get<Sym6>("stress")[i]);
-      worst = std::max(worst, (sigma - hooke).norm() / scale);
+      ps.x()[i] = c + F * (X[i] - c);
+      ps.v()[i] = L0 * (X[i] - c);
     }
-    MESSAGE("largest relative deviation of a particle's stress from Hooke: " << worst);
-    CHECK(worst < 0.01);
+    for (auto& e : s.pipeline->engines())
+      if (e->name() != "Integrator") e->step(scene);
   }
+  const auto& m = tl(s).material();
+  const Mat3 eps = 0.5 * (L0 + L0.transpose()) * (steps * scene.dt);
+  const Mat3 hooke =
+      (m.K() - 2.0 * m.G() / 3.0) * eps.trace() * Mat3::Identity() + 2.0 * m.G() * eps;
+  double worst = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const Mat3 sigma = to_mat3(ps.get<Sym6>("stress")[i]);
+    worst = std::max(worst, (sigma - hooke).norm() / hooke.norm());
+  }
+  return worst;
 }
 
-TEST_CASE("graded SPH: multiple time stepping keeps the momentum of an isolated block exact") {
-  // Random velocities (net momentum nonzero) with viscosity and hourglass control on, 10^4 steps
-  // with the fine level on 4 dt and the coarse on 8 dt: every impulse is equal and opposite.
-  Loaded s = load_text("graded_momentum",
-                       graded_block(", mts = true, alpha = 1, beta = 1, hourglass = 20", 0.001));
+// Random velocities (net momentum nonzero, seed `seed`), `steps` steps of the isolated block:
+// returns the change of the total momentum relative to sum m|v| at the start, after checking
+// that the block still moves.
+double momentum_change(Loaded& s, unsigned seed, long steps) {
   auto& ps = s.scene.scene->particles;
-  std::mt19937 rng(11);
+  std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-1, 1);
   for (std::size_t i = 0; i < ps.size(); ++i) ps.v()[i] = 0.3 * Vec3(u(rng), u(rng), u(rng));
   auto momentum = [&] {
@@ -140,14 +111,55 @@ TEST_CASE("graded SPH: multiple time stepping keeps the momentum of an isolated 
     return std::make_pair(p, scale);
   };
   const auto [p0, scale0] = momentum();
-  s.pipeline->run(*s.scene.scene, 10000);
+  s.pipeline->run(*s.scene.scene, steps);
   const auto [p1, scale1] = momentum();
-  const auto& stride = ps.get<int>("time_stride");
+  REQUIRE(scale1 > 0.01 * scale0);  // still moving
+  return (p1 - p0).norm() / scale0;
+}
+
+}  // namespace
+
+TEST_CASE("graded SPH: sph_block builds the levels with their mass and smoothing length") {
+  Loaded s = load_text("graded_build", graded_block("", 0.001));
+  const auto& ps = s.scene.scene->particles;
+  std::size_t fine = 0, coarse = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) check_level(ps, i, ps.x()[i].y() > 16, fine, coarse);
+  CHECK(fine == 8 * 8 * 8);
+  CHECK(coarse == 4 * 4 * 4);
+}
+
+TEST_CASE("graded SPH: a uniform strain gives every particle the same stress across a level step") {
+  // Patch test: every particle moves with the same linear field x = c + F(t) (X - c), F = I + t L0
+  // (uniaxial 0.2 % plus a shear), so the corrected deformation gradient is F on every particle,
+  // the fine, the coarse and the ones whose neighbours are in both levels, surface included.
+  for (const bool mts : {false, true}) {
+    CAPTURE(mts);
+    Loaded s = load_text(mts ? "graded_patch_mts" : "graded_patch",
+                         graded_block(mts ? ", mts = true" : "", 0.001));
+    Mat3 L0;
+    L0 << 0.0, 0.005, 0.0, 0.005, 0.02, 0.0, 0.0, 0.0, -0.003;  // 1/ps: 0.064 % yy in 32 fs
+    const double worst = patch_test_worst(s, Vec3(8, 16, 8), L0);
+    if (mts) {
+      const auto& stride = s.scene.scene->particles.get<int>("time_stride");
+      CHECK(*std::max_element(stride.begin(), stride.end()) >
+            *std::min_element(stride.begin(), stride.end()));
+    }
+    MESSAGE("largest relative deviation of a particle's stress from Hooke: " << worst);
+    CHECK(worst < 0.01);
+  }
+}
+
+TEST_CASE("graded SPH: multiple time stepping keeps the momentum of an isolated block exact") {
+  // Random velocities (net momentum nonzero) with viscosity and hourglass control on, 10^4 steps
+  // with the fine level on 4 dt and the coarse on 8 dt: every impulse is equal and opposite.
+  Loaded s = load_text("graded_momentum",
+                       graded_block(", mts = true, alpha = 1, beta = 1, hourglass = 20", 0.001));
+  const double change = momentum_change(s, 11, 10000);
+  const auto& stride = s.scene.scene->particles.get<int>("time_stride");
   CHECK(*std::max_element(stride.begin(), stride.end()) == 8);
   CHECK(*std::min_element(stride.begin(), stride.end()) == 4);
-  REQUIRE(scale1 > 0.01 * scale0);  // still moving
-  MESSAGE("momentum change / sum m|v|: " << (p1 - p0).norm() / scale0);
-  CHECK((p1 - p0).norm() < 1e-12 * scale0);
+  MESSAGE("momentum change / sum m|v|: " << change);
+  CHECK(change < 1e-12);
 }
 
 TEST_CASE("graded SPH: an elastic graded block conserves energy with and without time stepping") {
@@ -287,21 +299,12 @@ TEST_CASE(
     CAPTURE(fill);
     Loaded s = load_text(fill ? "shells_build" : "shells_build_hole", shell_block("", fill));
     const auto& ps = s.scene.scene->particles;
-    const auto& h = ps.get<double>("smoothing_length");
     std::size_t fine = 0, coarse = 0, in_core = 0;
     for (std::size_t i = 0; i < ps.size(); ++i) {
       const Vec3 x = ps.x()[i];
       CHECK(inside(x, 0, 32));
       if (inside(x, 12, 20)) ++in_core;
-      if (inside(x, 8, 24)) {
-        ++fine;
-        CHECK(h[i] == doctest::Approx(2.6).epsilon(1e-12));
-        CHECK(ps.m()[i] == doctest::Approx(1.6 * 8).epsilon(1e-12));
-      } else {
-        ++coarse;
-        CHECK(h[i] == doctest::Approx(5.2).epsilon(1e-12));
-        CHECK(ps.m()[i] == doctest::Approx(1.6 * 64).epsilon(1e-12));
-      }
+      check_level(ps, i, inside(x, 8, 24), fine, coarse);
     }
     // Level 1: 8³ sites in the 16 Å cube (less the 4³ of the core when it is a hole); level 2:
     // 8³ sites of the block less the 4³ of the fine cube.
@@ -325,32 +328,9 @@ TEST_CASE(
     CAPTURE(mts);
     Loaded s = load_text(mts ? "shells_patch_mts" : "shells_patch",
                          shell_block(mts ? ", mts = true" : ""));
-    auto& scene = *s.scene.scene;
-    auto& ps = scene.particles;
-    const std::vector<Vec3> X = ps.get<Vec3>("reference_position");
-    const Vec3 c(16, 16, 16);
     Mat3 L0;
     L0 << 0.004, 0.005, 0.0, 0.005, 0.02, -0.002, 0.0, -0.002, -0.003;  // 1/ps
-    const int steps = 32;
-    for (int k = 1; k <= steps; ++k) {
-      scene.step = k;
-      const Mat3 F = Mat3::Identity() + k * scene.dt * L0;
-      for (std::size_t i = 0; i < ps.size(); ++i) {
-        ps.x()[i] = c + F * (X[i] - c);
-        ps.v()[i] = L0 * (X[i] - c);
-      }
-      for (auto& e : s.pipeline->engines())
-        if (e->name() != "Integrator") e->step(scene);
-    }
-    const auto& m = tl(s).material();
-    const Mat3 eps = 0.5 * (L0 + L0.transpose()) * (steps * scene.dt);
-    const Mat3 hooke =
-        (m.K() - 2.0 * m.G() / 3.0) * eps.trace() * Mat3::Identity() + 2.0 * m.G() * eps;
-    double worst = 0;
-    for (std::size_t i = 0; i < ps.size(); ++i) {
-      const Mat3 sigma = to_mat3(ps.get<Sym6>("stress")[i]);
-      worst = std::max(worst, (sigma - hooke).norm() / hooke.norm());
-    }
+    const double worst = patch_test_worst(s, Vec3(16, 16, 16), L0);
     MESSAGE("3-D shells: largest relative deviation of a particle's stress from Hooke: " << worst);
     CHECK(worst < 0.01);
   }
@@ -361,28 +341,12 @@ TEST_CASE("graded SPH in 3-D: every pair force across the shells is equal and op
   // and the shell around it on 8 dt: the momentum of the isolated block stays exact.
   Loaded s = load_text("shells_momentum",
                        shell_block(", mts = true, alpha = 1, beta = 1, hourglass = 20"));
-  auto& ps = s.scene.scene->particles;
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> u(-1, 1);
-  for (std::size_t i = 0; i < ps.size(); ++i) ps.v()[i] = 0.3 * Vec3(u(rng), u(rng), u(rng));
-  auto momentum = [&] {
-    Vec3 p = Vec3::Zero();
-    double scale = 0;
-    for (std::size_t i = 0; i < ps.size(); ++i) {
-      p += ps.m()[i] * ps.v()[i];
-      scale += ps.m()[i] * ps.v()[i].norm();
-    }
-    return std::make_pair(p, scale);
-  };
-  const auto [p0, scale0] = momentum();
-  s.pipeline->run(*s.scene.scene, 4000);
-  const auto [p1, scale1] = momentum();
-  const auto& stride = ps.get<int>("time_stride");
+  const double change = momentum_change(s, 5, 4000);
+  const auto& stride = s.scene.scene->particles.get<int>("time_stride");
   CHECK(*std::max_element(stride.begin(), stride.end()) >
         *std::min_element(stride.begin(), stride.end()));
-  REQUIRE(scale1 > 0.01 * scale0);
-  MESSAGE("3-D shells: momentum change / sum m|v|: " << (p1 - p0).norm() / scale0);
-  CHECK((p1 - p0).norm() < 1e-12 * scale0);
+  MESSAGE("3-D shells: momentum change / sum m|v|: " << change);
+  CHECK(change < 1e-12);
 }
 
 TEST_CASE("graded SPH in 3-D: sph_shells refuses what cannot nest, naming the value") {

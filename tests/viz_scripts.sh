@@ -2,8 +2,8 @@
 # The visualisation scripts on tiny runs: viz/plot_von_mises_map.py and viz/plot_indent_history.py
 # (scenes/nanoindent.lua), viz/plot_rotation.py (scenes/rotating_cylinder.lua) and
 # viz/plot_calibration.py (tension_md, mdsph calibrate, tension_sph) must write non-empty PNG files;
-# viz/indent_elastic_fit.py, viz/lobe_angle.py, viz/nonaffine.py and viz/slip_zone.py must print their
-# tables;
+# viz/indent_elastic_fit.py, viz/lobe_angle.py, viz/nonaffine.py, viz/slip_zone.py and
+# viz/payoff_scaling.py must print their tables;
 # viz/paraview_von_mises.py must at least compile (ParaView conflicts with the build packages;
 # it was run by hand with ParaView 5.11, docs/results.md).
 # usage: viz_scripts.sh PATH/TO/mdsph SOURCE_DIR      (Python: $PYTHON, default /usr/bin/python3,
@@ -146,6 +146,24 @@ hz=$d/hertz
 expect_output "plot_hertz.py" "surface approach at the axis" "$py" "$src/viz/plot_hertz.py" "$hz" \
   "$d/hertz.png" --R 20 --fit 0.2 0.8
 check_png "$d/hertz.png"
+
+# viz/payoff_scaling.py (hybrid_payoff.sh SIZE=sweep) on tiny full-MD and adaptive runs at two sizes.
+sweep=()
+for cells in 8 12; do
+  for model in md adaptive; do
+    name="$d/s${cells}_${model}_r1"
+    set_model=(--set full_md=true)
+    [[ $model == adaptive ]] && set_model=(--set adaptive=true --set levels=2)
+    "$mdsph" run "$src/scenes/nanoindent.lua" --out "$name" --threads 1 --steps 20 --set cells_x=$cells \
+      --set cells_z=$cells --set thickness=30 --set md_layers=4 --set radius=6 --set gap=0.2 --set speed=1.0 \
+      --set relax=0.1 --set duration=1 --set vtk_every=0 "${set_model[@]}" >"$name.log" 2>&1 ||
+      { echo "FAIL: sweep run $name:"; tail -3 "$name.log"; fail=1; }
+    sweep+=("$name")
+  done
+done
+expect_output "payoff_scaling.py" "Growth exponents of cost" "$py" "$src/viz/payoff_scaling.py" "${sweep[@]}" \
+  --plot "$d/scaling.png"
+check_png "$d/scaling.png"
 
 # Compile only (ParaView is not importable here); the byte code goes to the temp dir.
 expect_ok "paraview_von_mises.py compiles" "$py" -c \
