@@ -9,14 +9,16 @@
 #   iso_f225 iso_f429            the same with free sides
 #   cubic_p429                   lj_cubic ((010) surface, M = 334.4 GPa, viz/indentation_modulus.py)
 #   consistent_p429              lj_consistent (E* = 230.7 GPa)
-#   iso_s818 cubic_s818          graded sideways as well (grading = shells: a fine box 32 x 32 x 12
-#                                spacings under the indenter, shells of 4 layers at 2x and 4x, 8x to
-#                                the sides and bottom), a free block W = H = 818 Å = 40 a:
-#                                saitoh2010 and lj_cubic
+#   iso_s614 cubic_s614          the half-space check: graded sideways as well (grading = shells),
+#                                at the atomic spacing 2.5576 Å (a = 5.6-7.9 spacings over the fit
+#                                range): a fine box 32 x 32 x 16 spacings under the indenter, shells
+#                                of 6 layers at 2x and 4x, 8x to the sides and bottom, a free block
+#                                W = H = 614 Å = 30 a (60 544 particles); saitoh2010 and lj_cubic
+#                                (about 7 minutes each on one core)
 # Prints for each the fit of C in P = C d^1.5 over 1-2 Å (d: the surface approach at the axis)
 # against Hertz's (4/3) M sqrt(R) (viz/plot_hertz.py, OUT_DIR/CASE.png), and for the materials the
 # ratio of their C to iso_p429's against the ratio of their M to saitoh2010's E*. The W = 10 a
-# slabs are not half-spaces (docs/results.md says by how much); the shell-graded W = 40 a blocks
+# slabs are not half-spaces (docs/results.md says by how much); the shell-graded W = 30 a blocks
 # are the Hertz check (within 5 % of Hertz's C, printed as PASS or FAIL).
 # usage: [CASES="iso_p429 ..."] bash tests/validation/hertz.sh [BUILD_DIR] [OUT_DIR] [--set k=v ...]
 #        (about 3 minutes per case on one core, two at a time: 10-12 minutes for all seven)
@@ -33,6 +35,7 @@ R=205 dx=5.1152
 size=(--set levels=4 --set band_layers=4 --set spacing=$dx --set width=40 --set radius=$R
   --set mts=true --set dt=0.001 --set speed=0.1 --set gap=0.25 --set max_depth=2.1
   --set history_every=250 --set K=1000)
+shells="--set grading=shells --set spacing=2.5576 --set width=240 --set depth_particles=240 --set fine_halfwidth=16 --set fine_depth=16 --set band_layers=6 --set sides=free"
 declare -A sets=(
   [iso_p225]="--set material=saitoh2010 --set depth_particles=44"
   [iso_p429]="--set material=saitoh2010 --set depth_particles=84"
@@ -41,11 +44,11 @@ declare -A sets=(
   [iso_f429]="--set material=saitoh2010 --set depth_particles=84 --set sides=free"
   [cubic_p429]="--set material=lj_cubic --set depth_particles=84"
   [consistent_p429]="--set material=lj_consistent --set depth_particles=84"
-  [iso_s818]="--set material=saitoh2010 --set grading=shells --set width=160 --set depth_particles=160 --set fine_halfwidth=16 --set fine_depth=12 --set sides=free"
-  [cubic_s818]="--set material=lj_cubic --set grading=shells --set width=160 --set depth_particles=160 --set fine_halfwidth=16 --set fine_depth=12 --set sides=free")
+  [iso_s614]="--set material=saitoh2010 $shells"
+  [cubic_s614]="--set material=lj_cubic $shells")
 declare -A plot=([cubic_p429]="--cubic 341.23 194.26 194.26" [consistent_p429]="--E 1.25017 --nu 0.363"
-  [cubic_s818]="--cubic 341.23 194.26 194.26")
-all="iso_p225 iso_p429 iso_p838 iso_f225 iso_f429 cubic_p429 consistent_p429 iso_s818 cubic_s818"
+  [cubic_s614]="--cubic 341.23 194.26 194.26")
+all="iso_p225 iso_p429 iso_p838 iso_f225 iso_f429 cubic_p429 consistent_p429 iso_s614 cubic_s614"
 cases=${CASES-$all}  # CASES="" runs nothing: only the summary of the runs in OUT_DIR
 n=0
 for c in $cases; do
@@ -61,9 +64,9 @@ declare -A C
 for c in $all; do
   [[ -f $out/$c/history.csv ]] || continue
   # shellcheck disable=SC2086
-  check=()
-  [[ $c == *_s818 ]] && check=(--check 0.05)  # the half-space cases: Hertz within 5 %
-  result=$(/usr/bin/python3 "$root/viz/plot_hertz.py" "$out/$c" "$out/$c.png" --R $R --spacing $dx \
+  check=() spacing=$dx
+  [[ $c == *_s614 ]] && check=(--check 0.05) spacing=2.5576  # the half-space cases: Hertz within 5 %
+  result=$(/usr/bin/python3 "$root/viz/plot_hertz.py" "$out/$c" "$out/$c.png" --R $R --spacing $spacing \
     ${plot[$c]:---E 1.94173 --nu 0.361} --fit 1.0 2.0 "${check[@]}" || true)
   line=$(grep "^fit" <<<"$result" || true)
   C[$c]=$(sed -E 's/.*C = ([0-9.]+) .*/\1/' <<<"$line")
