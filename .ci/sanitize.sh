@@ -22,6 +22,8 @@ skip=(
   "graded SPH: a longitudinal pulse*"       # a pulse through a level step
   "graded SPH: multiple time stepping*"     # 10^4 steps (the short mts patch test stays)
   "graded SPH: an elastic graded block*"    # 2 x 4000 steps
+  "graded SPH in 3-D: every pair force*"    # 4000 steps of the shell block (the 3-D patch test stays)
+  "cubic: the LJ cubic block on 8 dt*"      # 4800 steps of three blocks (the 8 dt energy)
   "SPH scene:*"                             # P-wave column, plate period, tension curves
   "TLSPH scene:*"                           # plate period
   "NVE: LJ crystal at 20 K*"                # 10 ps of NVE

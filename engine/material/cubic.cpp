@@ -59,9 +59,9 @@ Mat3 rotate_with_spin(const Mat3& Q, const Mat3& L, double dt) {
 
 // Newton's iteration for the orthogonal polar factor, X <- (z X + X^-T / z) / 2 with the
 // determinant scaling z = |det X|^(-1/3) (Higham 1986): quadratic convergence, 3-5 iterations
-// for the near-rotations of a solid (stopped when a step changes X by <= 1e-9: its error is then
-// ~1e-18), several times cheaper than an SVD. The SVD remains for
-// the rare F on which it does not converge.
+// for the near-rotations of a solid, several times cheaper than an SVD. It stops when a step
+// changes X by <= 1e-9 (the error is then ~1e-18); the SVD remains for an F on which it does not
+// converge within 30 iterations.
 Mat3 polar_rotation(const Mat3& F) {
   Mat3 X = F;
   for (int k = 0; k < 30; ++k) {

@@ -10,11 +10,11 @@
 #   cubic_p429                   lj_cubic ((010) surface, M = 334.4 GPa, viz/indentation_modulus.py)
 #   consistent_p429              lj_consistent (E* = 230.7 GPa)
 #   iso_s614 cubic_s614          the half-space check: graded sideways as well (grading = shells),
-#                                at the atomic spacing 2.5576 Å (a = 5.6-7.9 spacings over the fit
-#                                range): a fine box 32 x 32 x 16 spacings under the indenter, shells
-#                                of 6 layers at 2x and 4x, 8x to the sides and bottom, a free block
-#                                W = H = 614 Å = 30 a (60 544 particles); saitoh2010 and lj_cubic
-#                                (about 7 minutes each on one core)
+#                                at the atomic spacing 2.5576 Å, pressed 4.1 Å deep and fitted over
+#                                1.5-4 Å (a = 7-11 spacings): a fine box 32 x 32 x 16 spacings under
+#                                the indenter, shells of 6 layers at 2x and 4x, 8x to the sides and
+#                                bottom, a free block W = H = 614 Å = 30 a at d = 2 Å (60 544
+#                                particles); saitoh2010 and lj_cubic (about 12 minutes each alone)
 # Prints for each the fit of C in P = C d^1.5 over 1-2 Å (d: the surface approach at the axis)
 # against Hertz's (4/3) M sqrt(R) (viz/plot_hertz.py, OUT_DIR/CASE.png), and for the materials the
 # ratio of their C to iso_p429's against the ratio of their M to saitoh2010's E*. The W = 10 a
@@ -35,7 +35,7 @@ R=205 dx=5.1152
 size=(--set levels=4 --set band_layers=4 --set spacing=$dx --set width=40 --set radius=$R
   --set mts=true --set dt=0.001 --set speed=0.1 --set gap=0.25 --set max_depth=2.1
   --set history_every=250 --set K=1000)
-shells="--set grading=shells --set spacing=2.5576 --set width=240 --set depth_particles=240 --set fine_halfwidth=16 --set fine_depth=16 --set band_layers=6 --set sides=free"
+shells="--set grading=shells --set spacing=2.5576 --set width=240 --set depth_particles=240 --set fine_halfwidth=16 --set fine_depth=16 --set band_layers=6 --set sides=free --set max_depth=4.1"
 declare -A sets=(
   [iso_p225]="--set material=saitoh2010 --set depth_particles=44"
   [iso_p429]="--set material=saitoh2010 --set depth_particles=84"
@@ -64,10 +64,11 @@ declare -A C
 for c in $all; do
   [[ -f $out/$c/history.csv ]] || continue
   # shellcheck disable=SC2086
-  check=() spacing=$dx
-  [[ $c == *_s614 ]] && check=(--check 0.05) spacing=2.5576  # the half-space cases: Hertz within 5 %
+  check=() spacing=$dx fit=(1.0 2.0)
+  # The half-space cases: Hertz within 5 %, fitted over 1.5-4 Å (a = 7-11 spacings).
+  [[ $c == *_s614 ]] && check=(--check 0.05) spacing=2.5576 fit=(1.5 4.0)
   result=$(/usr/bin/python3 "$root/viz/plot_hertz.py" "$out/$c" "$out/$c.png" --R $R --spacing $spacing \
-    ${plot[$c]:---E 1.94173 --nu 0.361} --fit 1.0 2.0 "${check[@]}" || true)
+    ${plot[$c]:---E 1.94173 --nu 0.361} --fit "${fit[@]}" "${check[@]}" || true)
   line=$(grep "^fit" <<<"$result" || true)
   C[$c]=$(sed -E 's/.*C = ([0-9.]+) .*/\1/' <<<"$line")
   printf '%-16s %s\n' "$c" "$line"
