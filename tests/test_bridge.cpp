@@ -92,6 +92,53 @@ TEST_CASE("Bridge: an isolated coupled slab keeps its linear momentum over 10^4 
   }
 }
 
+TEST_CASE("Bridge: the transition atoms' virial from LJForce's pass equals the bridge's own sum") {
+  // LJForce listed before BridgeForce leaves the atoms' pair virial of the step (Scene::lj_virial)
+  // and the bridge reads it back; listed after, the bridge sums the MD-MD pairs itself. Same
+  // pairs, same law: the runs agree to the rounding of the two summation orders.
+  const std::string base = column(8, 8, false, "saitoh2010", "B", "", "current");
+  const std::string lj =
+      "  LJForce { epsilon = al.epsilon, sigma = al.sigma, cutoff = al.cutoff },\n";
+  const std::size_t at = base.find(lj);
+  REQUIRE(at != std::string::npos);
+  const std::string late =
+      base.substr(0, at) + base.substr(at + lj.size()) +
+      "table.insert(engines_list, LJForce { epsilon = al.epsilon, sigma = al.sigma, cutoff = "
+      "al.cutoff })\n";
+  const std::string run =
+      "set_velocity { fn = function(x, y, z) return 0.05 * math.sin(x), "
+      "0.04 * math.cos(y + z), 0.03 * math.sin(x * z) end }\n"
+      "engines { engines_list, Integrator {} }\n";
+  Loaded reuse = load_text("bridge_virial_reuse", base + run);
+  Loaded own = load_text("bridge_virial_own", late + run);
+  reuse.pipeline->run(*reuse.scene.scene, 200);
+  own.pipeline->run(*own.scene.scene, 200);
+  REQUIRE(reuse.scene.scene->lj_virial.step == 200);
+  const auto& a = reuse.scene.scene->particles;
+  const auto& b = own.scene.scene->particles;
+  REQUIRE(a.size() == b.size());
+  const auto& sa = a.get<Sym6>("stress");
+  const auto& sb = b.get<Sym6>("stress");
+  const auto& ta = a.get<int>("transition");
+  double stress_scale = 0, worst_stress = 0, worst_x = 0;
+  std::size_t transition = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    REQUIRE(a.id()[i] == b.id()[i]);
+    worst_x = std::max(worst_x, (a.x()[i] - b.x()[i]).norm());
+    if (a.kind()[i] != int(Kind::MD) || !ta[i]) continue;
+    ++transition;
+    stress_scale = std::max(stress_scale, sa[i].norm());
+    worst_stress = std::max(worst_stress, (sa[i] - sb[i]).norm());
+  }
+  MESSAGE("transition atoms " << transition << ": worst stress difference "
+                              << worst_stress / stress_scale << " of the largest, positions "
+                              << worst_x << " Å");
+  CHECK(transition == 24);
+  CHECK(stress_scale > 1e-4);  // eV/Å³: the atoms are stressed (the interface, the velocities)
+  CHECK(worst_stress < 1e-10 * stress_scale);
+  CHECK(worst_x < 1e-10);
+}
+
 TEST_CASE("Bridge: the ghost-force dead loads and the transition flags are in the field store") {
   // ghost_correction = initial: after the first steps, `ghost_force` is nonzero exactly on the
   // atoms that were in the transition region on the first step (the corrected ones).

@@ -59,6 +59,12 @@ class FieldAccess {
   // Read if some earlier engine writes or provides it; otherwise the engine works without it.
   // Written only by a later engine is an error (the reader would see the previous step).
   void reads_if_available(std::string_view field) { optional_reads_.emplace_back(field); }
+  // The same, but a later writer is no error: the engine checks at each step whether the value
+  // is of this step (a shortcut such as BridgeForce's reuse of LJForce's pair virial).
+  void reads_if_earlier(std::string_view field) {
+    optional_reads_.emplace_back(field);
+    shortcut_reads_.emplace_back(field);
+  }
   // Read on the engine's own steps, and every earlier engine that provides the field on demand
   // computes its part then, even when other engines write the rest (e.g. atom stresses from
   // LJForce next to SPH stresses from SPHStress). Outputs (Probe, ControlVolume) sample.
@@ -116,6 +122,7 @@ class FieldAccess {
 
   const std::vector<std::string>& reads() const { return reads_; }
   const std::vector<std::string>& optional_reads() const { return optional_reads_; }
+  const std::vector<std::string>& shortcut_reads() const { return shortcut_reads_; }
   const std::vector<std::string>& sampled() const { return samples_; }
   const std::vector<std::string>& writes() const { return writes_; }  // of every kind
   // Owned (exclusive) writes: writes() minus the accumulated and partial ones.
@@ -141,7 +148,7 @@ class FieldAccess {
 
  private:
   const SPHSettings* sph_ = nullptr;
-  std::vector<std::string> reads_, optional_reads_, samples_, writes_, provides_;
+  std::vector<std::string> reads_, optional_reads_, shortcut_reads_, samples_, writes_, provides_;
   std::vector<std::string> accumulates_, partial_, files_, pair_sets_;
   std::vector<std::string> placed_groups_, held_groups_;
   bool integrates_ = false;

@@ -89,6 +89,9 @@ const std::vector<FieldInfo>& field_catalogue() {
        "TLSPH"},
       {"sph_pair_forces", FieldType::Resource, "",
        "SPH pair force of each listed pair (Scene::sph_pair_forces), provided by SPHForce"},
+      {"lj_virial", FieldType::Resource, "",
+       "each atom's LJ pair virial left in `stress` (Scene::lj_virial), provided by LJForce on "
+       "the steps a reader (BridgeForce) runs"},
       {"observables", FieldType::Resource, "",
        "global quantities reported to history.csv (Scene::observables): Indenter, RigidDriver, "
        "BoxDeform, TorqueScaling and Probe write them, History reads them"},

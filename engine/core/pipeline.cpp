@@ -211,6 +211,7 @@ void Pipeline::setup(Scene& scene) {
         resolved_optional_[k].push_back(f);
         continue;
       }
+      if (contains(acc.shortcut_reads(), f)) continue;
       const std::string later = later_writer(k, f);
       if (!later.empty()) throw written_later(e, f, later);
     }

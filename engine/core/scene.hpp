@@ -11,6 +11,7 @@
 #include "engine/core/box.hpp"
 #include "engine/core/particle_store.hpp"
 #include "engine/core/sph_settings.hpp"
+#include "engine/md/lj_pair.hpp"
 #include "engine/neighbor/neighbor_list.hpp"
 
 namespace mdsph {
@@ -75,6 +76,17 @@ struct Scene {
   struct PairForces {
     std::vector<Vec3> f;
   } sph_pair_forces;
+
+  // The resource "lj_virial": on the steps an engine that reads it runs, LJForce leaves each
+  // atom's pair virial W_i = sum_j fpair(r_ij^2) x_ij (x) x_ij (eV; the MD-MD pairs) in the
+  // field `stress` as sigma_i = scale W_i, and records the step, the scale (1/Å³) and its pair
+  // law here. BridgeForce reads it back for its transition atoms instead of summing the pairs
+  // again (when its own LJ law is the same).
+  struct LJVirial {
+    long step = -1;
+    double scale = 0;
+    LJPair pair{1.0, 1.0, 1.0, false};
+  } lj_virial;
 
   // Bumped by the pipeline after every engine call that may have moved particles (an engine that
   // declares writes("position")). Caches of position-derived data (sph::pair_cache) compare it.

@@ -23,6 +23,12 @@ inline Sym6 to_sym6(const Mat3& m) {
   return s;
 }
 
+// s · v for a symmetric s.
+inline Vec3 sym_times(const Sym6& s, const Vec3& v) {
+  return Vec3(s[0] * v[0] + s[3] * v[1] + s[5] * v[2], s[3] * v[0] + s[1] * v[1] + s[4] * v[2],
+              s[5] * v[0] + s[4] * v[1] + s[2] * v[2]);
+}
+
 inline Mat3 deviator(const Mat3& m) {
   return m - (m.trace() / 3.0) * Mat3::Identity();
 }

@@ -87,6 +87,8 @@ void BridgeForce::declare(FieldAccess& access) const {
   access.writes("transition");
   if (ghost_ == Ghost::Initial) access.writes("ghost_force");
   access.reads("sph_wave_speed");  // set with the SPH stress by SPHStress or TLSPH
+  // The atoms' pair virial from LJForce, where it is listed earlier (read from `stress`).
+  if (virtual_sites_) access.reads_if_earlier("lj_virial");
   access.needs_neighbors(cutoff_, "cutoff");
   access.needs_neighbors(access.sph().support(), "the kernel support 2h of sph{}");
   access.computes_pairs("coupling forces of the MD-SPH pairs");
@@ -115,7 +117,7 @@ void BridgeForce::refresh_candidates(const Scene& scene) {
   built_ = list.builds();
   const int* kind = scene.particles.kind().data();
   const std::size_t n = list.rows();
-  mixed_.clear(), md_md_.clear();
+  mixed_.clear();
   std::vector<char> candidate(n, 0);
   for_each_list_entry(list, [&](std::size_t e, std::size_t i, std::size_t j) {
     if (kind[i] == kind[j]) return;
@@ -135,6 +137,19 @@ void BridgeForce::refresh_candidates(const Scene& scene) {
                           std::to_string(scene.sph.h) + " Å): put more fine layers between them");
     }
   }
+  candidate_.swap(candidate);
+  md_md_built_ = -1;
+}
+
+// The listed MD-MD pairs with a candidate atom, for the transition atoms' virial when LJForce
+// has not left it in `stress` this step (Scene::lj_virial). Taken once per list build.
+void BridgeForce::refresh_md_md(const Scene& scene) {
+  const NeighborList& list = scene.neighbors;
+  if (md_md_built_ == list.builds()) return;
+  md_md_built_ = list.builds();
+  const int* kind = scene.particles.kind().data();
+  const std::vector<char>& candidate = candidate_;
+  md_md_.clear();
   for_each_list_entry(list, [&](std::size_t e, std::size_t i, std::size_t j) {
     if (kind[i] == 0 && kind[j] == 0 && (candidate[i] || candidate[j]))
       md_md_.add(i, j, list.image[e]);
@@ -199,26 +214,38 @@ void BridgeForce::step(Scene& scene) {
   std::vector<double>& wsum = wsum_;
   if (virtual_sites_) {
     acc6.resize(n);
-    // W_i = sum_j x_ij (x) f_ij over LJ neighbours: atoms (pair loop) and SPH particles as
-    // virtual atoms (the cached pairs). sigma_i = -W_i / (2 Omega_i).
-    // Symmetric: 6 components per pair (the same values as the full outer product's).
-    ScatterBuffer<Sym6> w_acc(acc6, threads, scratch_sym_, kZeroTarget);
+    // W_i = sum_j x_ij (x) f_ij over LJ neighbours: atoms and SPH particles as virtual atoms
+    // (the cached pairs). sigma_i = -W_i / (2 Omega_i). The atoms' part is LJForce's pair virial
+    // of this step where it left one (Scene::lj_virial, the same pairs and law), else summed
+    // here. Symmetric: 6 components per pair (the same values as the full outer product's).
     const auto outer = [](double f, const Vec3& d) {
       Sym6 w;
       w << f * (d.x() * d.x()), f * (d.y() * d.y()), f * (d.z() * d.z()), f * (d.x() * d.y()),
           f * (d.y() * d.z()), f * (d.x() * d.z());
       return w;
     };
-    for_each_pair_in(md_md_, threads, [&](int t, std::size_t c, std::size_t i, std::size_t j) {
-      if (!(transition[i] || transition[j])) return;
-      const Vec3 d = md_md_.separation(c, x, shift);
-      const double r2 = d.squaredNorm();
-      if (r2 >= rc2) return;
-      const Sym6 w = outer(lj_.fpair(r2), d);
-      Sym6* a = w_acc.for_thread(t);
-      if (transition[i]) a[i] += w;
-      if (transition[j]) a[j] += w;
-    });
+    const bool reuse = scene.lj_virial.step == scene.step && scene.lj_virial.scale != 0.0 &&
+                       scene.lj_virial.pair.same_forces(lj_);
+    if (reuse) {
+      const double inv = 1.0 / scene.lj_virial.scale;
+      parallel_for(n, threads, [&](std::size_t i) {
+        acc6[i] = transition[i] ? Sym6(sigma[i] * inv) : Sym6(Sym6::Zero());
+      });
+    }
+    ScatterBuffer<Sym6> w_acc(acc6, threads, scratch_sym_, reuse ? kKeepTarget : kZeroTarget);
+    if (!reuse) {
+      refresh_md_md(scene);
+      for_each_pair_in(md_md_, threads, [&](int t, std::size_t c, std::size_t i, std::size_t j) {
+        if (!(transition[i] || transition[j])) return;
+        const Vec3 d = md_md_.separation(c, x, shift);
+        const double r2 = d.squaredNorm();
+        if (r2 >= rc2) return;
+        const Sym6 w = outer(lj_.fpair(r2), d);
+        Sym6* a = w_acc.for_thread(t);
+        if (transition[i]) a[i] += w;
+        if (transition[j]) a[j] += w;
+      });
+    }
     for_each_pair_in(pairs_, threads, [&](int t, std::size_t p, std::size_t a, std::size_t) {
       if (r2p[p] < rc2) w_acc.for_thread(t)[a] += outer(lj_.fpair(r2p[p]), dxp[p]);
     });
@@ -235,22 +262,21 @@ void BridgeForce::step(Scene& scene) {
     });
   }
   const double rho0 = scene.sph.rho0;
-  std::vector<Mat3>&a_over = a_over_, &R = R_;  // sigma/rho^2 of atoms and SPH partners; R
+  // sigma/rho^2 and the artificial stress R of the transition atoms and of their SPH partners
+  // within 2h, written before pass 3 reads them (no other entry is read).
+  std::vector<Sym6>&a_over = a_over_, &R = R_;
   a_over.resize(n);
   const sph::ArtificialTerms art = terms_;
   const bool as = art.stressed() && option_ != Option::A;
-  if (as) {
-    R.resize(n);
-    parallel_for(n, threads, [&](std::size_t i) { R[i] = Mat3::Zero(); });
-  }
+  if (as) R.resize(n);
   parallel_for(n, threads, [&](std::size_t i) {
     if (!transition[i]) return;
     const double rho_i = density_volume_ ? rho[i] : rho0;
     const Mat3 s =
         virtual_sites_ ? Mat3(-to_mat3(acc6[i]) * (rho_i / (2.0 * m[i]))) : Mat3(acc[i] / wsum[i]);
     sigma[i] = to_sym6(s);
-    a_over[i] = s / (rho_i * rho_i);
-    if (as) R[i] = art.stress_tensor(s, rho_i);
+    a_over[i] = sigma[i] / (rho_i * rho_i);
+    if (as) R[i] = to_sym6(art.stress_tensor(s, rho_i));
   });
   // SPH partners within 2h: once each (an SPH particle has tens of atom partners).
   std::vector<char>& partner = partner_;
@@ -261,9 +287,8 @@ void BridgeForce::step(Scene& scene) {
   });
   parallel_for(n, threads, [&](std::size_t s) {
     if (!partner[s]) return;
-    const Mat3 sj = to_mat3(sigma[s]);
-    a_over[s] = sj / (rho[s] * rho[s]);
-    if (as) R[s] = art.stress_tensor(sj, rho[s]);
+    a_over[s] = sigma[s] / (rho[s] * rho[s]);
+    if (as) R[s] = to_sym6(art.stress_tensor(to_mat3(sigma[s]), rho[s]));
   });
 
   // Pass 3: pair forces, +F on the atom, -F on the SPH particle.
@@ -287,9 +312,9 @@ void BridgeForce::step(Scene& scene) {
       const double r = std::sqrt(r2);
       const Vec3 g = k.grad(dx, r);
       const double pi = art.viscosity(v[i] - v[j], dx, r2, h, c0, 0.5 * (rho[i] + rho[j]));
-      Mat3 r_fn = Mat3::Zero();
-      if (as) r_fn = art.stress_weight(k.w(r), w_dp) * (R[i] + R[j]);
-      fij += wa * sph::momentum_pair_force(m[i], m[j], a_over[i], a_over[j], r_fn, pi, g);
+      Sym6 b = a_over[i] + a_over[j];
+      if (as) b += art.stress_weight(k.w(r), w_dp) * (R[i] + R[j]);
+      fij += wa * sph::momentum_pair_force(m[i], m[j], b, pi, g);
     }
     if (use_a && r2 < rc2) fij += wa * lj_.fpair(r2) * dx;
     const Vec3 fcore_ij =

@@ -56,6 +56,7 @@ class BridgeForce : public Engine {
 
  private:
   void refresh_candidates(const Scene& scene);
+  void refresh_md_md(const Scene& scene);
   void correct_ghost_forces(std::vector<Vec3>& f, const std::vector<Vec3>& before);
   static bool any_ghost_force(const std::vector<Vec3>& g);
 
@@ -79,15 +80,18 @@ class BridgeForce : public Engine {
   SeparatedPairs pairs_;
   std::vector<SeparatedPairs> pairs_part_;  // per thread, concatenated in thread order
   // Per-step scratch, kept so that a step allocates nothing once sized.
-  std::vector<Mat3> acc_, a_over_, R_;
-  std::vector<Sym6> acc6_;  // virtual_sites: the transition atoms' virial sum_j x_ij (x) f_ij
+  std::vector<Mat3> acc_;
+  std::vector<Sym6> a_over_, R_;  // sigma/rho^2 and the artificial stress of the pairs' particles
+  std::vector<Sym6> acc6_;        // virtual_sites: the transition atoms' virial sum_j x_ij (x) f_ij
   std::vector<double> wsum_;
   std::vector<char> partner_;
   std::vector<Vec3> before_, imbalance_;
   ScatterScratch<Vec3> scratch_;
   ScatterScratch<Sym6> scratch_sym_;
   ImagePairs mixed_, md_md_;
-  long built_ = -1;  // NeighborList::builds() the candidates were taken from
+  std::vector<char> candidate_;  // atoms with an SPH particle in the list
+  long built_ = -1;              // NeighborList::builds() the candidates were taken from
+  long md_md_built_ = -1;        // and md_md_ (built only when LJForce leaves no virial)
   // The field `transition`: 1 for an atom with an SPH particle within 2h (this step), else 0.
   std::vector<int>* transition_ = nullptr;
   std::size_t n_transition_ = 0;

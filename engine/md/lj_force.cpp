@@ -40,6 +40,7 @@ void LJForce::declare(FieldAccess& access) const {
   access.accumulates("force");
   access.provides("potential_energy");
   access.provides("stress");
+  access.provides("lj_virial");  // the atoms' pair virial in `stress`, Scene::lj_virial
   access.needs_neighbors(cutoff_, "cutoff");
   access.computes_pairs("LJ forces of the MD-MD pairs");
 }
@@ -50,6 +51,7 @@ void LJForce::setup(Scene& scene) {
   want_energy_ =
       scene.particles.has("potential_energy") ? scene.demand_flag("potential_energy") : nullptr;
   want_stress_ = scene.particles.has("stress") ? scene.demand_flag("stress") : nullptr;
+  want_virial_ = scene.particles.has("stress") ? scene.demand_flag("lj_virial") : nullptr;
   atoms_ = 0;
   for (int k : scene.particles.kind()) atoms_ += k == static_cast<int>(Kind::MD);
   if (!(volume_ > 0) && !(scene.box.periodic[0] && scene.box.periodic[1] && scene.box.periodic[2]))
@@ -59,7 +61,7 @@ void LJForce::setup(Scene& scene) {
 
 void LJForce::step(Scene& scene) {
   const bool e = want_energy_ && *want_energy_;
-  const bool v = want_stress_ && *want_stress_;
+  const bool v = (want_stress_ && *want_stress_) || (want_virial_ && *want_virial_);
   // One instantiation per combination: the flags cost nothing when off.
   if (filter_) {
     if (e && v)
@@ -114,6 +116,7 @@ void LJForce::compute(Scene& scene) {
   const double omega = volume_ > 0 ? volume_ : scene.box.volume() / double(atoms_);
   const double wscale = -0.5 / omega;
   const LJPair p = pair_;
+  if constexpr (kVirial) scene.lj_virial = {scene.step, wscale, p};
 
   if (vector_kernel(scene)) {
     lj_pair_forces_simd<kEnergy, kVirial, kFilter>(scene.neighbors, ps.x(), kind, p, threads,

@@ -42,6 +42,7 @@ class LJForce : public Engine {
   bool filter_ = false;    // some particles are not MD atoms
   const bool* want_energy_ = nullptr;
   const bool* want_stress_ = nullptr;
+  const bool* want_virial_ = nullptr;  // BridgeForce reads the pair virial (Scene::lj_virial)
   Kernel kernel_ = Kernel::Auto;
   // The vectorised kernel's buffers and per-thread copies of energy and stress, kept between
   // steps.

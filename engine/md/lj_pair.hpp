@@ -25,6 +25,8 @@ struct LJPair {
     const double r6inv = r2inv * r2inv * r2inv;
     return r6inv * (lj1 * r6inv - lj2) * r2inv;
   }
+  // The same force law (energy shifts aside): the same fpair at every r2.
+  bool same_forces(const LJPair& o) const { return lj1 == o.lj1 && lj2 == o.lj2 && rc2 == o.rc2; }
   double energy(double r2) const {  // eV
     const double r6inv = 1.0 / (r2 * r2 * r2);
     return r6inv * (lj3 * r6inv - lj4) - offset;

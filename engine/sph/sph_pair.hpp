@@ -48,4 +48,10 @@ inline Vec3 momentum_pair_force(double mi, double mj, const Mat3& a_i, const Mat
   return (mi * mj) * ((a_i + a_j + r_fn) * grad_i - (units::kMvv2e * pi) * grad_i);
 }
 
+// The same with the symmetric sum b = a_i + a_j + r_fn given as Sym6 (the MD-SPH bridge).
+inline Vec3 momentum_pair_force(double mi, double mj, const Sym6& b, double pi,
+                                const Vec3& grad_i) {
+  return (mi * mj) * (sym_times(b, grad_i) - (units::kMvv2e * pi) * grad_i);
+}
+
 }  // namespace mdsph::sph

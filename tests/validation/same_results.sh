@@ -30,6 +30,7 @@ cases=(
   "nanoindent_recommended|scenes/nanoindent.lua --steps 300 --set cells_x=4 --set cells_z=4 --set formulation=total --set ghost=current --set material=lj_cubic --set atom_partners=true --set bridge=B --set vtk_every=150"
   "nanoindent_initial_c|scenes/nanoindent.lua --steps 200 --set cells_x=4 --set cells_z=4 --set formulation=updated --set ghost=initial --set material=saitoh2010 --set bridge=C --set vtk_every=100"
   "nanoindent_paper_flag|scenes/nanoindent.lua --steps 300 --set cells_x=4 --set cells_z=4 --set vtk_every=150 --set scheme=paper"
+  "nanoindent_adaptive|scenes/nanoindent.lua --steps 300 --set adaptive=true --set cells_x=16 --set cells_z=16 --set thickness=80 --set duration=8 --set radius=20 --set vtk_every=150"
   "nanoindent_full_md|scenes/nanoindent.lua --steps 200 --set cells_x=4 --set cells_z=4 --set sph_layers=0 --set md_layers=26 --set vtk_every=100"
   "plate_updated|scenes/plate.lua --steps 200 --set formulation=updated --set vtk_every=100"
   "plate_total|scenes/plate.lua --steps 200 --set formulation=total --set vtk_every=100"
