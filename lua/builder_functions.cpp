@@ -137,7 +137,12 @@ SceneFunction fn_box() {
           {p_vec3("lo", "{0, 0, 0}", "Å", "lower corner"),
            p_vec3("hi", "", "Å", "upper corner (give hi or size)", true),
            p_vec3("size", "", "Å", "edge lengths (give hi or size)", true),
-           p_lua("periodic", "{true, true, true}", "periodicity along x, y, z: 3 booleans")}};
+           p_lua("periodic", "{true, true, true}", "periodicity along x, y, z: 3 booleans"),
+           p_lua("shrink_wrap", "{false, false, false}",
+                 "along these non-periodic axes (3 booleans) the box grows during the run to hold "
+                 "every particle, 5 % of its length beyond the outermost one, and never becomes "
+                 "smaller than lo .. hi (LAMMPS boundary m); each growth is logged. Elsewhere a "
+                 "particle that leaves the box stops the run (the watchdog, exit 3)")}};
 }
 SceneFunction fn_simulation() {
   return {"simulation",
@@ -302,6 +307,20 @@ int l_box(lua_State* L) {
         if (p->array[k].type != LValue::Bool)
           throw ConfigError("box: periodic must be a list of 3 booleans");
         b.periodic[k] = p->array[k].b;
+      }
+    }
+    if (const LValue* p = a.lua("shrink_wrap")) {
+      if (p->type != LValue::Table || p->array.size() != 3)
+        throw ConfigError(
+            "box: shrink_wrap must be a list of 3 booleans, e.g. {false, true, false}");
+      for (int k = 0; k < 3; ++k) {
+        if (p->array[k].type != LValue::Bool)
+          throw ConfigError("box: shrink_wrap must be a list of 3 booleans");
+        b.grows[k] = p->array[k].b;
+        if (b.grows[k] && b.periodic[k])
+          throw ConfigError(std::string("box: shrink_wrap along ") + "xyz"[k] +
+                            ", but the box is periodic along " + "xyz"[k] +
+                            "; shrink-wrap only non-periodic axes (periodic = false there)");
       }
     }
     for (int k = 0; k < 3; ++k)

@@ -74,6 +74,7 @@ local p = params {
   cv_window = { unset, type = "integer", doc = "steps of the MD stress time average (unset: history_every)" },
   vtk_every = { unset, type = "integer", doc = "steps between VTU files, 0 = none (run: demo 2000, paper 20000)" },
   map_average = { unset, type = "integer", doc = "steps of the stress time average in each VTU file (run: demo 200, paper 1000)" },
+  shrink_wrap = { true, doc = "the box grows along y to hold an atom that leaves the slab (sputtered by a deep or fast indentation; logged) instead of the watchdog stopping the run" },
   xyz_every = { 0, type = "integer", doc = "steps between extended-XYZ files particles_NNNNNN.xyz for OVITO (id, kind, group, velocity, force, stress and von_mises averaged as the VTU files), 0 = none" },
   history_every = { unset, type = "integer", doc = "steps between history rows (run: demo 100, paper 1000)" },
   presets = {
@@ -143,7 +144,8 @@ end
 local W, D = p.cells_x * a, p.cells_z * a
 local top = (layers - 1) * dl       -- y of the surface layer (the lowest layer is at y = 0)
 local yc = top + p.radius + p.gap   -- initial indenter centre
-box { lo = { 0, -a, 0 }, hi = { W, yc + p.radius + a, D }, periodic = { true, false, true } }
+box { lo = { 0, -a, 0 }, hi = { W, yc + p.radius + a, D }, periodic = { true, false, true },
+      shrink_wrap = { false, p.shrink_wrap, false } }
 if adaptive then
   -- Adaptive: the MD region is a box of whole cells around the axis, md_layers deep, wide enough
   -- for the contact at the deepest indentation plus md_margin; SPH shells around it on every

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iomanip>
 #include <random>
+#include <set>
 #include <sstream>
 
 #include "approx.hpp"
@@ -160,6 +161,50 @@ TEST_CASE("graded SPH: multiple time stepping keeps the momentum of an isolated 
   CHECK(*std::min_element(stride.begin(), stride.end()) == 4);
   MESSAGE("momentum change / sum m|v|: " << change);
   CHECK(change < 1e-12);
+}
+
+TEST_CASE("graded SPH: the mts strides halve for a fast block and double back when it stops") {
+  // The block translates rigidly (no strain, no force) at a speed V = 0.75 D, D = cfl h_fine /
+  // (4 dt) - c_L: the guard still passes the fine level's 4 dt (cfl h / (c_L + V) >= 4 dt), but
+  // the lookahead limit cfl h / (c_L + 2 V) is below it, so at the first step that is a multiple
+  // of max_stride each level halves once (fine 4 -> 2, coarse 8 -> 4; the limit is above 2 dt,
+  // and twice that for the coarse); stopped, both double back to the levels of the block at
+  // rest. Nothing trips the guard, checked at every step.
+  Loaded s =
+      load_text("graded_adapt",
+                graded_block(", mts = true, max_stride = 16, cfl = 0.3, check_every = 1", 0.001));
+  auto& scene = *s.scene.scene;
+  auto& ps = scene.particles;
+  const auto& stride = ps.get<int>("time_stride");
+  const auto& level = ps.get<int>("time_level");
+  const auto& h = ps.get<double>("smoothing_length");
+  const std::vector<int> rest = stride;
+  auto strides_of = [&](double hh) {
+    std::set<int> out;
+    for (std::size_t i = 0; i < ps.size(); ++i)
+      if (std::abs(h[i] - hh) < 1e-9) out.insert(level[i]);
+    return out;
+  };
+  CHECK(strides_of(2.6) == std::set<int>{4});
+  CHECK(strides_of(5.2) == std::set<int>{8});
+  const double V = 0.75 * (0.3 * 2.6 / (4 * scene.dt) - scene.sph.cL);
+  REQUIRE(V > 10.0);  // Å/ps (41 with c_L = 140.6 Å/ps)
+  for (auto& v : ps.v()) v = Vec3(0, 0, V);
+  s.pipeline->run(scene, 15);  // steps 1..15: no multiple of 16 yet
+  CHECK(stride == rest);
+  s.pipeline->run(scene, 1);  // step 16
+  CHECK(strides_of(2.6) == std::set<int>{2});
+  CHECK(strides_of(5.2) == std::set<int>{4});
+  for (std::size_t i = 0; i < ps.size(); ++i) CHECK(stride[i] * 2 == rest[i]);
+  REQUIRE(!scene.log.empty());
+  CHECK(scene.log.back().find("mts strides re-chosen") != std::string::npos);
+  s.pipeline->run(scene, 32);
+  for (const auto& v : ps.v()) CHECK((v - Vec3(0, 0, V)).norm() < 1e-9 * V);  // rigid: no force
+  for (auto& v : ps.v()) v = Vec3::Zero();
+  s.pipeline->run(scene, 16);  // step 64: back to the rest levels
+  CHECK(stride == rest);
+  CHECK(strides_of(2.6) == std::set<int>{4});
+  CHECK(strides_of(5.2) == std::set<int>{8});
 }
 
 TEST_CASE("graded SPH: an elastic graded block conserves energy with and without time stepping") {

@@ -144,6 +144,36 @@ TEST_CASE("watchdog: an atom leaving a non-periodic box is stopped at the face")
   CHECK(trip(off, 500) == "");
 }
 
+TEST_CASE("box{shrink_wrap}: the box grows along y to hold the leaving atom; the run goes on") {
+  // The same leaver, the box shrink-wrapped along y: the box's top follows the atom (5 % of the
+  // box length beyond it at each growth), the bottom stays where the scene put it, the watchdog
+  // sees every particle inside, and each growth is in the run's log.
+  const std::string box =
+      "box { lo = {0, -3, 0}, hi = {16.198, 17.17, 16.198}, periodic = {true, false, true}, "
+      "shrink_wrap = {false, true, false} }";
+  auto l = test::load_text("wd_box_grows", crystal({.extra = kLeaver, .box = box}));
+  Scene& s = *l.scene.scene;
+  const std::int64_t id = id_in(s, "leaver");
+  CHECK(trip(l, 500) == "");
+  double y = 0;
+  for (std::size_t i = 0; i < s.particles.size(); ++i)
+    if (s.particles.id()[i] == id) y = s.particles.x()[i][1];
+  INFO("leaver at y = " << y << " Å, box top " << s.box.hi[1] << " Å, " << s.box_growths
+                        << " growths");
+  CHECK(y > 17.17 + 10.0);  // it leaves at 60 Å/ps, slowed by the crystal's pull (to ~28 Å)
+  CHECK(s.box.hi[1] >= y);
+  // The last growth put the top 5 % of the box length beyond the atom: it moved less since.
+  CHECK(s.box.hi[1] - y <= 0.05 * (s.box.hi[1] - s.box.lo[1]) + 1e-9);
+  CHECK(s.box.lo[1] == -3.0);
+  CHECK(s.box.lo[0] == 0.0);
+  CHECK(s.box.hi[0] == doctest::Approx(16.198).epsilon(1e-12));
+  CHECK(s.box_growths >= 5);
+  CHECK(s.box_growths <= 30);  // geometric: not one growth per step
+  REQUIRE(!s.log.empty());
+  CHECK(has(s.log.front(), "particle id " + std::to_string(id) + " at y = "));
+  CHECK(has(s.log.front(), "left the box (y -3 .. 17.17 Å); the box grows along y to -3 .. "));
+}
+
 TEST_CASE("watchdog: a NaN names the field and the engines that write it") {
   SUBCASE("initial velocity: step 0, the scene's own value") {
     // The builders reject non-finite values, so the NaN goes in from C++ before step 0.

@@ -221,11 +221,15 @@ int run_loaded(const SceneArgs& args, LoadedScene& loaded, Pipeline& pipeline,
   progress.start(first);
   const long last = first + steps;
   pipeline.run(scene, steps, [&](Scene& s) {
+    for (const auto& line : s.log) err << "mdsph: " << line << "\n";  // box growths
+    s.log.clear();
     progress(s);
     if (args.checkpoint_every > 0 && (s.step % args.checkpoint_every == 0 || s.step == last))
       save(s);
     return g_signal == 0;
   });
+  for (const auto& line : scene.log) err << "mdsph: " << line << "\n";
+  scene.log.clear();
   const int stopped_by = g_signal;
   if (stopped_by && args.checkpoint_every > 0 && last_checkpoint != scene.step) save(scene);
   const auto t2 = clock::now();
@@ -244,6 +248,10 @@ int run_loaded(const SceneArgs& args, LoadedScene& loaded, Pipeline& pipeline,
         << scene.neighbors.cutoff << " Å: " << std::setprecision(1)
         << scene.neighbors.mean_neighbors(scene.particles.x(), scene.neighbors.cutoff) << "\n";
   out.unsetf(std::ios::floatfield);
+  if (scene.box_growths > 0)
+    err << "mdsph: the box grew " << scene.box_growths
+        << " times along its shrink-wrapped axes; at the end it is (" << scene.box.lo.transpose()
+        << ") to (" << scene.box.hi.transpose() << ") Å\n";
   if (last_checkpoint >= 0)
     err << "mdsph: checkpoint of step " << last_checkpoint << " in " << checkpoint_path.string()
         << " (" << checkpoints << " written, " << std::fixed << std::setprecision(3)

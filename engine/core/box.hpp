@@ -14,6 +14,12 @@ struct Box {
   Vec3 lo = Vec3::Zero();
   Vec3 hi = Vec3::Ones();
   std::array<bool, 3> periodic{true, true, true};
+  // Shrink-wrapped non-periodic axes (box{shrink_wrap}, engine/core/box_growth.hpp): the box
+  // grows along them to hold every particle.
+  std::array<bool, 3> grows{false, false, false};
+  bool grows_any() const {
+    return (grows[0] && !periodic[0]) || (grows[1] && !periodic[1]) || (grows[2] && !periodic[2]);
+  }
 
   Vec3 length() const { return hi - lo; }
   double volume() const { return length().prod(); }

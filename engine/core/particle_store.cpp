@@ -55,6 +55,10 @@ const std::vector<FieldInfo>& field_catalogue() {
        "the atom's type in the LAMMPS data file it was read from (read_lammps_data{}, 1..M; 0 "
        "for particles built otherwise); LAMMPSDataWriter writes it back",
        kInitial},
+      {"time_level", FieldType::Int, "",
+       "multiple time stepping (TLSPH mts): the stride a particle's own time-step limit allows "
+       "now (a power of two; its element's time_stride is the smallest among it and its "
+       "reference neighbours); re-chosen every max_stride steps from its speed"},
       {"time_stride", FieldType::Int, "",
        "TLSPH multiple time stepping: the particle's stress and its pair forces are evaluated "
        "every time_stride steps, as impulses of time_stride dt (1 without multiple time "

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "engine/check/watchdog.hpp"  // every run has a Watchdog (engine/check/watchdog.hpp)
+#include "engine/core/box_growth.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/io/history.hpp"  // the fixed columns of History (check_history_columns)
 
@@ -288,6 +289,15 @@ void Pipeline::reordered(Scene& scene) {
   for (auto& e : engines_) located(*e, [&] { e->reordered(scene, map); });
 }
 
+// After an engine that moves particles: position-derived caches are stale, and a shrink-wrapped
+// box follows the particles (the growth goes to the run's log).
+void Pipeline::moved(Scene& scene) {
+  ++scene.position_version;
+  if (!scene.box.grows_any()) return;
+  std::string grew = grow_box(scene);
+  if (!grew.empty()) scene.log.push_back(std::move(grew));
+}
+
 void Pipeline::pass(Scene& scene, bool pre) {
   using clock = std::chrono::steady_clock;
   if (pre) {
@@ -295,7 +305,7 @@ void Pipeline::pass(Scene& scene, bool pre) {
       const auto t0 = clock::now();
       const long perms = scene.particles.permutations();
       located(*engines_[k], [&] { engines_[k]->pre_step(scene); });
-      if (moves_[k]) ++scene.position_version;
+      if (moves_[k]) moved(scene);
       if (scene.particles.permutations() != perms) reordered(scene);
       timing_[k].ns += std::chrono::duration<double, std::nano>(clock::now() - t0).count();
     }
@@ -306,7 +316,7 @@ void Pipeline::pass(Scene& scene, bool pre) {
     const auto t0 = clock::now();
     const long perms = scene.particles.permutations();
     located(*engines_[k], [&] { engines_[k]->step(scene); });
-    if (moves_[k]) ++scene.position_version;
+    if (moves_[k]) moved(scene);
     if (scene.particles.permutations() != perms) reordered(scene);
     timing_[k].ns += std::chrono::duration<double, std::nano>(clock::now() - t0).count();
     ++timing_[k].calls;

@@ -62,6 +62,7 @@ class Pipeline {
   void check_history_columns(const Scene& scene) const;  // observables vs History's columns
   void check_wiring() const;  // one owner per field, output file and pair interaction
   void pass(Scene& scene, bool pre);
+  void moved(Scene& scene);  // after an engine that moved particles
   void update_demand(Scene& scene);
   void reordered(Scene& scene);  // calls Engine::reordered of every engine
 

@@ -41,6 +41,10 @@ struct Scene {
   bool dry_run = false;       // `mdsph plan`: set up, but open no output files
   bool initial_pass = false;  // true during the step-0 pass (no time has elapsed)
   SPHSettings sph;
+  // How often the box grew along a shrink-wrapped axis (engine/core/box_growth.hpp) in this run,
+  // and the messages of the growths not yet reported (drained by `mdsph run` into its log).
+  long box_growths = 0;
+  std::vector<std::string> log;
 
   // The resource "observables", in registration order (History columns). An engine that
   // declares writes("observables") registers its entries at setup (register_observable returns

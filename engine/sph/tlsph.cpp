@@ -64,6 +64,11 @@ ParamSchema TLSPH::schema() {
   s.push_back(p_real("mts_cfl", 0.25, 0.01, 1.0, "",
                      "mts: Courant factor that sets the strides, s_i dt <= mts_cfl h_i / c_L "
                      "(the guard's cfl still checks s_i dt)"));
+  s.push_back(p_bool("adapt_strides", true,
+                     "mts: every max_stride steps a particle's stride halves where s_i dt > "
+                     "cfl h_i / (c_L + 2 |v_i|) (its speed may double before the next choice) and "
+                     "doubles back, up to its rest stride, where twice its stride would pass; "
+                     "each change is logged. false: the strides of the setup throughout"));
   s.push_back(
       p_bool("atom_partners", false,
              "MD-SPH interfaces: the MD atoms within 2h of an SPH particle in the reference "
@@ -84,6 +89,7 @@ TLSPH::TLSPH(const ParamTable& p)
       guard_(p) {
   mts_ = p.get_bool("mts");
   max_stride_ = p.get_int("max_stride");
+  adapt_ = p.get_bool("adapt_strides");
   mts_cfl_ = p.get_real("mts_cfl");
   atom_partners_ = p.get_bool("atom_partners");
   if ((max_stride_ & (max_stride_ - 1)) != 0)
@@ -115,6 +121,7 @@ void TLSPH::declare(FieldAccess& access) const {
   access.writes("piola_stress_corrected");
   access.writes_part("smoothing_length");  // 0 entries (not given by the scene) become the sph{} h
   if (mts_) access.writes("time_stride");
+  if (mts_) access.writes("time_level");
   // TLSPH keeps its own reference pairs; a CellBinner listed with it (coupled engines) builds
   // at least the kernel support.
   access.needs_neighbors(access.sph().support(), "the kernel support 2h of sph{}");
@@ -143,6 +150,7 @@ void TLSPH::setup(Scene& scene) {
   build_reference(scene);
   if (mts_) {
     stride_ = &ps.get<int>("time_stride");
+    level_ = &ps.get<int>("time_level");
     choose_strides(scene);
     index_schedule(scene);
   }
@@ -355,15 +363,23 @@ void TLSPH::build_graded_pairs(const Scene& scene) {
 // least as often as its own level asks.
 void TLSPH::choose_strides(Scene& scene) {
   const auto& ps = scene.particles;
-  const std::size_t n = ps.size();
-  std::vector<int> level(n, 1);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (ps.kind()[i] != int(Kind::SPH)) continue;
-    const double limit = mts_cfl_ * (*h_)[i] / scene.sph.cL;
-    int s = 1;
-    while (2 * s <= max_stride_ && 2 * s * scene.dt <= limit) s *= 2;
-    level[i] = s;
-  }
+  std::vector<int>& level = *level_;
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    level[i] = ps.kind()[i] == int(Kind::SPH) ? rest_level((*h_)[i], scene) : 1;
+  strides_from_levels();  // a restart gives back the checkpoint's levels and strides afterwards
+}
+
+// The largest power of two s <= max_stride with s dt <= mts_cfl h / c_L.
+int TLSPH::rest_level(double h, const Scene& scene) const {
+  const double limit = mts_cfl_ * h / scene.sph.cL;
+  int s = 1;
+  while (2 * s <= max_stride_ && 2 * s * scene.dt <= limit) s *= 2;
+  return s;
+}
+
+// The element stride s_i: the smallest level among i and its reference neighbours.
+void TLSPH::strides_from_levels() {
+  const std::vector<int>& level = *level_;
   std::vector<int>& stride = *stride_;
   stride = level;
   for (std::size_t p = 0; p < ref_.size(); ++p) {
@@ -371,6 +387,58 @@ void TLSPH::choose_strides(Scene& scene) {
     stride[i] = std::min(stride[i], level[j]);
     stride[j] = std::min(stride[j], level[i]);
   }
+}
+
+// At a step where every element was just evaluated (a multiple of max_stride), between the
+// element update (which closes each element's interval of its old s_i) and the forces (impulses
+// of the new s_i): a particle's level halves while s dt > cfl h / (c_L + 2 |v|), and doubles,
+// up to its rest level, where 2 s dt <= cfl h / (c_L + 2 |v|). The factor 2 on |v| is the
+// lookahead (the speed may double before the next choice) and the hysteresis (a level that
+// just halved doubles back only at under half the speed). Returns whether any stride changed.
+bool TLSPH::adapt_strides(Scene& scene) {
+  const auto& ps = scene.particles;
+  const std::size_t n = ps.size();
+  std::vector<int>& level = *level_;
+  const double cL = scene.sph.cL, dt = scene.dt, cfl = guard_.cfl;
+  std::size_t shrunk = 0, grown = 0;
+  double fastest = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (ps.kind()[i] != int(Kind::SPH)) continue;
+    const double speed = ps.v()[i].norm();
+    const double limit = cfl * (*h_)[i] / (cL + 2.0 * speed);
+    int s = level[i];
+    while (s > 1 && s * dt > limit) s /= 2;
+    if (s == level[i] && s < rest_level((*h_)[i], scene) && 2 * s * dt <= limit) s *= 2;
+    if (s < level[i]) ++shrunk, fastest = std::max(fastest, speed);
+    if (s > level[i]) ++grown;
+    level[i] = s;
+  }
+  if (shrunk == 0 && grown == 0) return false;
+  strides_from_levels();
+  index_schedule(scene);
+  ++stride_changes_;
+  if (stride_changes_ == 1 || scene.step >= last_logged_ + 1000) {
+    std::map<int, std::size_t> count;
+    for (std::size_t i = 0; i < n; ++i)
+      if (ps.kind()[i] == int(Kind::SPH)) ++count[(*stride_)[i]];
+    std::ostringstream os;
+    os << name() << ": step " << scene.step << ": mts strides re-chosen (" << shrunk
+       << " levels halved";
+    if (shrunk > 0) os << ", the fastest at |v| = " << fastest << " Å/ps";
+    os << "; " << grown << " doubled back); elements per stride:";
+    for (const auto& [s, c] : count) os << " " << c << " at " << s << " dt";
+    if (stride_changes_ > 1)
+      os << " (" << stride_changes_ << " changes so far; one logged per 1000 steps)";
+    scene.log.push_back(os.str());
+    last_logged_ = scene.step;
+  }
+  return true;
+}
+
+void TLSPH::finish(Scene& scene) {
+  if (stride_changes_ > 1)
+    scene.log.push_back(name() + ": the mts strides changed at " + std::to_string(stride_changes_) +
+                        " steps of this run");
 }
 
 std::vector<std::string> TLSPH::plan_notes(const Scene& scene) const {
@@ -644,7 +712,8 @@ void TLSPH::step_mts(Scene& scene) {
   const long step = scene.step;
   std::size_t level = 0;  // step is a multiple of 2^level (capped at max_stride)
   while ((1L << (level + 1)) <= max_stride_ && step % (1L << (level + 1)) == 0) ++level;
-  const std::size_t rows = due_rows_[level], elems = due_elems_[level];
+  std::size_t rows = due_rows_[level];
+  const std::size_t elems = due_elems_[level];
   if (rows == 0 && elems == 0) return;  // no element is due at this step
   const auto& x = ps.x();
   const auto& v = ps.v();
@@ -660,7 +729,7 @@ void TLSPH::step_mts(Scene& scene) {
   const double* V0p = V0.data();
   const std::size_t* rowp = ref_row_.data();
   const std::int32_t *pj = ref_.j.data(), *rowo = row_order_.data(), *elo = elem_order_.data();
-  const int *sp = stride_->data(), *psp = pair_stride_.data();
+  const int *sp = stride_->data(), *psp = pair_stride_.data();  // re-read after adapt_strides
   const CurrentSeparation current{xp, X0p, box_len, inv_len, periodic};
   // Strides are powers of two (max_stride is checked to be one): due when step is a multiple of s.
   const auto due = [step](int s) { return (step & long(s - 1)) == 0; };
@@ -730,6 +799,13 @@ void TLSPH::step_mts(Scene& scene) {
                                  "stride too large, or deformation too large for "
                                  "total-Lagrangian SPH)");
     }
+
+  // Every element was evaluated at this step (a multiple of max_stride), each over its old
+  // interval: the strides of the next intervals may change here, before the impulses.
+  if (adapt_ && advance && (1L << level) == max_stride_ && adapt_strides(scene)) {
+    rows = due_rows_[level];
+    rowo = row_order_.data(), sp = stride_->data(), psp = pair_stride_.data();
+  }
 
   // Pass 3: the due parts of each pair force, weighted by their strides. Element i's part is
   // s_i (V_i V_j A_i grad W + its hourglass part); the viscosity is needed at min(s_i, s_j).

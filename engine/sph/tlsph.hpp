@@ -60,6 +60,7 @@ class TLSPH : public Engine {
   // so every sum runs in the same order as without the reorder.
   void reordered(Scene& scene, const std::vector<std::int32_t>& new_index_of_old) override;
   std::vector<std::string> plan_notes(const Scene& scene) const override;
+  void finish(Scene& scene) override;
 
   const material::J2Material& material() const { return solid_.j2; }
   // Deformation gradient and velocity gradient (1/ps) of each particle at the last step: the
@@ -76,11 +77,14 @@ class TLSPH : public Engine {
  private:
   void build_reference(Scene& scene);
   void index_rows(std::size_t n);
-  void build_uniform_pairs(const Scene& scene);  // one neighbour list, the sph{} h
-  void build_graded_pairs(const Scene& scene);   // one neighbour list per pair of levels
-  void build_atom_pairs(const Scene& scene);     // atom_partners: the (SPH, atom) pairs
-  void choose_strides(Scene& scene);             // mts: the element strides s_i
-  void index_schedule(const Scene& scene);       // mts: pair strides, rows sorted by stride
+  void build_uniform_pairs(const Scene& scene);        // one neighbour list, the sph{} h
+  void build_graded_pairs(const Scene& scene);         // one neighbour list per pair of levels
+  void build_atom_pairs(const Scene& scene);           // atom_partners: the (SPH, atom) pairs
+  void choose_strides(Scene& scene);                   // mts: the element strides s_i at setup
+  void strides_from_levels();                          // mts: s_i from the particles' levels
+  bool adapt_strides(Scene& scene);                    // mts: levels from the speeds (see .cpp)
+  int rest_level(double h, const Scene& scene) const;  // mts: the level at rest, the cap
+  void index_schedule(const Scene& scene);             // mts: pair strides, rows sorted by stride
   void step_mts(Scene& scene);
 
   material::SolidMaterial solid_;
@@ -112,8 +116,11 @@ class TLSPH : public Engine {
   bool mts_ = false;
   long max_stride_ = 16;
   double mts_cfl_ = 0.25;
-  std::vector<int>* stride_ = nullptr;  // field time_stride: s_i of each particle's element
-  std::vector<int> pair_stride_;        // per pair: min(s_i, s_j), the steps it is needed at
+  bool adapt_ = true;                           // adapt_strides
+  std::vector<int>* stride_ = nullptr;          // field time_stride: s_i of each particle's element
+  std::vector<int>* level_ = nullptr;           // field time_level: the stride i's own limit allows
+  long stride_changes_ = 0, last_logged_ = -1;  // sync steps with a change; the last logged
+  std::vector<int> pair_stride_;  // per pair: min(s_i, s_j), the steps it is needed at
   // Rows (and elements) in ascending order of their smallest stride; the ones due at a step are
   // a prefix (strides are powers of two): due_rows_[k] of them at a step that is a multiple of
   // 2^k and of no higher power.

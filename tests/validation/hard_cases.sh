@@ -174,10 +174,21 @@ nano="scenes/nanoindent.lua --set cells_x=8 --set cells_z=8"
 # final state.
 run nano_500ms md_hot "indenter at 500 m/s to 8 Å depth" -- $nano --set speed=5 --set gap=3 \
   --set relax=0.5 --set duration=2.2 --set vtk_every=2200 --set history_every=100
-# Deep: 26 Å, through the 8 MD layers (16 Å) into the SPH, at 200 m/s (contact at 1.5 ps).
+# Deep: 26 Å, through the 8 MD layers (16 Å) into the SPH, at 200 m/s (contact at 1.5 ps). An
+# atom sputtered off the surface flies up out of the box (before 2026-12-25 the watchdog stopped
+# the run at step 8351); the scene shrink-wraps y, so the box grows and the run goes on.
 run nano_deep md_hot "indenter at 200 m/s to 26 Å depth (through the MD region)" -- $nano \
   --set speed=2 --set gap=3 --set relax=1 --set duration=14.5 --set vtk_every=14500 \
   --set history_every=500
+
+# The adaptive hybrid (adaptive=true: MD box around the contact, SPH shells, mts) on the 150 Å
+# slab under an indenter at 2 km/s (20 Å/ps) to 8 Å: the particles it drives reach 19 Å/ps, past
+# the finest level's 8 dt stride (before 2026-12-25 TLSPH's guard stopped it at step 560); the
+# strides halve where the speed asks (adapt_strides).
+run nano_adaptive_2kms md_hot "adaptive hybrid, 150 Å slab, indenter at 2 km/s to 8 Å depth" -- \
+  scenes/nanoindent.lua --set cells_x=20 --set cells_z=20 --set thickness=150 --set radius=30 \
+  --set K=10 --set adaptive=true --set speed=20 --set gap=4 --set relax=0.15 --set duration=0.6 \
+  --set vtk_every=600 --set history_every=20
 
 # Fast rotation (scenes/rotating_cylinder.lua, driven core, R = 25 Å): the rim at half the
 # shear-wave speed (omega R = 0.5 c_s = 32 Å/ps; hoop stress ~ (3 + nu)/8 rho0 omega^2 R^2 =
