@@ -148,6 +148,12 @@ void TLSPH::setup(Scene& scene) {
     graded_ = graded_ || hi != kernel_.h;
   }
   build_reference(scene);
+  // The atoms carry no state of this engine: F = I, no rate, no stress (never updated).
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (ps.kind()[i] != int(Kind::SPH)) {
+      (*F_)[i] = Mat3::Identity();
+      (*Fdot_)[i] = (*L_)[i] = (*A_)[i] = Mat3::Zero();
+    }
   if (mts_) {
     stride_ = &ps.get<int>("time_stride");
     level_ = &ps.get<int>("time_level");
@@ -481,6 +487,8 @@ void TLSPH::index_schedule(const Scene& scene) {
                    [&](std::int32_t a, std::int32_t b) { return row_min[a] < row_min[b]; });
   std::stable_sort(elem_order_.begin(), elem_order_.end(),
                    [&](std::int32_t a, std::int32_t b) { return stride[a] < stride[b]; });
+  unit_stride_ = false;
+  for (const std::int32_t i : elem_order_) unit_stride_ = unit_stride_ || stride[i] == 1;
   due_rows_.clear(), due_elems_.clear();
   for (long s = 1; s <= max_stride_; s *= 2) {
     std::size_t r = 0, e = 0;
@@ -546,13 +554,34 @@ void TLSPH::index_rows(std::size_t n) {
 }
 
 void TLSPH::step(Scene& scene) {
-  auto& ps = scene.particles;
-  const std::size_t n = ps.size();
+  const std::size_t n = scene.particles.size();
   if (n_ref_ != n)
     throw ConfigError(name() + ": the particle count changed after setup (" +
                       std::to_string(n_ref_) + " -> " + std::to_string(n) +
                       "); total-Lagrangian SPH keeps its reference configuration");
-  if (mts_) return step_mts(scene);
+  if (mts_)
+    pass<true>(scene);
+  else
+    pass<false>(scene);
+}
+
+// One step of TLSPH, in three passes over the reference pairs. With multiple time stepping
+// (kMts) it is restricted to what is due: element i (its stress and the forces it exerts on its
+// neighbours) is due when the step is a multiple of its stride s_i, a pair when either partner's
+// element is; forces are impulses of s dt, each equal and opposite. Without, every stride is 1
+// and everything is due at every step. An element on stride 1 takes its rate dF/dt from the
+// velocities, one on a longer stride from the change of F over its interval.
+template <bool kMts>
+void TLSPH::pass(Scene& scene) {
+  auto& ps = scene.particles;
+  const std::size_t n = ps.size();
+  const long step = scene.step;
+  std::size_t level = 0;  // step is a multiple of 2^level (capped at max_stride)
+  if constexpr (kMts)
+    while ((1L << (level + 1)) <= max_stride_ && step % (1L << (level + 1)) == 0) ++level;
+  std::size_t rows = kMts ? due_rows_[level] : n;
+  const std::size_t elems = kMts ? due_elems_[level] : n;
+  if (rows == 0 && elems == 0) return;  // no element is due at this step
   const auto& x = ps.x();
   const auto& v = ps.v();
   const auto& m = ps.m();
@@ -561,42 +590,61 @@ void TLSPH::step(Scene& scene) {
   const std::vector<double>& V0 = *V0_;
   const std::vector<Mat3>& B = *B_;
   std::vector<Mat3>&F_s = *F_, &Fdot_s = *Fdot_, &L_s = *L_, &A_s = *A_;
-  const std::vector<Vec3>& X0 = ref_.X;
-  const std::vector<Vec3>& gw = ref_.grad;
   const Vec3 box_len = scene.box.length();
   const Vec3 inv_len = box_len.cwiseInverse();
   const std::array<bool, 3> periodic = scene.box.periodic;
   // Raw arrays for the pair loops (no reloads through the vectors between scattered writes).
-  const Vec3 *xp = x.data(), *vp = v.data(), *X0p = X0.data(), *gp = gw.data();
+  const Vec3 *xp = x.data(), *vp = v.data(), *X0p = ref_.X.data(), *gp = ref_.grad.data();
   const double* V0p = V0.data();
   const std::size_t* rowp = ref_row_.data();
   const std::int32_t* pj = ref_.j.data();
+  // The rows and elements in stride order (kMts; re-read after adapt_strides), else in index
+  // order; their strides.
+  const std::int32_t *rowo = kMts ? row_order_.data() : nullptr,
+                     *elo = kMts ? elem_order_.data() : nullptr;
+  const int *sp = kMts ? stride_->data() : nullptr, *psp = kMts ? pair_stride_.data() : nullptr;
+  const auto row = [&](std::size_t r) { return kMts ? std::size_t(rowo[r]) : r; };
+  const auto stride = [&](std::size_t i) { return kMts ? sp[i] : 1; };
+  // Strides are powers of two (max_stride is checked to be one): due when step is a multiple of s.
+  const auto due = [step](int s) { return !kMts || (step & long(s - 1)) == 0; };
   const CurrentSeparation current{xp, X0p, box_len, inv_len, periodic};
 
-  // Pass 1: raw deformation gradient and its rate (both partners get + V_partner x_ij (x) g).
+  // Pass 1: raw deformation gradient of the due elements (both partners of a pair get
+  // + V_partner x_ij (x) g), and for those on stride 1 its rate from the velocities.
   std::vector<Mat3>&Fraw = Fraw_, &Fdraw = Fdraw_;
   Fraw.resize(n);
   Fdraw.resize(n);
   {
+    // The rates only where some element is on stride 1 (with kMts rarely: no copies then).
+    const bool rates = !kMts || unit_stride_;
     ScatterBuffer<Mat3> bf(Fraw, threads, scratch_mat_[0], kZeroTarget),
-        bd(Fdraw, threads, scratch_mat_[1], kZeroTarget);
+        bd(Fdraw, rates ? threads : 1, scratch_mat_[1], rates ? kZeroTarget : kKeepTarget);
     // Rows of the reference pairs (all pairs of i together): i's sums stay in registers.
-    parallel_ranges(n, threads, [&](int t, std::size_t i0, std::size_t i1) {
+    parallel_ranges(rows, threads, [&](int t, std::size_t r0, std::size_t r1) {
       Mat3* f = bf.for_thread(t);
-      Mat3* fd = bd.for_thread(t);
-      for (std::size_t i = i0; i < i1; ++i) {
+      Mat3* fd = rates ? bd.for_thread(t) : nullptr;  // one copy only without rates
+      for (std::size_t r = r0; r < r1; ++r) {
+        const std::size_t i = row(r);
+        const bool rate_i = stride(i) == 1;
         Mat3 fi = Mat3::Zero(), fdi = Mat3::Zero();
         const double vi = V0p[i];
         for (std::size_t p = rowp[i]; p < rowp[i + 1]; ++p) {
+          if (!due(kMts ? psp[p] : 1)) continue;
           const std::size_t j = std::size_t(pj[p]);
           const Vec3 g = gp[p];
           const Mat3 xg = current(p, i, j) * g.transpose();
-          const Mat3 vg = (vp[j] - vp[i]) * g.transpose();
           const double vj = V0p[j];
-          fi += vj * xg, fdi += vj * vg;
-          f[j] += vi * xg, fd[j] += vi * vg;
+          fi += vj * xg;
+          f[j] += vi * xg;
+          const bool rate_j = stride(j) == 1;
+          if (rate_i || rate_j) {
+            const Mat3 vg = (vp[j] - vp[i]) * g.transpose();
+            if (rate_i) fdi += vj * vg;
+            if (rate_j) fd[j] += vi * vg;
+          }
         }
-        f[i] += fi, fd[i] += fdi;
+        f[i] += fi;
+        if (rates) fd[i] += fdi;
       }
     });
     bf.reduce();
@@ -606,12 +654,14 @@ void TLSPH::step(Scene& scene) {
   const CurrentSeparation to_atom{xp, atom_ref_.X.data(), box_len, inv_len, periodic};
   for (std::size_t p = 0; p < atom_ref_.size(); ++p) {
     const std::size_t i = std::size_t(atom_ref_.i[p]), a = std::size_t(atom_ref_.j[p]);
+    if (!due(stride(i))) continue;
     const Vec3& g = atom_ref_.grad[p];
     Fraw[i] += atom_volume_[p] * to_atom(p, i, a) * g.transpose();
-    Fdraw[i] += atom_volume_[p] * (vp[a] - vp[i]) * g.transpose();
+    if (stride(i) == 1) Fdraw[i] += atom_volume_[p] * (vp[a] - vp[i]) * g.transpose();
   }
 
-  // Pass 2: per particle, F, L, constitutive update, Cauchy and Piola-Kirchhoff stress.
+  // Pass 2: per due element, F, L, the constitutive update over its interval s_i dt, the Cauchy
+  // and the corrected Piola-Kirchhoff stress A = J sigma F^-T B^T.
   auto& rho = ps.get<double>("density");
   const material::SolidFields fields = material::SolidFields::of(ps);
   const material::SolidMaterial& solid = solid_;
@@ -621,194 +671,60 @@ void TLSPH::step(Scene& scene) {
     const double J = (Fraw[i] * B[i]).determinant();
     return !(J > 0.0) || !std::isfinite(J);
   };
-  const int bad = parallel_sum(n, threads, 0, [&](std::size_t i) {
-    if (kind[i] != int(Kind::SPH) || inverted(i)) {  // atoms (and a failed particle): no state
-      F_s[i] = Mat3::Identity(), Fdot_s[i] = Mat3::Zero(), L_s[i] = Mat3::Zero();
-      A_s[i] = Mat3::Zero();
-      return kind[i] == int(Kind::SPH) ? 1 : 0;
-    }
+  const int bad = parallel_sum(elems, threads, 0, [&](std::size_t e) {
+    const std::size_t i = kMts ? std::size_t(elo[e]) : e;
+    if (!kMts && kind[i] != int(Kind::SPH)) return 0;  // atoms: no state (F = I from setup)
+    if (inverted(i)) return 1;
     const Mat3 F = Fraw[i] * B[i];
     const double J = F.determinant();
     const Mat3 Finv = F.inverse();
-    // L = dF/dt F^-1 with F at the middle of the step (the velocities are the mid-step ones):
-    // a rigid rotation increment then gives an exactly antisymmetric L (the Cayley transform),
-    // where F at the end of the step would give a spurious D of -omega^2 dt / 2.
-    const Mat3 Fdot = Fdraw[i] * B[i];
-    const Mat3 L =
-        advance && midpoint_ ? Mat3(Fdot * (F - 0.5 * dt * Fdot).inverse()) : Mat3(Fdot * Finv);
+    const int si = stride(i);
+    const double dts = si * dt;
+    Mat3 Fdot, L;
+    if (si == 1) {
+      // L = dF/dt F^-1 with F at the middle of the step (the velocities are the mid-step ones):
+      // a rigid rotation increment then gives an exactly antisymmetric L (the Cayley transform),
+      // where F at the end of the step would give a spurious D of -omega^2 dt / 2.
+      Fdot = Fdraw[i] * B[i];
+      L = advance && midpoint_ ? Mat3(Fdot * (F - 0.5 * dt * Fdot).inverse()) : Mat3(Fdot * Finv);
+    } else {
+      // The velocity gradient of the interval s_i dt from the change of F, L = dF/dt F_mid^-1
+      // with F_mid the mean of both ends (exact for rigid increments).
+      Fdot = advance ? Mat3((F - F_s[i]) / dts) : Mat3(Mat3::Zero());
+      L = advance ? Mat3(Fdot * (0.5 * (F + F_s[i])).inverse()) : Mat3(Mat3::Zero());
+    }
     F_s[i] = F, Fdot_s[i] = Fdot, L_s[i] = L;
     rho[i] = rho0 / J;
     // Cubic: the reference axes Q0 turned by the rotation of F = R U (axes R a0, Q = Q0 R^T).
     const Mat3 s = solid.is_cubic ? solid.update_cubic(
-                                        fields, i, L, rho[i], rho0, dt, advance,
+                                        fields, i, L, rho[i], rho0, dts, advance,
                                         solid.cubic.Q0 * material::polar_rotation(F).transpose())
-                                  : solid.update(fields, i, L, rho[i], rho0, dt, advance);
+                                  : solid.update(fields, i, L, rho[i], rho0, dts, advance);
     A_s[i] = J * s * Finv.transpose() * B[i].transpose();
     return 0;
   });
   if (bad > 0)
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t e = 0; e < elems; ++e) {
+      const std::size_t i = kMts ? std::size_t(elo[e]) : e;
       if (kind[i] == int(Kind::SPH) && inverted(i))
         throw NumericalError(name(), scene.step, ps.id()[i],
-                             "det F = " + std::to_string(Fraw[i].determinant()) +
-                                 " <= 0: the particle's neighbourhood is inverted (time step too "
-                                 "large, or deformation too large for total-Lagrangian SPH)");
-
-  // Pass 3: pair forces (stress, hourglass control, viscosity), equal and opposite.
-  const double hg = 0.5 * hourglass_ * solid_.j2.E, h = kernel_.h, c0 = scene.sph.c0;
-  const sph::ArtificialTerms art = terms_;
-  const bool viscous = art.viscous();
-  const bool graded = graded_;
-  const double* php = pair_h_.data();
-  ScatterBuffer<Vec3> force(ps.f(), threads, scratch_vec_);
-  const Mat3 *Ap = A_s.data(), *Fp = F_s.data();
-  const double *hwp = hg_weight_.data(), *gnp = grad_norm_.data(), *mp = m.data(),
-               *rhop = rho.data();
-  parallel_ranges(n, threads, [&](int t, std::size_t i0, std::size_t i1) {
-    Vec3* f = force.for_thread(t);
-    for (std::size_t i = i0; i < i1; ++i) {
-      Vec3 fi = Vec3::Zero();
-      for (std::size_t p = rowp[i]; p < rowp[i + 1]; ++p) {
-        const std::size_t j = std::size_t(pj[p]);
-        const double vv = V0p[i] * V0p[j];
-        Vec3 fij = vv * ((Ap[i] + Ap[j]) * gp[p]);
-        if (hg > 0 || viscous) {
-          const Vec3 xij = current(p, i, j);
-          const double r2 = xij.squaredNorm();
-          const double inv_r = 1.0 / std::sqrt(r2);
-          const Vec3 e = inv_r * xij;
-          if (hg > 0) {
-            // Parts of x_ij that the linear fields of i and j do not predict, along the pair:
-            // (x_ij - F_i X) . e + (x_ij - F_j X) . e, with x_ij . e = r.
-            const double d = 2.0 * r2 * inv_r - ((Fp[i] + Fp[j]) * X0p[p]).dot(e);
-            fij += (hg * vv * hwp[p] * d) * e;
-          }
-          if (viscous) {
-            const double pv = art.viscosity(vp[i] - vp[j], -xij, r2, graded ? php[p] : h, c0,
-                                            0.5 * (rhop[i] + rhop[j]));
-            // grad_i W along the current separation, with the reference magnitude |W'(|X|)|.
-            fij -= (mp[i] * mp[j] * units::kMvv2e * pv * gnp[p]) * e;
-          }
-        }
-        fi += fij;
-        f[j] -= fij;
-      }
-      f[i] += fi;
-    }
-  });
-  force.reduce();
-  if (!graded_)
-    guard_.after_forces(scene, kernel_.h, name());
-  else if (guard_.every > 0 && !scene.initial_pass && scene.step % guard_.every == 0)
-    sph::check_time_step(scene, *h_, nullptr, guard_.cfl, true, name());
-}
-
-// Multiple time stepping: the step of TLSPH::step restricted to what is due at this step. An
-// element i is due when the step is a multiple of s_i; a pair is needed when either partner's
-// element is due. Forces are stride-weighted (impulses of s dt), each equal and opposite.
-void TLSPH::step_mts(Scene& scene) {
-  auto& ps = scene.particles;
-  const std::size_t n = ps.size();
-  const long step = scene.step;
-  std::size_t level = 0;  // step is a multiple of 2^level (capped at max_stride)
-  while ((1L << (level + 1)) <= max_stride_ && step % (1L << (level + 1)) == 0) ++level;
-  std::size_t rows = due_rows_[level];
-  const std::size_t elems = due_elems_[level];
-  if (rows == 0 && elems == 0) return;  // no element is due at this step
-  const auto& x = ps.x();
-  const auto& v = ps.v();
-  const auto& m = ps.m();
-  const int threads = omp_get_max_threads();
-  const std::vector<double>& V0 = *V0_;
-  const std::vector<Mat3>& B = *B_;
-  std::vector<Mat3>&F_s = *F_, &Fdot_s = *Fdot_, &L_s = *L_, &A_s = *A_;
-  const Vec3 box_len = scene.box.length();
-  const Vec3 inv_len = box_len.cwiseInverse();
-  const std::array<bool, 3> periodic = scene.box.periodic;
-  const Vec3 *xp = x.data(), *vp = v.data(), *X0p = ref_.X.data(), *gp = ref_.grad.data();
-  const double* V0p = V0.data();
-  const std::size_t* rowp = ref_row_.data();
-  const std::int32_t *pj = ref_.j.data(), *rowo = row_order_.data(), *elo = elem_order_.data();
-  const int *sp = stride_->data(), *psp = pair_stride_.data();  // re-read after adapt_strides
-  const CurrentSeparation current{xp, X0p, box_len, inv_len, periodic};
-  // Strides are powers of two (max_stride is checked to be one): due when step is a multiple of s.
-  const auto due = [step](int s) { return (step & long(s - 1)) == 0; };
-
-  // Pass 1: raw deformation gradient of the due elements (pairs with a due partner).
-  Fraw_.resize(n);
-  {
-    ScatterBuffer<Mat3> bf(Fraw_, threads, scratch_mat_[0], kZeroTarget);
-    parallel_ranges(rows, threads, [&](int t, std::size_t r0, std::size_t r1) {
-      Mat3* f = bf.for_thread(t);
-      for (std::size_t r = r0; r < r1; ++r) {
-        const std::size_t i = std::size_t(rowo[r]);
-        Mat3 fi = Mat3::Zero();
-        const double vi = V0p[i];
-        for (std::size_t p = rowp[i]; p < rowp[i + 1]; ++p) {
-          if (!due(psp[p])) continue;
-          const std::size_t j = std::size_t(pj[p]);
-          const Mat3 xg = current(p, i, j) * gp[p].transpose();
-          fi += V0p[j] * xg;
-          f[j] += vi * xg;
-        }
-        f[i] += fi;
-      }
-    });
-    bf.reduce();
-  }
-  const CurrentSeparation to_atom{xp, atom_ref_.X.data(), box_len, inv_len, periodic};
-  for (std::size_t p = 0; p < atom_ref_.size(); ++p) {
-    const std::size_t i = std::size_t(atom_ref_.i[p]), a = std::size_t(atom_ref_.j[p]);
-    if (due(sp[i])) Fraw_[i] += atom_volume_[p] * to_atom(p, i, a) * atom_ref_.grad[p].transpose();
-  }
-
-  // Pass 2: the due elements' F, the velocity gradient of their interval s_i dt from the change
-  // of F (L = dF/dt F_mid^-1 with F_mid the mean of both ends: exact for rigid increments), the
-  // constitutive update over s_i dt, and A = J sigma F^-T B^T.
-  auto& rho = ps.get<double>("density");
-  const material::SolidFields fields = material::SolidFields::of(ps);
-  const material::SolidMaterial& solid = solid_;
-  const double rho0 = scene.sph.rho0, dt = scene.dt;
-  const bool advance = !scene.initial_pass;
-  const std::vector<Mat3>& Fraw = Fraw_;
-  const int bad = parallel_sum(elems, threads, 0, [&](std::size_t e) {
-    const std::size_t i = std::size_t(elo[e]);
-    const Mat3 F = Fraw[i] * B[i];
-    const double J = F.determinant();
-    if (!(J > 0.0) || !std::isfinite(J)) return 1;
-    const double dts = sp[i] * dt;
-    const Mat3 Fdot = advance ? Mat3((F - F_s[i]) / dts) : Mat3(Mat3::Zero());
-    const Mat3 L = advance ? Mat3(Fdot * (0.5 * (F + F_s[i])).inverse()) : Mat3(Mat3::Zero());
-    F_s[i] = F, Fdot_s[i] = Fdot, L_s[i] = L;
-    rho[i] = rho0 / J;
-    const Mat3 s = solid.is_cubic ? solid.update_cubic(
-                                        fields, i, L, rho[i], rho0, dts, advance,
-                                        solid.cubic.Q0 * material::polar_rotation(F).transpose())
-                                  : solid.update(fields, i, L, rho[i], rho0, dts, advance);
-    A_s[i] = J * s * F.inverse().transpose() * B[i].transpose();
-    return 0;
-  });
-  if (bad > 0)
-    for (std::size_t e = 0; e < elems; ++e) {
-      const std::size_t i = std::size_t(elo[e]);
-      const double J = (Fraw[i] * B[i]).determinant();
-      if (!(J > 0.0) || !std::isfinite(J))
-        throw NumericalError(name(), scene.step, ps.id()[i],
-                             "det F = " + std::to_string(J) +
-                                 " <= 0: the particle's neighbourhood is inverted (time step or "
-                                 "stride too large, or deformation too large for "
-                                 "total-Lagrangian SPH)");
+                             "det F = " + std::to_string((Fraw[i] * B[i]).determinant()) +
+                                 " <= 0: the particle's neighbourhood is inverted (time step" +
+                                 (kMts ? " or stride" : "") +
+                                 " too large, or deformation too large for total-Lagrangian SPH)");
     }
 
   // Every element was evaluated at this step (a multiple of max_stride), each over its old
   // interval: the strides of the next intervals may change here, before the impulses.
-  if (adapt_ && advance && (1L << level) == max_stride_ && adapt_strides(scene)) {
-    rows = due_rows_[level];
-    rowo = row_order_.data(), sp = stride_->data(), psp = pair_stride_.data();
-  }
+  if constexpr (kMts)
+    if (adapt_ && advance && (1L << level) == max_stride_ && adapt_strides(scene)) {
+      rows = due_rows_[level];
+      rowo = row_order_.data(), sp = stride_->data(), psp = pair_stride_.data();
+    }
 
-  // Pass 3: the due parts of each pair force, weighted by their strides. Element i's part is
-  // s_i (V_i V_j A_i grad W + its hourglass part); the viscosity is needed at min(s_i, s_j).
+  // Pass 3: the due parts of each pair force (stress, hourglass control, viscosity), weighted by
+  // the strides, equal and opposite. Element i's part is s_i (V_i V_j A_i grad W + its hourglass
+  // part); the viscosity is needed at min(s_i, s_j). Partners on one stride share the sums.
   const double hg = 0.5 * hourglass_ * solid_.j2.E, h = kernel_.h, c0 = scene.sph.c0;
   const sph::ArtificialTerms art = terms_;
   const bool viscous = art.viscous();
@@ -821,33 +737,46 @@ void TLSPH::step_mts(Scene& scene) {
   parallel_ranges(rows, threads, [&](int t, std::size_t r0, std::size_t r1) {
     Vec3* f = force.for_thread(t);
     for (std::size_t r = r0; r < r1; ++r) {
-      const std::size_t i = std::size_t(rowo[r]);
-      const double si = due(sp[i]) ? double(sp[i]) : 0.0;
+      const std::size_t i = row(r);
+      const double si = due(stride(i)) ? double(stride(i)) : 0.0;
       Vec3 fi = Vec3::Zero();
       for (std::size_t p = rowp[i]; p < rowp[i + 1]; ++p) {
-        if (!due(psp[p])) continue;
+        const int pair_stride = kMts ? psp[p] : 1;
+        if (!due(pair_stride)) continue;
         const std::size_t j = std::size_t(pj[p]);
-        const double sj = due(sp[j]) ? double(sp[j]) : 0.0;
+        const double sj = due(stride(j)) ? double(stride(j)) : 0.0;
         const double vv = V0p[i] * V0p[j];
+        const bool same = si == sj;
         Vec3 fij = Vec3::Zero();
-        if (si > 0) fij += (si * vv) * (Ap[i] * gp[p]);
-        if (sj > 0) fij += (sj * vv) * (Ap[j] * gp[p]);
+        if (same) {
+          fij = (si * vv) * ((Ap[i] + Ap[j]) * gp[p]);
+        } else {
+          if (si > 0) fij += (si * vv) * (Ap[i] * gp[p]);
+          if (sj > 0) fij += (sj * vv) * (Ap[j] * gp[p]);
+        }
         if (hg > 0 || viscous) {
           const Vec3 xij = current(p, i, j);
           const double r2 = xij.squaredNorm();
           const double inv_r = 1.0 / std::sqrt(r2);
-          const double rr = r2 * inv_r;
           const Vec3 e = inv_r * xij;
           if (hg > 0) {
+            // Parts of x_ij that the linear fields of i and j do not predict, along the pair:
+            // (x_ij - F_i X) . e + (x_ij - F_j X) . e, with x_ij . e = r.
             double d = 0.0;
-            if (si > 0) d += si * (rr - (Fp[i] * X0p[p]).dot(e));
-            if (sj > 0) d += sj * (rr - (Fp[j] * X0p[p]).dot(e));
+            if (same) {
+              d = si * (2.0 * r2 * inv_r - ((Fp[i] + Fp[j]) * X0p[p]).dot(e));
+            } else {
+              const double rr = r2 * inv_r;
+              if (si > 0) d += si * (rr - (Fp[i] * X0p[p]).dot(e));
+              if (sj > 0) d += sj * (rr - (Fp[j] * X0p[p]).dot(e));
+            }
             fij += (hg * vv * hwp[p] * d) * e;
           }
           if (viscous) {
             const double pv = art.viscosity(vp[i] - vp[j], -xij, r2, graded ? php[p] : h, c0,
                                             0.5 * (rhop[i] + rhop[j]));
-            fij -= (psp[p] * mp[i] * mp[j] * units::kMvv2e * pv * gnp[p]) * e;
+            // grad_i W along the current separation, with the reference magnitude |W'(|X|)|.
+            fij -= (pair_stride * mp[i] * mp[j] * units::kMvv2e * pv * gnp[p]) * e;
           }
         }
         fi += fij;
@@ -857,8 +786,10 @@ void TLSPH::step_mts(Scene& scene) {
     }
   });
   force.reduce();
-  if (guard_.every > 0 && !scene.initial_pass && scene.step % guard_.every == 0)
-    sph::check_time_step(scene, *h_, stride_, guard_.cfl, true, name());
+  if (!kMts && !graded_)
+    guard_.after_forces(scene, kernel_.h, name());
+  else if (guard_.every > 0 && !scene.initial_pass && scene.step % guard_.every == 0)
+    sph::check_time_step(scene, *h_, kMts ? stride_ : nullptr, guard_.cfl, true, name());
 }
 
 }  // namespace mdsph

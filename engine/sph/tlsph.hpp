@@ -85,7 +85,8 @@ class TLSPH : public Engine {
   bool adapt_strides(Scene& scene);                    // mts: levels from the speeds (see .cpp)
   int rest_level(double h, const Scene& scene) const;  // mts: the level at rest, the cap
   void index_schedule(const Scene& scene);             // mts: pair strides, rows sorted by stride
-  void step_mts(Scene& scene);
+  template <bool kMts>
+  void pass(Scene& scene);  // the step (kMts: multiple time stepping)
 
   material::SolidMaterial solid_;
   bool midpoint_ = true;
@@ -126,6 +127,7 @@ class TLSPH : public Engine {
   // 2^k and of no higher power.
   std::vector<std::int32_t> row_order_, elem_order_;
   std::vector<std::size_t> due_rows_, due_elems_;
+  bool unit_stride_ = false;  // some element is on stride 1 (its rate from the velocities)
   // The evolving per-particle state lives in the store (resolved at setup): reference volume
   // (Å³), B = M^-1, F, dF/dt, L, and A = P B^T (so P G = A grad W).
   std::vector<Vec3>* X_ = nullptr;
