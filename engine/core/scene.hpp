@@ -11,12 +11,12 @@
 #include "engine/core/box.hpp"
 #include "engine/core/particle_store.hpp"
 #include "engine/core/sph_settings.hpp"
-#include "engine/md/lj_pair.hpp"
 #include "engine/neighbor/neighbor_list.hpp"
 
 namespace mdsph {
 
 class OutputFolder;  // engine/io/output_folder.hpp
+struct LJPair;       // engine/md/lj_pair.hpp
 
 // A global quantity an engine reports each step it runs; History writes one column per entry.
 struct Observable {
@@ -89,7 +89,7 @@ struct Scene {
   struct LJVirial {
     long step = -1;
     double scale = 0;
-    LJPair pair{1.0, 1.0, 1.0, false};
+    const LJPair* pair = nullptr;  // the provider's law (LJForce's own, lives as long as it)
   } lj_virial;
 
   // Bumped by the pipeline after every engine call that may have moved particles (an engine that

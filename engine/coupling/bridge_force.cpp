@@ -224,8 +224,8 @@ void BridgeForce::step(Scene& scene) {
           f * (d.y() * d.z()), f * (d.x() * d.z());
       return w;
     };
-    const bool reuse = scene.lj_virial.step == scene.step && scene.lj_virial.scale != 0.0 &&
-                       scene.lj_virial.pair.same_forces(lj_);
+    const bool reuse = scene.lj_virial.step == scene.step && scene.lj_virial.pair &&
+                       scene.lj_virial.pair->same_forces(lj_);
     if (reuse) {
       const double inv = 1.0 / scene.lj_virial.scale;
       parallel_for(n, threads, [&](std::size_t i) {

@@ -52,6 +52,7 @@ void LJForce::setup(Scene& scene) {
       scene.particles.has("potential_energy") ? scene.demand_flag("potential_energy") : nullptr;
   want_stress_ = scene.particles.has("stress") ? scene.demand_flag("stress") : nullptr;
   want_virial_ = scene.particles.has("stress") ? scene.demand_flag("lj_virial") : nullptr;
+  scene.lj_virial = {};  // none yet from this pipeline (the pointer is to this engine's law)
   atoms_ = 0;
   for (int k : scene.particles.kind()) atoms_ += k == static_cast<int>(Kind::MD);
   if (!(volume_ > 0) && !(scene.box.periodic[0] && scene.box.periodic[1] && scene.box.periodic[2]))
@@ -116,7 +117,7 @@ void LJForce::compute(Scene& scene) {
   const double omega = volume_ > 0 ? volume_ : scene.box.volume() / double(atoms_);
   const double wscale = -0.5 / omega;
   const LJPair p = pair_;
-  if constexpr (kVirial) scene.lj_virial = {scene.step, wscale, p};
+  if constexpr (kVirial) scene.lj_virial = {scene.step, wscale, &pair_};
 
   if (vector_kernel(scene)) {
     lj_pair_forces_simd<kEnergy, kVirial, kFilter>(scene.neighbors, ps.x(), kind, p, threads,

@@ -674,9 +674,9 @@ void TLSPH::pass(Scene& scene) {
   const int bad = parallel_sum(elems, threads, 0, [&](std::size_t e) {
     const std::size_t i = kMts ? std::size_t(elo[e]) : e;
     if (!kMts && kind[i] != int(Kind::SPH)) return 0;  // atoms: no state (F = I from setup)
-    if (inverted(i)) return 1;
     const Mat3 F = Fraw[i] * B[i];
     const double J = F.determinant();
+    if (!(J > 0.0) || !std::isfinite(J)) return 1;  // inverted(i), reported below
     const Mat3 Finv = F.inverse();
     const int si = stride(i);
     const double dts = si * dt;
